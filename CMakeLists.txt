@@ -1,0 +1,181 @@
+cmake_minimum_required(VERSION 3.16)
+project(depth_polygon_nav)
+
+# CGAL warns without a build type; a user's explicit choice wins.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(DPN_WARNINGS -Wall -Wextra -Wpedantic)
+
+set(DPN_CATKIN_COMPONENTS
+  roscpp rospy nodelet pluginlib std_msgs std_srvs geometry_msgs sensor_msgs nav_msgs visualization_msgs
+  tf2 tf2_ros tf2_eigen tf2_msgs tf2_geometry_msgs image_transport cv_bridge message_filters rosbag
+  laser_geometry pcl_conversions dynamic_reconfigure)
+find_package(catkin REQUIRED COMPONENTS ${DPN_CATKIN_COMPONENTS} message_generation)
+
+find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(PCL REQUIRED COMPONENTS common filters segmentation search kdtree surface)
+find_package(CGAL REQUIRED)
+find_package(ompl REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+# Messages and services: every file in msg/ and srv/ is part of the interface.
+add_message_files(DIRECTORY msg)
+add_service_files(DIRECTORY srv)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs nav_msgs visualization_msgs)
+
+file(GLOB DPN_CFG_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cfg/*.cfg)
+if(DPN_CFG_FILES)
+  set(DPN_CFG_REL)
+  foreach(cfg ${DPN_CFG_FILES})
+    file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${cfg})
+    list(APPEND DPN_CFG_REL ${rel})
+  endforeach()
+  generate_dynamic_reconfigure_options(${DPN_CFG_REL})
+endif()
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES depth_polygon_nav_core depth_polygon_nav_io depth_polygon_nav_ros depth_polygon_nav_nodelets
+  CATKIN_DEPENDS ${DPN_CATKIN_COMPONENTS} message_runtime)
+
+if(CMAKE_CXX_COMPILER_LAUNCHER STREQUAL "" OR NOT DEFINED CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(CCACHE_PROGRAM ccache)
+  if(CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  endif()
+endif()
+
+# ---------------------------------------------------------------------------------------------------
+# Core: ROS-free algorithms. It gets no catkin include directories, so a ROS header here fails to build.
+file(GLOB_RECURSE DPN_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/*.cpp)
+add_library(depth_polygon_nav_core ${DPN_CORE_SOURCES})
+target_include_directories(depth_polygon_nav_core PUBLIC
+  ${PROJECT_SOURCE_DIR}/include ${EIGEN3_INCLUDE_DIR})
+target_include_directories(depth_polygon_nav_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS}
+  ${OMPL_INCLUDE_DIRS})
+target_compile_definitions(depth_polygon_nav_core PUBLIC ${PCL_DEFINITIONS})
+target_compile_options(depth_polygon_nav_core PRIVATE ${DPN_WARNINGS})
+target_link_libraries(depth_polygon_nav_core PUBLIC
+  ${OpenCV_LIBS} ${PCL_LIBRARIES} CGAL::CGAL ${OMPL_LIBRARIES})
+
+# I/O: files the tools read and write (JSON, YAML, images). Still ROS-free.
+file(GLOB_RECURSE DPN_IO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
+add_library(depth_polygon_nav_io ${DPN_IO_SOURCES})
+target_compile_options(depth_polygon_nav_io PRIVATE ${DPN_WARNINGS})
+target_link_libraries(depth_polygon_nav_io PUBLIC depth_polygon_nav_core yaml-cpp nlohmann_json::nlohmann_json)
+
+# ROS layer: conversions, parameters, strategy loading. Everything below sees catkin.
+include_directories(include)
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
+
+file(GLOB_RECURSE DPN_ROS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/ros/*.cpp)
+add_library(depth_polygon_nav_ros ${DPN_ROS_SOURCES})
+target_compile_options(depth_polygon_nav_ros PRIVATE ${DPN_WARNINGS})
+target_link_libraries(depth_polygon_nav_ros PUBLIC depth_polygon_nav_io ${catkin_LIBRARIES})
+add_dependencies(depth_polygon_nav_ros ${PROJECT_NAME}_generate_messages_cpp)
+if(DPN_CFG_FILES)
+  add_dependencies(depth_polygon_nav_ros ${PROJECT_NAME}_gencfg)
+endif()
+
+file(GLOB_RECURSE DPN_NODELET_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/nodelets/*.cpp)
+if(NOT DPN_NODELET_SOURCES)
+  set(DPN_NODELET_SOURCES ${PROJECT_SOURCE_DIR}/src/ros/conversions.cpp)
+endif()
+add_library(depth_polygon_nav_nodelets ${DPN_NODELET_SOURCES})
+target_compile_options(depth_polygon_nav_nodelets PRIVATE ${DPN_WARNINGS})
+target_link_libraries(depth_polygon_nav_nodelets PUBLIC depth_polygon_nav_ros)
+
+# Plugins: only PLUGINLIB_EXPORT_CLASS lines; the strategies themselves live in the core.
+file(GLOB DPN_PLUGIN_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plugins/*.cpp)
+if(DPN_PLUGIN_SOURCES)
+  add_library(depth_polygon_nav_plugins ${DPN_PLUGIN_SOURCES})
+  target_compile_options(depth_polygon_nav_plugins PRIVATE ${DPN_WARNINGS})
+  target_link_libraries(depth_polygon_nav_plugins PUBLIC depth_polygon_nav_core ${catkin_LIBRARIES})
+else()
+  add_custom_target(depth_polygon_nav_plugins)
+endif()
+
+# dpn command-line tool: one file per subcommand, each registers itself.
+file(GLOB DPN_TOOL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tools/*.cpp)
+add_executable(dpn ${DPN_TOOL_SOURCES})
+target_compile_options(dpn PRIVATE ${DPN_WARNINGS})
+target_link_libraries(dpn depth_polygon_nav_ros)
+
+# Plain executables (nodes that are not nodelets, e.g. the simulator): src/nodes/<name>.cpp.
+file(GLOB DPN_NODE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/nodes/*.cpp)
+foreach(src ${DPN_NODE_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE ${DPN_WARNINGS})
+  target_link_libraries(${name} depth_polygon_nav_ros)
+  list(APPEND DPN_NODE_TARGETS ${name})
+endforeach()
+
+file(GLOB DPN_PY_SCRIPTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/*.py)
+if(DPN_PY_SCRIPTS)
+  catkin_install_python(PROGRAMS ${DPN_PY_SCRIPTS} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+
+install(TARGETS depth_polygon_nav_core depth_polygon_nav_io depth_polygon_nav_ros depth_polygon_nav_nodelets dpn
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+if(DPN_PLUGIN_SOURCES)
+  install(TARGETS depth_polygon_nav_plugins LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+endif()
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch rviz config plugins DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+  FILES_MATCHING PATTERN "*.launch" PATTERN "*.rviz" PATTERN "*.yaml" PATTERN "*.xml")
+
+# ---------------------------------------------------------------------------------------------------
+# Benchmarks (make bench): bench/bench_<name>.cpp, Google Benchmark.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  file(GLOB DPN_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/bench_*.cpp)
+  foreach(src ${DPN_BENCH_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} EXCLUDE_FROM_ALL ${src})
+    target_compile_options(${name} PRIVATE ${DPN_WARNINGS})
+    target_link_libraries(${name} depth_polygon_nav_ros benchmark::benchmark)
+    list(APPEND DPN_BENCH_TARGETS ${name})
+  endforeach()
+  if(DPN_BENCH_TARGETS)
+    add_custom_target(dpn_benchmarks DEPENDS ${DPN_BENCH_TARGETS})
+  endif()
+endif()
+
+# Tests: test/unit/test_<name>.cpp are gtests; test/rostest/*.test are rostests.
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  file(GLOB DPN_UNIT_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/unit/test_*.cpp)
+  foreach(src ${DPN_UNIT_TESTS})
+    get_filename_component(name ${src} NAME_WE)
+    catkin_add_gtest(${name} ${src} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/test)
+    target_compile_options(${name} PRIVATE ${DPN_WARNINGS})
+    target_link_libraries(${name} depth_polygon_nav_ros)
+    add_dependencies(${name} depth_polygon_nav_plugins depth_polygon_nav_nodelets)
+  endforeach()
+
+  # C++ helpers used by rostests: test/rostest/<name>_node.cpp.
+  file(GLOB DPN_ROSTEST_NODES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/rostest/*_node.cpp)
+  foreach(src ${DPN_ROSTEST_NODES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} depth_polygon_nav_ros ${GTEST_LIBRARIES})
+    target_include_directories(${name} SYSTEM PRIVATE ${GTEST_INCLUDE_DIRS})
+    list(APPEND DPN_ROSTEST_NODE_TARGETS ${name})
+  endforeach()
+
+  file(GLOB DPN_ROSTESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/rostest/*.test)
+  foreach(t ${DPN_ROSTESTS})
+    file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${t})
+    add_rostest(${rel} DEPENDENCIES depth_polygon_nav_nodelets depth_polygon_nav_plugins dpn
+      ${DPN_ROSTEST_NODE_TARGETS} ${DPN_NODE_TARGETS})
+  endforeach()
+endif()

@@ -1,0 +1,49 @@
+# depth_polygon_nav: every target does its own set-up (missing Debian packages, the catkin workspace).
+#   make demo    run the main job on the bundled data (writes demo_out/)
+#   make test    build and run every gtest and rostest; ends in "N passed, N failed"
+#   make build   build the package
+#   make bench   build and run the benchmarks (writes bench_out/)
+SHELL := /bin/bash
+ROOT  := $(CURDIR)
+WS    ?= $(ROOT)/.build/ws
+JOBS  ?= 2
+# Debian's ROS lives in /usr; a pyenv python3 first in PATH lacks its modules.
+export PATH := /usr/bin:/bin:/usr/sbin:/sbin:$(PATH)
+export ROS_HOME ?= $(WS)/ros_home
+export PYTHONDONTWRITEBYTECODE := 1
+CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON
+SOURCE := source $(WS)/devel/setup.bash
+# rostest runs its own master on a fixed port: one run at a time per machine.
+ROSTEST_LOCK := /tmp/depth_polygon_nav-rostest.lock
+
+.PHONY: all setup workspace build test bench demo clean
+
+all: build
+
+setup:
+	@scripts/setup_system.sh
+
+workspace: setup
+	@mkdir -p $(WS)/src $(ROS_HOME)
+	@ln -sfn $(ROOT) $(WS)/src/depth_polygon_nav
+
+build: workspace
+	cd $(WS) && catkin_make -j$(JOBS) $(CATKIN_ARGS)
+
+test: build
+	cd $(WS) && catkin_make -j$(JOBS) $(CATKIN_ARGS) tests
+	rm -rf $(WS)/build/test_results/depth_polygon_nav
+	cd $(WS) && flock $(ROSTEST_LOCK) catkin_make -j1 $(CATKIN_ARGS) run_tests > $(WS)/run_tests.log 2>&1 \
+	  || { tail -50 $(WS)/run_tests.log; exit 1; }
+	@/usr/bin/python3 scripts/test_summary.py $(WS)/build/test_results/depth_polygon_nav
+
+bench: build
+	cd $(WS)/build && make -j$(JOBS) dpn_benchmarks
+	@mkdir -p bench_out
+	@$(SOURCE) && scripts/run_benchmarks.sh $(WS)/devel/lib/depth_polygon_nav bench_out
+
+demo: build
+	@$(SOURCE) && scripts/demo.sh demo_out
+
+clean:
+	rm -rf $(WS) demo_out bench_out

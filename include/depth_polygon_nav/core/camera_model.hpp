@@ -1,0 +1,33 @@
+// Pinhole camera intrinsics as ROS's CameraInfo carries them (K, D, size), without ROS.
+#pragma once
+
+#include <Eigen/Core>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace depth_polygon_nav {
+
+/// Thrown by validate() and by stages given inconsistent input; the message says what is wrong.
+class InputError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+struct CameraModel {
+  int width = 0;
+  int height = 0;
+  double fx = 0, fy = 0, cx = 0, cy = 0;
+  /// "plumb_bob" (k1, k2, t1, t2, k3) or "rational_polynomial" (k1 k2 t1 t2 k3 k4 k5 k6); empty D = none.
+  std::string distortion_model = "plumb_bob";
+  std::vector<double> D;
+
+  bool distorted() const;
+  /// Throws InputError for a zero or non-finite focal length, a non-positive size, an unknown model.
+  void validate() const;
+
+  /// The Kinect depth camera the thesis used: 640x480 with a 57 x 43 degree field of view.
+  static CameraModel kinect(int width = 640, int height = 480, double hfov_deg = 57.0, double vfov_deg = 43.0);
+};
+
+}  // namespace depth_polygon_nav

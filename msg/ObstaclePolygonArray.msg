@@ -1,0 +1,3 @@
+# The polygon model of the world at one time.
+std_msgs/Header header
+ObstaclePolygon[] polygons
