@@ -1,0 +1,2 @@
+<library path="lib/libdepth_polygon_nav_plugins">
+</library>
