@@ -1,0 +1,58 @@
+// dpn simulate: a scripted run of the simulated robot written to a rosbag, optionally with ground truth.
+#include <iostream>
+
+#include "depth_polygon_nav/io/ground_truth_json.hpp"
+#include "depth_polygon_nav/io/sim_yaml.hpp"
+#include "depth_polygon_nav/ros/sim_bag.hpp"
+#include "depth_polygon_nav/tools/command.hpp"
+
+namespace depth_polygon_nav::tools {
+namespace {
+
+int runSimulate(const Args& args) {
+  args.allowOnly({"scene", "script", "out", "seed", "ground-truth", "ground-truth-time", "h-min", "h-max",
+                  "compression", "quiet"});
+  const sim::Scene scene = io::loadScene(args.str("scene"));
+  const sim::Script script = io::loadScript(args.str("script"));
+  const std::string out = args.str("out");
+  const int seed = args.integer("seed", 1);
+  if (seed < 0) throw UsageError("--seed must be >= 0");
+  sim::SimulatorConfig config;
+  config.seed = static_cast<uint64_t>(seed);
+  ros_conv::SimBagOptions options;
+  options.compression = args.str("compression", "lz4");
+  sim::GroundTruthParams band;
+  band.h_min = args.num("h-min", band.h_min);
+  band.h_max = args.num("h-max", band.h_max);
+  if (!(band.h_max > band.h_min)) throw UsageError("--h-max must be above --h-min");
+
+  const ros_conv::SimBagSummary summary = ros_conv::writeSimulationBag(scene, script, config, out, options);
+  if (args.has("ground-truth")) {
+    const double t = args.num("ground-truth-time", 0.0);
+    io::writeJson(args.str("ground-truth"), io::groundTruthToJson(scene, t, band));
+  }
+  if (!args.has("quiet")) {
+    std::cout << "wrote " << out << ": " << summary.end - summary.begin << " s from t=" << summary.begin << "\n";
+    for (const auto& [topic, n] : summary.messages) std::cout << "  " << topic << ": " << n << " messages\n";
+    if (summary.collisions) std::cout << "  robot overlapped an obstacle at " << summary.collisions << " poses\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+DPN_COMMAND_WITH_FLAGS("simulate", "simulate a scripted run in a scene and write a rosbag",
+                       "usage: dpn simulate --scene S.yaml --script T.yaml --out F.bag [options]\n"
+                       "  Renders the Kinect (16UC1 mm, 11-bit disparity error model) and the laser along a\n"
+                       "  scripted robot and head motion and writes /tf (world->base_footprint), /tf_static\n"
+                       "  (base_link->laser), /joint_states, /camera/depth/image_raw, /camera/depth/camera_info\n"
+                       "  and /scan. Same scene, script and seed give the same bag.\n"
+                       "  --seed N                noise seed (default 1)\n"
+                       "  --ground-truth F.json   obstacle footprints in the height band as polygons\n"
+                       "  --ground-truth-time T   run time (s) of the ground truth for moving obstacles (0)\n"
+                       "  --h-min M --h-max M     height band of the ground truth (0.05, 1.5)\n"
+                       "  --compression C         none | lz4 | bz2 (lz4)\n"
+                       "  --quiet                 print nothing\n",
+                       runSimulate, {"quiet"});
+
+}  // namespace depth_polygon_nav::tools
