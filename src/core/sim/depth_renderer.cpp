@@ -88,7 +88,7 @@ DepthRenderer::DepthRenderer(const CameraModel& camera, double max_depth)
 
 DepthRenderer::Rect DepthRenderer::projectedBounds(const Shape& s, const Eigen::Isometry3d& optical_T_world) const {
   const Rect full{0, 0, camera_.width, camera_.height};
-  if (distorted_) return full;  // distortion bends straight edges; keep it simple and test every pixel
+  if (distorted_ || !culling_) return full;  // distortion bends straight edges; keep it simple and test every pixel
   const double hx = s.kind == Shape::Kind::kBox ? s.half_x : s.radius;
   const double hy = s.kind == Shape::Kind::kBox ? s.half_y : s.radius;
   const Eigen::Isometry3d optical_T_shape = optical_T_world * shapeInWorld(s);

@@ -35,6 +35,8 @@ class DepthRenderer {
               double floor_z = 0.0) const;
 
   const CameraModel& camera() const { return camera_; }
+  /// Off: every shape is tested at every pixel (the brute-force reference the benchmark compares with).
+  void setCulling(bool on) { culling_ = on; }
 
  private:
   struct Rect {
@@ -45,6 +47,7 @@ class DepthRenderer {
   CameraModel camera_;
   double max_depth_;
   bool distorted_;
+  bool culling_ = true;
   std::vector<float> ray_x_, ray_y_;  ///< per pixel x/z and y/z of the undistorted ray
 };
 
