@@ -158,7 +158,12 @@ if(CATKIN_ENABLE_TESTING)
     get_filename_component(name ${src} NAME_WE)
     catkin_add_gtest(${name} ${src} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/test)
     target_compile_options(${name} PRIVATE ${DPN_WARNINGS})
+    # A test file may define its own main (e.g. to init ROS); otherwise gtest_main provides one.
+    file(STRINGS ${src} has_main REGEX "^int main\\(")
     target_link_libraries(${name} depth_polygon_nav_ros)
+    if(NOT has_main)
+      target_link_libraries(${name} ${GTEST_MAIN_LIBRARIES})
+    endif()
     add_dependencies(${name} depth_polygon_nav_plugins depth_polygon_nav_nodelets)
   endforeach()
 

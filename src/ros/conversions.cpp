@@ -1,5 +1,6 @@
 #include "depth_polygon_nav/ros/conversions.hpp"
 
+#include <sensor_msgs/image_encodings.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
 
 #include <cmath>
@@ -50,6 +51,40 @@ Eigen::Isometry3d toEigen(const geometry_msgs::Transform& t) {
   return out;
 }
 
+CameraModel toCameraModel(const sensor_msgs::CameraInfo& info) {
+  CameraModel c;
+  c.width = static_cast<int>(info.width);
+  c.height = static_cast<int>(info.height);
+  c.fx = info.K[0];
+  c.cx = info.K[2];
+  c.fy = info.K[4];
+  c.cy = info.K[5];
+  c.distortion_model = info.distortion_model.empty() ? "plumb_bob" : info.distortion_model;
+  c.D = info.D;
+  return c;
+}
+
+DepthView toDepthView(const sensor_msgs::Image& image) {
+  namespace enc = sensor_msgs::image_encodings;
+  DepthView v;
+  if (image.encoding == enc::TYPE_16UC1 || image.encoding == enc::MONO16) {
+    v.encoding = DepthView::Encoding::kMillimetres16U;
+  } else if (image.encoding == enc::TYPE_32FC1) {
+    v.encoding = DepthView::Encoding::kMetres32F;
+  } else {
+    throw InputError("unsupported depth encoding '" + image.encoding + "' (expected 16UC1, mono16 or 32FC1)");
+  }
+  const bool host_big_endian = false;  // x86/ARM hosts of this package are little-endian
+  if (static_cast<bool>(image.is_bigendian) != host_big_endian) throw InputError("big-endian depth images are not supported");
+  if (image.data.size() < static_cast<size_t>(image.step) * image.height)
+    throw InputError("depth image data (" + std::to_string(image.data.size()) + " bytes) is shorter than step x height");
+  v.width = static_cast<int>(image.width);
+  v.height = static_cast<int>(image.height);
+  v.step = image.step;
+  v.data = image.data.data();
+  return v;
+}
+
 ObstaclePolygonArray toMsg(const Polygons& polygons, const std_msgs::Header& header) {
   ObstaclePolygonArray msg;
   msg.header = header;
@@ -78,6 +113,33 @@ Polygons fromMsg(const ObstaclePolygonArray& msg) {
     out.push_back(std::move(poly));
   }
   return out;
+}
+
+ViewFootprintStamped toMsg(const ViewFootprint& footprint, const std_msgs::Header& header) {
+  ViewFootprintStamped msg;
+  msg.header = header;
+  msg.apex.x = footprint.apex.x();
+  msg.apex.y = footprint.apex.y();
+  msg.centre_bearing = footprint.centre_bearing;
+  msg.bearings = footprint.bearings;
+  msg.near = footprint.near;
+  msg.far = footprint.far;
+  return msg;
+}
+
+ViewFootprint fromMsg(const ViewFootprintStamped& msg) {
+  const size_t n = msg.bearings.size();
+  if (msg.near.size() != n || msg.far.size() != n)
+    throw std::invalid_argument("view footprint arrays differ in length");
+  for (size_t i = 1; i < n; ++i)
+    if (!(msg.bearings[i] > msg.bearings[i - 1])) throw std::invalid_argument("view footprint bearings do not increase");
+  ViewFootprint fp;
+  fp.apex = Point2(msg.apex.x, msg.apex.y);
+  fp.centre_bearing = msg.centre_bearing;
+  fp.bearings = msg.bearings;
+  fp.near = msg.near;
+  fp.far = msg.far;
+  return fp;
 }
 
 }  // namespace depth_polygon_nav::ros_conv

@@ -29,18 +29,20 @@ struct DepthProjectionParams {
   double h_min = 0.05;     ///< m; points at or below are floor (eq. 3.14)
   double h_max = 1.5;      ///< m; points at or above pass over the robot (its height plus the head)
   int footprint_columns = 64;  ///< view footprint resolution: bearings sampled across the image width
-  double footprint_margin = 0.05;  ///< m beyond the nearest obstacle of a column still counted as seen
+  double footprint_margin = 0.05;  ///< m beyond a column's farthest return / nearest obstacle still seen
   void validate() const;  ///< throws InputError
 };
 
-/// Where the camera saw the ground plane in this frame: per bearing, the horizontal range interval from
-/// the camera's ground point that was observed. The far end of a bearing stops just behind the nearest
-/// obstacle in the height band, so points hidden behind it are not in view.
+/// Where the camera saw the robot's height band in this frame: per bearing, the horizontal range interval
+/// from the camera's ground point that was observed. The near end is where the lowest ray of the column
+/// comes down to h_min (nearer, low obstacles pass under the view); the far end is the farthest valid
+/// return of the column, but stops just behind its nearest in-band obstacle, so points hidden behind an
+/// obstacle are not in view.
 struct ViewFootprint {
   Point2 apex{0, 0};             ///< camera position projected on the ground
   double centre_bearing = 0.0;   ///< rad, world frame; bearings below are relative to it
   std::vector<double> bearings;  ///< increasing, relative to centre_bearing, one per sampled column
-  std::vector<double> near;      ///< m, nearest observed horizontal range per bearing
+  std::vector<double> near;      ///< m, nearest observed horizontal range per bearing (may be inf)
   std::vector<double> far;       ///< m, farthest observed horizontal range per bearing (<= near: nothing)
 
   bool empty() const { return bearings.size() < 2; }

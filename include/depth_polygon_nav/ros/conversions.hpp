@@ -2,6 +2,8 @@
 #pragma once
 
 #include <geometry_msgs/Transform.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_msgs/Header.h>
 
@@ -9,6 +11,9 @@
 
 #include "depth_polygon_nav/core/geometry.hpp"
 #include "depth_polygon_nav/ObstaclePolygonArray.h"
+#include "depth_polygon_nav/ViewFootprintStamped.h"
+#include "depth_polygon_nav/core/camera_model.hpp"
+#include "depth_polygon_nav/core/depth_projection.hpp"
 
 namespace depth_polygon_nav::ros_conv {
 
@@ -20,7 +25,18 @@ Points2 fromCloud(const sensor_msgs::PointCloud2& cloud);
 
 Eigen::Isometry3d toEigen(const geometry_msgs::Transform& t);
 
+/// Intrinsics from K, D and the size; validate() is left to the caller.
+CameraModel toCameraModel(const sensor_msgs::CameraInfo& info);
+/// A view into a 16UC1/mono16 (mm) or 32FC1 (m) image without copying. Throws InputError naming the
+/// encoding for anything else, for a foreign byte order, or when the data is shorter than step x height.
+DepthView toDepthView(const sensor_msgs::Image& image);
+
 ObstaclePolygonArray toMsg(const Polygons& polygons, const std_msgs::Header& header);
 Polygons fromMsg(const ObstaclePolygonArray& msg);
+
+ViewFootprintStamped toMsg(const ViewFootprint& footprint, const std_msgs::Header& header);
+/// Throws std::invalid_argument when the arrays differ in length or the bearings do not increase.
+ViewFootprint fromMsg(const ViewFootprintStamped& msg);
+
 
 }  // namespace depth_polygon_nav::ros_conv
