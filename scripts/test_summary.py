@@ -37,6 +37,10 @@ def main():
     total_p = total_f = total_s = 0
     for f in files:
         p, fl, s, names = count(f)
+        # rostest-*.xml only says whether the launch ran its test node; the cases are in rosunit-*.xml.
+        # Count it only when it reports a failure (e.g. a test node that crashed before writing results).
+        if f.name.startswith("rostest-") and fl == 0:
+            continue
         total_p, total_f, total_s = total_p + p, total_f + fl, total_s + s
         mark = "FAIL" if fl else "ok  "
         print(f"{mark} {f.name}: {p} passed, {fl} failed" + (f", {s} skipped" if s else ""))
