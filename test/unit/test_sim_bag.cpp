@@ -119,9 +119,9 @@ TEST_F(SimBag, WrittenAndReadBack) {
       sensor_stamps.push_back(scan->header.stamp.toSec());
     }
   }
-  // Rates: 2 s of run, poses and joints continue 0.1 s past the end so the last sensor has a pose after it.
-  EXPECT_EQ(counts[SimTopics::kTf], 42u);
-  EXPECT_EQ(counts[SimTopics::kJointStates], 63u);
+  // Rates over 2 s of run: joints go on 1/30 s past the end, poses 0.1 s past that (0.00 ... 2.10 s).
+  EXPECT_EQ(counts[SimTopics::kTf], 43u);
+  EXPECT_EQ(counts[SimTopics::kJointStates], 61u);
   EXPECT_EQ(counts[SimTopics::kScan], 20u);
   EXPECT_EQ(counts[SimTopics::kDepth], 9u);  // 4 Hz x 2 s + the snapshot
   EXPECT_EQ(counts[SimTopics::kCameraInfo], 9u);

@@ -9,24 +9,6 @@
 using namespace depth_polygon_nav;
 using namespace depth_polygon_nav::sim;
 
-namespace {
-struct Stats {
-  double mean = 0, sigma = 0;
-};
-Stats measureMany(const KinectErrorModel& m, float z, int n, std::mt19937& rng) {
-  double s = 0, s2 = 0;
-  for (int i = 0; i < n; ++i) {
-    const double v = m.measure(z, Material::kNormal, rng) / 1000.0;
-    EXPECT_GT(v, 0.0);
-    s += v;
-    s2 += v * v;
-  }
-  Stats st;
-  st.mean = s / n;
-  st.sigma = std::sqrt(std::max(0.0, s2 / n - st.mean * st.mean));
-  return st;
-}
-}  // namespace
 
 TEST(SimKinectNoise, StandardDeviationGrowsWithDepthSquaredAsModelled) {
   KinectErrorModel m;
@@ -107,7 +89,7 @@ TEST(SimKinectNoise, SameSeedSameImage) {
 
 TEST(SimKinectNoise, RejectsParametersOutsideElevenBits) {
   KinectErrorParams p;
-  p.max_range = 100.0;
+  p.min_range = 0.2;  // nearer than disparity 0 of the fit
   EXPECT_THROW(KinectErrorModel{p}, InputError);
   p = KinectErrorParams{};
   p.disparity_sigma = -1;

@@ -12,6 +12,7 @@ namespace {
 int beamAt(const LaserParams& p, double angle) {
   return static_cast<int>(std::lround((angle - p.angle_min) / p.angle_increment));
 }
+double beamAngle(const LaserParams& p, int beam) { return p.angle_min + beam * p.angle_increment; }
 }  // namespace
 
 TEST(SimLaser, DefaultIs180DegreesAtHalfDegree) {
@@ -23,7 +24,12 @@ TEST(SimLaser, WallRangesFollowTheSecant) {
   LaserScanner laser;
   Shapes s{Shape::box({3.05, 0}, 0.1, 40, 0, 2)};
   const auto r = laser.scan(s, {0, 0}, 0.0, 0.3);
-  for (double a : {-1.2, -0.6, 0.0, 0.3, 1.0}) EXPECT_NEAR(r[beamAt(laser.params(), a)], 3.0 / std::cos(a), 1e-4);
+  for (double a : {-1.1, -0.6, 0.0, 0.3, 1.0}) {
+    const int i = beamAt(laser.params(), a);
+    EXPECT_NEAR(r[i], 3.0 / std::cos(beamAngle(laser.params(), i)), 1e-4);
+  }
+  // Beyond range_max (8 m): no return, +inf.
+  EXPECT_TRUE(std::isinf(r[beamAt(laser.params(), -1.3)]) && r[beamAt(laser.params(), -1.3)] > 0);
 }
 
 TEST(SimLaser, SeesOnlyItsPlane) {

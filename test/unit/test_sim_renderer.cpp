@@ -175,8 +175,9 @@ TEST(SimRenderer, ThesisSweepTiltSeesTheFloorFromAboutOneMetre) {
   for (int v = 0; v < d.height; ++v) {
     const size_t i = idx(d, 320, v);
     if (d.label[i] != kFloorLabel) continue;
-    const double y = (v - 239.5) / CameraModel::kinect().fy;
-    const Eigen::Vector3d p = pose * (Eigen::Vector3d(0, y, 1) * d.depth[i]);
+    const CameraModel cam = CameraModel::kinect();
+    const Eigen::Vector3d ray((320 - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1);
+    const Eigen::Vector3d p = pose * (ray * d.depth[i]);
     EXPECT_NEAR(p.z(), 0.0, 1e-4);
     nearest = std::min(nearest, p.x());
     farthest = std::max(farthest, p.x());

@@ -80,10 +80,13 @@ SensorSchedule scriptSchedule(const Script& script) {
   // Phases keep the streams apart: no sensor stamp equals a pose stamp.
   constexpr double kJointPhase = 0.004, kScanPhase = 0.013, kDepthPhase = 0.021;
   const double end = script.duration();
-  const double tail = 2.0 / script.rates.pose;
+  // Joint states go on one period past the end so every depth frame has a head reading after it, and
+  // poses two periods past the last joint state.
+  const double joints_end = end + 1.0 / script.rates.joint_states;
+  const double poses_end = joints_end + 2.0 / script.rates.pose;
   SensorSchedule s;
-  s.addPeriodic(Stream::kPose, script.rates.pose, 0.0, 0.0, end + tail);
-  s.addPeriodic(Stream::kJointStates, script.rates.joint_states, kJointPhase, 0.0, end + tail);
+  s.addPeriodic(Stream::kPose, script.rates.pose, 0.0, 0.0, poses_end);
+  s.addPeriodic(Stream::kJointStates, script.rates.joint_states, kJointPhase, 0.0, joints_end);
   s.addPeriodic(Stream::kScan, script.rates.scan, kScanPhase, 0.0, end);
   for (size_t i = 0; i < script.segments.size(); ++i) {
     const double t0 = script.segmentStart(i), t1 = t0 + script.segments[i].duration;

@@ -56,7 +56,7 @@ void runScript(const Script& script, Simulator& sim, double t);
 #include "depth_polygon_nav/core/sim/sensor_schedule.hpp"
 
 namespace depth_polygon_nav::sim {
-/// Every message time of a scripted run: poses and joint states from 0 until a little after the end (so
-/// each sensor stamp has a pose on both sides), scans over the run, depth frames per segment and snapshots.
+/// Every message time of a scripted run: joint states from 0 until one period past the end, poses until two
+/// periods past the last joint state (so every sensor stamp has a pose on both sides), scans over the run, depth frames per segment and snapshots.
 SensorSchedule scriptSchedule(const Script& script);
 }  // namespace depth_polygon_nav::sim
