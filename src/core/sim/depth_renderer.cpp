@@ -93,20 +93,37 @@ DepthRenderer::Rect DepthRenderer::projectedBounds(const Shape& s, const Eigen::
   const double hy = s.kind == Shape::Kind::kBox ? s.half_y : s.radius;
   const Eigen::Isometry3d optical_T_shape = optical_T_world * shapeInWorld(s);
   const double hz = (s.z_max - s.z_min) / 2;
+  // The bounding box clipped by the near plane: its corners in front plus the points where its edges cross
+  // the plane. Their projections bound the projection of the (convex) solid in view.
+  constexpr double kNear = 1e-3;
+  Eigen::Vector3d corner[8];
+  for (int i = 0; i < 8; ++i)
+    corner[i] = optical_T_shape * Eigen::Vector3d((i & 1) ? hx : -hx, (i & 2) ? hy : -hy, (i & 4) ? hz : -hz);
   double u_min = 1e18, u_max = -1e18, v_min = 1e18, v_max = -1e18;
-  int in_front = 0;
-  for (int i = 0; i < 8; ++i) {
-    Eigen::Vector3d p = optical_T_shape * Eigen::Vector3d((i & 1) ? hx : -hx, (i & 2) ? hy : -hy, (i & 4) ? hz : -hz);
-    if (p.z() < 1e-3) continue;
-    ++in_front;
+  int used = 0;
+  auto add = [&](const Eigen::Vector3d& p) {
     const double u = camera_.fx * p.x() / p.z() + camera_.cx, v = camera_.fy * p.y() / p.z() + camera_.cy;
     u_min = std::min(u_min, u);
     u_max = std::max(u_max, u);
     v_min = std::min(v_min, v);
     v_max = std::max(v_max, v);
+    ++used;
+  };
+  for (int i = 0; i < 8; ++i) {
+    if (corner[i].z() >= kNear) add(corner[i]);
+    for (int bit : {1, 2, 4}) {  // the three edges from corner i to a corner with one more bit set
+      const int j = i | bit;
+      if (j == i) continue;
+      const double zi = corner[i].z() - kNear, zj = corner[j].z() - kNear;
+      if ((zi < 0) != (zj < 0)) add(corner[i] + (corner[j] - corner[i]) * (zi / (zi - zj)));
+    }
   }
-  if (in_front == 0) return Rect{0, 0, 0, 0};
-  if (in_front < 8) return full;  // the solid straddles the camera plane: its projection is unbounded
+  if (used == 0) return Rect{0, 0, 0, 0};
+  // Points just in front of the camera project far outside the image: clamp before converting to int.
+  u_min = std::clamp(u_min, -2.0, camera_.width + 2.0);
+  u_max = std::clamp(u_max, -2.0, camera_.width + 2.0);
+  v_min = std::clamp(v_min, -2.0, camera_.height + 2.0);
+  v_max = std::clamp(v_max, -2.0, camera_.height + 2.0);
   Rect r;
   r.u0 = std::max(0, static_cast<int>(std::floor(u_min)) - 1);
   r.v0 = std::max(0, static_cast<int>(std::floor(v_min)) - 1);

@@ -26,23 +26,29 @@ double KinectErrorModel::expectedSigma(double z) const {
 }
 
 uint16_t KinectErrorModel::measure(float z, Material material, std::mt19937& rng) const {
+  std::normal_distribution<float> noise(0.0f, static_cast<float>(params_.disparity_sigma));
+  return measureWith(z, material, rng, noise);
+}
+
+uint16_t KinectErrorModel::measureWith(float z, Material material, std::mt19937& rng,
+                                       std::normal_distribution<float>& noise) const {
   if (material != Material::kNormal || !std::isfinite(z)) return 0;
   if (z < params_.min_range || z > params_.max_range) return 0;
-  double d = disparity(z);
-  if (params_.disparity_sigma > 0) {
-    std::normal_distribution<double> noise(0.0, params_.disparity_sigma);
-    d += noise(rng);
-  }
-  if (params_.quantize) d = std::round(d);
-  if (d < 0 || d > 2047) return 0;
-  const double zm = depthOfDisparity(d);
+  // Single precision is ample here: disparity values are below 2048 and the output is whole millimetres.
+  float d = (1.0f / z - static_cast<float>(params_.k0)) / static_cast<float>(params_.k1);
+  if (params_.disparity_sigma > 0) d += noise(rng);
+  if (params_.quantize) d = std::nearbyint(d);
+  if (d < 0.0f || d > 2047.0f) return 0;
+  const float zm = 1.0f / (static_cast<float>(params_.k1) * d + static_cast<float>(params_.k0));
   if (!(zm >= params_.min_range && zm <= params_.max_range)) return 0;
-  return static_cast<uint16_t>(std::lround(zm * 1000.0));
+  return static_cast<uint16_t>(zm * 1000.0f + 0.5f);
 }
 
 void KinectErrorModel::apply(const IdealDepth& ideal, std::mt19937& rng, std::vector<uint16_t>& out) const {
+  // One distribution for the whole image: it hands out both values of each polar-method pair.
+  std::normal_distribution<float> noise(0.0f, static_cast<float>(params_.disparity_sigma));
   out.resize(ideal.depth.size());
-  for (size_t i = 0; i < ideal.depth.size(); ++i) out[i] = measure(ideal.depth[i], ideal.material[i], rng);
+  for (size_t i = 0; i < ideal.depth.size(); ++i) out[i] = measureWith(ideal.depth[i], ideal.material[i], rng, noise);
 }
 
 }  // namespace depth_polygon_nav::sim

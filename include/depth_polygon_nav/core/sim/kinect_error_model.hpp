@@ -45,6 +45,8 @@ class KinectErrorModel {
   const KinectErrorParams& params() const { return params_; }
 
  private:
+  uint16_t measureWith(float z, Material material, std::mt19937& rng, std::normal_distribution<float>& noise) const;
+
   KinectErrorParams params_;
 };
 

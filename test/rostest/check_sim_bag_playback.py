@@ -1,0 +1,170 @@
+#!/usr/bin/env python3
+"""Generates the thesis_room sweep bag with `dpn simulate`, reads it back with the rosbag API, plays it with
+`rosbag play --clock` and checks what arrives: every topic, its rate in bag time, frames and encodings, the
+depth images themselves, the head tf chain at depth stamps, and DepthToPoints' obstacle points lying on the
+simulator's ground-truth footprints."""
+import json
+import os
+import shutil
+import subprocess
+import tempfile
+import threading
+import time
+import unittest
+
+import numpy as np
+import rosbag
+import rospkg
+import rospy
+import rostest
+import tf2_ros
+from catkin.find_in_workspaces import find_in_workspaces
+from rosgraph_msgs.msg import Clock
+from sensor_msgs import point_cloud2
+from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan, PointCloud2
+from tf2_msgs.msg import TFMessage
+
+TOPICS = {"/tf": TFMessage, "/joint_states": JointState, "/scan": LaserScan,
+          "/camera/depth/image_raw": Image, "/camera/depth/camera_info": CameraInfo}
+
+
+def inside_or_near(p, polys, tol):
+    x, y = p
+    for v in polys:
+        n = len(v)
+        inside = False
+        best = 1e9
+        for i in range(n):
+            ax, ay = v[i]
+            bx, by = v[i - 1]
+            if (ay > y) != (by > y) and x < (bx - ax) * (y - ay) / (by - ay) + ax:
+                inside = not inside
+            dx, dy = bx - ax, by - ay
+            u = max(0.0, min(1.0, ((x - ax) * dx + (y - ay) * dy) / (dx * dx + dy * dy)))
+            best = min(best, np.hypot(ax + u * dx - x, ay + u * dy - y))
+        if inside or best < tol:
+            return True
+    return False
+
+
+class SimBagPlayback(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("check_sim_bag_playback")
+        pkg = rospkg.RosPack().get_path("depth_polygon_nav")
+        dpn = find_in_workspaces(["libexec"], "depth_polygon_nav", "dpn", first_matching_workspace_only=True)[0]
+        cls.dir = tempfile.mkdtemp(prefix="dpn_sim_bag_")
+        cls.bag = os.path.join(cls.dir, "thesis_sweep.bag")
+        cls.truth_file = os.path.join(cls.dir, "thesis_room_truth.json")
+        subprocess.check_call([dpn, "simulate", "--scene", pkg + "/config/scenes/thesis_room.yaml",
+                               "--script", pkg + "/config/scripts/thesis_sweep.yaml", "--out", cls.bag,
+                               "--seed", "3", "--ground-truth", cls.truth_file, "--quiet"])
+        cls.lock = threading.Lock()
+        cls.got = {t: [] for t in TOPICS}
+        cls.clock = []
+        cls.static = []
+        cls.clouds = []
+        cls.tf_buffer = tf2_ros.Buffer(cache_time=rospy.Duration(60))
+        cls.tf_listener = tf2_ros.TransformListener(cls.tf_buffer)
+        cls.subs = [rospy.Subscriber(t, c, cls.on_msg, callback_args=t, queue_size=1000) for t, c in TOPICS.items()]
+        cls.subs.append(rospy.Subscriber("/clock", Clock, lambda m: cls.clock.append(m.clock.to_sec()), queue_size=1000))
+        cls.subs.append(rospy.Subscriber("/tf_static", TFMessage, lambda m: cls.static.extend(m.transforms)))
+        cls.subs.append(rospy.Subscriber("/obstacle_points", PointCloud2, cls.on_cloud, queue_size=100))
+        cls.camera_heights = []
+        time.sleep(1.0)  # let the subscriptions connect before playback starts
+        subprocess.check_call(["rosbag", "play", "--clock", "-q", "-r", "2", cls.bag])
+        time.sleep(1.0)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    @classmethod
+    def on_msg(cls, msg, topic):
+        if topic == "/tf" and msg.transforms[0].child_frame_id != "base_footprint":
+            return  # the head chain from HeadTf shares /tf; only the localization pose is the bag's
+        stamp = msg.transforms[0].header.stamp if topic == "/tf" else msg.header.stamp
+        with cls.lock:
+            cls.got[topic].append((stamp.to_sec(), msg))
+        if topic == "/camera/depth/image_raw":
+            try:
+                t = cls.tf_buffer.lookup_transform("world", msg.header.frame_id, msg.header.stamp, rospy.Duration(1.0))
+                cls.camera_heights.append(t.transform.translation.z)
+            except tf2_ros.TransformException:
+                pass
+
+    @classmethod
+    def on_cloud(cls, msg):
+        pts = [(p[0], p[1]) for p in point_cloud2.read_points(msg, field_names=("x", "y"), skip_nans=True)]
+        with cls.lock:
+            cls.clouds.append((msg.header, pts))
+
+    def test_1_bag_reads_back(self):
+        counts = {}
+        with rosbag.Bag(self.bag) as b:
+            for topic, msg, t in b.read_messages():
+                counts[topic] = counts.get(topic, 0) + 1
+        self.assertEqual(counts["/camera/depth/image_raw"], 6 + 5 * 11)  # sweep snapshots + 11 s at 5 Hz
+        self.assertEqual(counts["/tf_static"], 1)
+        for topic in TOPICS:
+            self.assertGreater(counts[topic], 0, topic)
+        self.assertLess(os.path.getsize(self.bag), 40e6)
+
+    def test_2_every_topic_arrives_at_its_rate(self):
+        with rosbag.Bag(self.bag) as b:
+            expected = {t: b.get_message_count(t) for t in TOPICS}
+        for topic, hz in [("/tf", 20), ("/joint_states", 30), ("/scan", 10)]:
+            stamps = [s for s, _ in self.got[topic]]
+            self.assertGreaterEqual(len(stamps), 0.98 * expected[topic], topic)
+            rate = (len(stamps) - 1) / (stamps[-1] - stamps[0])
+            self.assertAlmostEqual(rate, hz, delta=0.05 * hz, msg=topic)
+        depth = [s for s, _ in self.got["/camera/depth/image_raw"]]
+        self.assertGreaterEqual(len(depth), 0.95 * expected["/camera/depth/image_raw"])
+        driving = [s for s in depth if s > 10.0 + 6.5]
+        self.assertAlmostEqual((len(driving) - 1) / (driving[-1] - driving[0]), 5.0, delta=0.3)
+        self.assertGreater(len(self.clock), 10)
+        self.assertGreaterEqual(max(self.clock), depth[-1])
+        laser = [t for t in self.static if t.child_frame_id == "laser"]
+        self.assertEqual(len(laser), 1)
+        self.assertEqual(laser[0].header.frame_id, "base_link")
+        # The sensor stamps lie between localization poses.
+        poses = [s for s, _ in self.got["/tf"]]
+        self.assertLess(min(poses), min(depth))
+        self.assertGreater(max(poses), max(depth))
+
+    def test_3_depth_images(self):
+        _, first = self.got["/camera/depth/image_raw"][0]
+        self.assertEqual(first.encoding, "16UC1")
+        self.assertEqual(first.header.frame_id, "camera_depth_optical_frame")
+        d = np.frombuffer(first.data, dtype="<u2").reshape(first.height, first.width)
+        valid = d[d > 0]
+        self.assertGreater(valid.size, d.size * 0.9)
+        self.assertGreaterEqual(valid.min(), 500)
+        self.assertLessEqual(valid.max(), 6000)
+        # Frame 1 looks at the left wall (pan 90, 33 deg down from 1.44 m): the optical axis meets the floor
+        # 2.2 m out, just before the wall face at 2.3 m, so the centre reads about 2.2 / cos(33 deg) = 2.65 m.
+        centre = float(np.median(d[230:250, 310:330])) / 1000.0
+        self.assertAlmostEqual(centre, 2.65, delta=0.1)
+        info = self.got["/camera/depth/camera_info"][0][1]
+        self.assertEqual((info.width, info.height), (640, 480))
+
+    def test_4_head_tf_at_depth_stamps(self):
+        self.assertGreaterEqual(len(self.camera_heights), 0.9 * len(self.got["/camera/depth/image_raw"]))
+        for z in self.camera_heights:
+            self.assertAlmostEqual(z, 1.44, delta=0.06)
+
+    def test_5_points_lie_on_ground_truth(self):
+        with open(self.truth_file) as f:
+            truth = json.load(f)
+        polys = [p["vertices"] for p in truth["polygons"]]
+        self.assertGreater(len(self.clouds), 0.8 * len(self.got["/camera/depth/image_raw"]))
+        # Only the sweep (robot at rest): the ground truth is at t = 0 and obstacles do not move.
+        pts = [p for h, c in self.clouds if h.stamp.to_sec() < 10.0 + 6.0 for p in c]
+        self.assertGreater(len(pts), 5000)
+        sample = pts[:: max(1, len(pts) // 3000)]
+        near = sum(inside_or_near(p, polys, 0.1) for p in sample)
+        self.assertGreater(near / len(sample), 0.95)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("depth_polygon_nav", "sim_bag_playback", SimBagPlayback)
