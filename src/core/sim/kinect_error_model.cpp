@@ -25,18 +25,36 @@ double KinectErrorModel::expectedSigma(double z) const {
   return quantisationStep(z) * std::sqrt(s * s + (params_.quantize ? 1.0 / 12.0 : 0.0));
 }
 
+namespace {
+/// Standard normal quantiles at (k + 0.5) / 2^16, by bisection on the CDF (built once).
+const std::vector<float>& normalTable() {
+  static const std::vector<float> table = [] {
+    std::vector<float> t(1 << 16);
+    for (size_t k = 0; k < t.size(); ++k) {
+      const double p = (static_cast<double>(k) + 0.5) / static_cast<double>(t.size());
+      double lo = -10, hi = 10;
+      for (int it = 0; it < 60; ++it) {
+        const double mid = (lo + hi) / 2;
+        (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? lo : hi) = mid;
+      }
+      t[k] = static_cast<float>((lo + hi) / 2);
+    }
+    return t;
+  }();
+  return table;
+}
+}  // namespace
+
 uint16_t KinectErrorModel::measure(float z, Material material, std::mt19937& rng) const {
-  std::normal_distribution<float> noise(0.0f, static_cast<float>(params_.disparity_sigma));
-  return measureWith(z, material, rng, noise);
+  return measureWith(z, material, normalTable()[rng() & 0xffffu]);
 }
 
-uint16_t KinectErrorModel::measureWith(float z, Material material, std::mt19937& rng,
-                                       std::normal_distribution<float>& noise) const {
+uint16_t KinectErrorModel::measureWith(float z, Material material, float unit_noise) const {
   if (material != Material::kNormal || !std::isfinite(z)) return 0;
   if (z < params_.min_range || z > params_.max_range) return 0;
   // Single precision is ample here: disparity values are below 2048 and the output is whole millimetres.
   float d = (1.0f / z - static_cast<float>(params_.k0)) / static_cast<float>(params_.k1);
-  if (params_.disparity_sigma > 0) d += noise(rng);
+  d += static_cast<float>(params_.disparity_sigma) * unit_noise;
   if (params_.quantize) d = std::nearbyint(d);
   if (d < 0.0f || d > 2047.0f) return 0;
   const float zm = 1.0f / (static_cast<float>(params_.k1) * d + static_cast<float>(params_.k0));
@@ -45,10 +63,26 @@ uint16_t KinectErrorModel::measureWith(float z, Material material, std::mt19937&
 }
 
 void KinectErrorModel::apply(const IdealDepth& ideal, std::mt19937& rng, std::vector<uint16_t>& out) const {
-  // One distribution for the whole image: it hands out both values of each polar-method pair.
-  std::normal_distribution<float> noise(0.0f, static_cast<float>(params_.disparity_sigma));
+  const std::vector<float>& table = normalTable();
+  uint32_t bits = 0;
+  bool have_half = false;  // the upper 16 bits of the last draw are still unused
   out.resize(ideal.depth.size());
-  for (size_t i = 0; i < ideal.depth.size(); ++i) out[i] = measureWith(ideal.depth[i], ideal.material[i], rng, noise);
+  for (size_t i = 0; i < ideal.depth.size(); ++i) {
+    const float z = ideal.depth[i];
+    if (ideal.material[i] != Material::kNormal || !(z >= params_.min_range && z <= params_.max_range)) {
+      out[i] = 0;
+      continue;
+    }
+    float unit;
+    if (have_half) {
+      unit = table[bits >> 16];
+    } else {
+      bits = static_cast<uint32_t>(rng());
+      unit = table[bits & 0xffffu];
+    }
+    have_half = !have_half;
+    out[i] = measureWith(z, ideal.material[i], unit);
+  }
 }
 
 }  // namespace depth_polygon_nav::sim

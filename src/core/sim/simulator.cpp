@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "depth_polygon_nav/core/sim/projector_shadow.hpp"
+
 namespace depth_polygon_nav::sim {
 
 namespace {
@@ -21,6 +23,7 @@ void SimulatorConfig::validate() const {
   ptu.validate();
   if (!laser_offset.allFinite()) throw InputError("laser offset is not finite");
   if (!(max_step > 0)) throw InputError("simulator max_step must be positive");
+  if (!(projector_baseline >= 0 && projector_baseline < 1)) throw InputError("projector_baseline must be in [0, 1) m");
 }
 
 Simulator::Simulator(Scene scene, const SimulatorConfig& config, const Pose2& start, double pan, double tilt)
@@ -66,7 +69,13 @@ Eigen::Isometry3d Simulator::worldToOptical() const {
 
 void Simulator::renderDepth(std::vector<uint16_t>& millimetres, IdealDepth* ideal) {
   IdealDepth& target = ideal ? *ideal : scratch_;
-  renderer_.render(shapesNow(), worldToOptical(), target, scene_.floor_height);
+  const Shapes shapes = shapesNow();
+  const Eigen::Isometry3d pose = worldToOptical();
+  renderer_.render(shapes, pose, target, scene_.floor_height);
+  if (config_.projector_baseline > 0) {
+    renderer_.render(shapes, projectorPose(pose, config_.projector_baseline), projector_view_, scene_.floor_height);
+    applyProjectorShadow(target, projector_view_, config_.camera, config_.projector_baseline);
+  }
   kinect_.apply(target, depth_rng_, millimetres);
 }
 

@@ -5,6 +5,8 @@
 //
 // k0, k1 are the widely used OpenKinect fit of raw disparity to metres; sigma 0.5 disparity units gives
 // about 4 cm standard deviation at 5 m, the random error reported for the sensor by Khoshelham & Elberink.
+// Normal draws come from a table of 2^16 standard normal quantiles indexed by 16 random bits: two draws per
+// generator call keep a full frame within budget, and the tails stop at 4.3 sigma, as a sensor's do.
 #pragma once
 
 #include <cstdint>
@@ -45,7 +47,8 @@ class KinectErrorModel {
   const KinectErrorParams& params() const { return params_; }
 
  private:
-  uint16_t measureWith(float z, Material material, std::mt19937& rng, std::normal_distribution<float>& noise) const;
+  /// `unit_noise` is a standard normal draw (used only when the pixel gets a return).
+  uint16_t measureWith(float z, Material material, float unit_noise) const;
 
   KinectErrorParams params_;
 };

@@ -26,6 +26,8 @@ struct SimulatorConfig {
   LaserParams laser;
   /// base_link -> laser translation; z = 0.06 puts the scan plane 0.3 m above the floor.
   Eigen::Vector3d laser_offset{0.12, 0.0, 0.06};
+  /// IR projector to IR camera distance (m) along optical +x; 0 = no structured-light shadows.
+  double projector_baseline = 0.075;
   RobotParams robot;
   PanTiltParams ptu;
   uint64_t seed = 1;
@@ -54,7 +56,8 @@ class Simulator {
   Eigen::Isometry3d worldToOptical() const;
   Shapes shapesNow() const { return scene_.shapesAt(time_); }
 
-  /// The Kinect frame now: 16-bit mm, row-major, 0 = no return. `ideal` (optional) gets the noise-free render.
+  /// The Kinect frame now: 16-bit mm, row-major, 0 = no return. `ideal` (optional) gets the noise-free render
+  /// (projector shadows already removed).
   void renderDepth(std::vector<uint16_t>& millimetres, IdealDepth* ideal = nullptr);
   /// The laser scan now, ranges as LaserScan carries them.
   std::vector<float> scan();
@@ -70,7 +73,7 @@ class Simulator {
   KinectErrorModel kinect_;
   LaserScanner laser_;
   std::mt19937 depth_rng_, laser_rng_;
-  IdealDepth scratch_;
+  IdealDepth scratch_, projector_view_;
   double time_ = 0.0;
 };
 
