@@ -4,6 +4,7 @@
 #include <rosbag/bag.h>
 
 #include <boost/make_shared.hpp>
+#include <cstdio>
 
 namespace depth_polygon_nav::ros_conv {
 
@@ -26,21 +27,9 @@ boost::shared_ptr<ros::M_string> latchedConnection(const M& msg) {
   (*h)["latching"] = "1";
   return h;
 }
-}  // namespace
-
-SimBagSummary writeSimulationBag(const sim::Scene& scene, const sim::Script& script, sim::SimulatorConfig config,
-                                 const std::string& path, const SimBagOptions& options) {
-  script.validate();
-  const rosbag::CompressionType compression = compressionFrom(options.compression);
-  config.robot.drive = script.drive;
-  sim::Simulator sim(scene, config, script.start, script.start_pan, script.start_tilt);
-  SimMessageFactory factory(options.frames);
-
-  rosbag::Bag bag;
-  bag.open(path, rosbag::bagmode::Write);
-  bag.setCompression(compression);
-
-  SimBagSummary summary;
+/// Every scheduled message of the run, in time order.
+void recordRun(rosbag::Bag& bag, sim::Simulator& sim, const sim::Script& script, SimMessageFactory& factory,
+               SimBagSummary& summary) {
   auto stampOf = [&](double t) { return ros::Time(script.start_time + t); };
   auto record = [&](const std::string& topic, double t, const auto& msg, bool latched = false) {
     if (latched)
@@ -80,7 +69,36 @@ SimBagSummary writeSimulationBag(const sim::Scene& scene, const sim::Script& scr
     }
     summary.end = stamp.toSec();
   }
+}
+
+}  // namespace
+
+SimBagSummary writeSimulationBag(const sim::Scene& scene, const sim::Script& script, sim::SimulatorConfig config,
+                                 const std::string& path, const SimBagOptions& options) {
+  script.validate();
+  const rosbag::CompressionType compression = compressionFrom(options.compression);
+  config.robot.drive = script.drive;
+  sim::Simulator sim(scene, config, script.start, script.start_pan, script.start_tilt);
+  SimMessageFactory factory(options.frames);
+  SimBagSummary summary;
+
+  // Written under a temporary name and renamed at the end, so a failed run leaves no half bag behind.
+  const std::string partial = path + ".partial";
+  rosbag::Bag bag;
+  bag.open(partial, rosbag::bagmode::Write);
+  bag.setCompression(compression);
+  try {
+    recordRun(bag, sim, script, factory, summary);
+  } catch (...) {
+    bag.close();
+    std::remove(partial.c_str());
+    throw;
+  }
   bag.close();
+  if (std::rename(partial.c_str(), path.c_str()) != 0) {
+    std::remove(partial.c_str());
+    throw std::runtime_error("cannot rename '" + partial + "' to '" + path + "'");
+  }
   return summary;
 }
 

@@ -10,8 +10,8 @@ namespace depth_polygon_nav::tools {
 namespace {
 
 int runSimulate(const Args& args) {
-  args.allowOnly({"scene", "script", "out", "seed", "ground-truth", "ground-truth-time", "h-min", "h-max",
-                  "compression", "quiet"});
+  args.allowOnly({"scene", "script", "out", "seed", "ground-truth", "ground-truth-time", "ground-truth-every",
+                  "h-min", "h-max", "compression", "quiet"});
   const sim::Scene scene = io::loadScene(args.str("scene"));
   const sim::Script script = io::loadScript(args.str("script"));
   const std::string out = args.str("out");
@@ -29,7 +29,13 @@ int runSimulate(const Args& args) {
   const ros_conv::SimBagSummary summary = ros_conv::writeSimulationBag(scene, script, config, out, options);
   if (args.has("ground-truth")) {
     const double t = args.num("ground-truth-time", 0.0);
-    io::writeJson(args.str("ground-truth"), io::groundTruthToJson(scene, t, band));
+    std::vector<double> times;
+    if (args.has("ground-truth-every")) {
+      const double every = args.num("ground-truth-every");
+      if (!(every > 0)) throw UsageError("--ground-truth-every must be positive");
+      for (double ts = 0.0; ts <= script.duration() + 1e-9; ts += every) times.push_back(ts);
+    }
+    io::writeJson(args.str("ground-truth"), io::groundTruthToJson(scene, t, band, times));
   }
   if (!args.has("quiet")) {
     std::cout << "wrote " << out << ": " << summary.end - summary.begin << " s from t=" << summary.begin << "\n";
@@ -50,6 +56,8 @@ DPN_COMMAND_WITH_FLAGS("simulate", "simulate a scripted run in a scene and write
                        "  --seed N                noise seed (default 1)\n"
                        "  --ground-truth F.json   obstacle footprints in the height band as polygons\n"
                        "  --ground-truth-time T   run time (s) of the ground truth for moving obstacles (0)\n"
+                       "  --ground-truth-every S  also footprints every S seconds of the run (\"snapshots\"),\n"
+                       "                          for scenes with moving obstacles; run time t is stamp - start_time\n"
                        "  --h-min M --h-max M     height band of the ground truth (0.05, 1.5)\n"
                        "  --compression C         none | lz4 | bz2 (lz4)\n"
                        "  --quiet                 print nothing\n",

@@ -98,3 +98,20 @@ TEST(SimGroundTruth, DiscCollision) {
   EXPECT_FALSE(discHitsFootprints({1.2, 0}, 0.25, {f}));
   EXPECT_TRUE(discHitsFootprints({2, 0}, 0.1, {f}));  // inside
 }
+
+TEST(SimGroundTruth, SnapshotsFollowMovingObstacles) {
+  const Scene scene = io::loadScene("../config/scenes/dynamic.yaml");
+  const auto j = io::groundTruthToJson(scene, 0.0, GroundTruthParams{}, {0.0, 1.0, 2.0});
+  ASSERT_EQ(j.at("snapshots").size(), 3u);
+  auto personY = [&](size_t k) {
+    for (const auto& p : j.at("snapshots")[k].at("polygons"))
+      if (p.at("name") == "crossing_person") return io::pointsFromJson(p.at("vertices")).front().y();
+    return std::nan("");
+  };
+  // 0.9 m/s from y = 2 towards y = -2.
+  EXPECT_NEAR(personY(0) - personY(1), 0.9, 1e-9);
+  EXPECT_NEAR(personY(1) - personY(2), 0.9, 1e-9);
+  // A static scene has no snapshots even when asked.
+  EXPECT_FALSE(io::groundTruthToJson(io::loadScene("../config/scenes/corridor.yaml"), 0.0, GroundTruthParams{}, {1.0})
+                   .contains("snapshots"));
+}
