@@ -163,6 +163,9 @@ class SimBagPlayback(unittest.TestCase):
         self.assertGreater(len(pts), 5000)
         sample = pts[:: max(1, len(pts) // 3000)]
         near = sum(inside_or_near(p, polys, 0.1) for p in sample)
+        on = sum(inside_or_near(p, polys, 0.03) for p in sample)
+        print("obstacle points of the sweep: %d; within 0.10 m of a footprint %.4f, within 0.03 m %.4f"
+              % (len(pts), near / len(sample), on / len(sample)))
         self.assertGreater(near / len(sample), 0.95)
 
 
