@@ -28,6 +28,7 @@
   <depend>tf2_geometry_msgs</depend>
   <depend>image_transport</depend>
   <depend>cv_bridge</depend>
+  <depend>image_geometry</depend>
   <depend>message_filters</depend>
   <depend>rosbag</depend>
   <depend>laser_geometry</depend>

@@ -5,10 +5,10 @@ bindir="$1"; out="$2"
 mkdir -p "$out"
 shopt -s nullglob
 for b in "$bindir"/bench_*; do
-  [[ -x "$b" ]] || continue
+  [[ -x "$b" && "$b" != *.py ]] || continue
   name=$(basename "$b")
   echo "== $name"
   "$b" --benchmark_repetitions="${BENCH_REPETITIONS:-5}" --benchmark_report_aggregates_only=true \
        --benchmark_out="$out/$name.json" --benchmark_out_format=json ${BENCH_ARGS:-}
 done
-/usr/bin/python3 "$(dirname "$0")/bench_report.py" "$out"/*.json | tee "$out/summary.txt"
+/usr/bin/python3 "$(dirname "$0")/benchmark_report.py" "$out"/*.json | tee "$out/summary.txt"

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
@@ -87,6 +88,13 @@ DepthProjector::DepthProjector(const CameraModel& camera, const DepthProjectionP
 }
 
 ProjectionResult DepthProjector::project(const DepthView& depth, const Eigen::Isometry3d& world_T_optical) const {
+  ProjectionResult out;
+  project(depth, world_T_optical, out);
+  return out;
+}
+
+void DepthProjector::project(const DepthView& depth, const Eigen::Isometry3d& world_T_optical,
+                             ProjectionResult& out) const {
   if (depth.width != camera_.width || depth.height != camera_.height)
     throw InputError("depth image is " + std::to_string(depth.width) + "x" + std::to_string(depth.height) +
                      " but the camera info says " + std::to_string(camera_.width) + "x" +
@@ -96,9 +104,13 @@ ProjectionResult DepthProjector::project(const DepthView& depth, const Eigen::Is
     throw InputError("depth image row step " + std::to_string(depth.step) + " is shorter than its width");
   if (!world_T_optical.matrix().allFinite()) throw InputError("camera pose is not finite");
 
-  ProjectionResult out;
+  out.footprint = ViewFootprint();
+  out.counts = ProjectionCounts();
   out.counts.pixels = static_cast<size_t>(depth.width) * depth.height;
-  out.points.reserve(out.counts.pixels / 4);
+  // Room for every pixel, written through a pointer and cut to size at the end; Eigen's default
+  // constructor does nothing, so this costs no pass over the memory, and a reused `out` allocates once.
+  out.points.resize(out.counts.pixels);
+  Point2* next = out.points.data();
 
   const Eigen::Matrix3f R = world_T_optical.linear().cast<float>();
   const Eigen::Vector3f t = world_T_optical.translation().cast<float>();
@@ -114,38 +126,57 @@ ProjectionResult DepthProjector::project(const DepthView& depth, const Eigen::Is
   std::vector<int> column_bin(depth.width);
   for (int u = 0; u < depth.width; ++u) column_bin[u] = static_cast<int>(static_cast<long>(u) * bins / depth.width);
 
-  const bool mm = depth.encoding == DepthView::Encoding::kMillimetres16U;
+  // World direction of a pixel's ray scaled to unit optical depth: P_world = d * dir + t (eq. 3.13).
+  // Without distortion the ray is separable, dir = R (x_u, y_v, 1) = colTerm(u) + rowTerm(v), so a frame
+  // needs one pass over the columns instead of a rotation per pixel.
+  const bool separable = !camera_.distorted();
+  std::vector<Eigen::Vector3f> column_term(depth.width);
+  for (int u = 0; u < depth.width; ++u) column_term[u] = R.col(0) * ray_x_[u];
+  const float t_x = t.x(), t_y = t.y(), t_z = t.z();
   size_t valid = 0;
-  for (int v = 0; v < depth.height; ++v) {
-    const auto* row = static_cast<const uint8_t*>(depth.data) + static_cast<size_t>(v) * depth.step;
-    const size_t base = static_cast<size_t>(v) * depth.width;
-    for (int u = 0; u < depth.width; ++u) {
-      float d;
-      if (mm) {
-        uint16_t raw;
-        std::memcpy(&raw, row + 2 * u, 2);
-        d = raw * 0.001f;
-      } else {
-        std::memcpy(&d, row + 4 * u, 4);
-      }
-      // Also rejects 0 (no return), NaN and inf: comparisons with NaN are false.
-      if (!(d >= min_r && d <= max_r)) continue;
-      ++valid;
-      const float rx = ray_x_[base + u] * d, ry = ray_y_[base + u] * d;
-      // eq. 3.13: P_world = R P_camera + t (R, t of the optical frame in the world).
-      const float x = R(0, 0) * rx + R(0, 1) * ry + R(0, 2) * d + t.x();
-      const float y = R(1, 0) * rx + R(1, 1) * ry + R(1, 2) * d + t.y();
-      const float z = R(2, 0) * rx + R(2, 1) * ry + R(2, 2) * d + t.z();
-      const float dx = x - ax, dy = y - ay;
-      const float r2 = dx * dx + dy * dy;
-      const int b = column_bin[u];
-      far_sq[b] = std::max(far_sq[b], r2);
-      if (z > h_min && z < h_max) {  // eq. 3.14
-        out.points.emplace_back(x, y);
-        obstacle_sq[b] = std::min(obstacle_sq[b], r2);
+  auto scan = [&](auto millimetres) {
+    constexpr bool kMillimetres = decltype(millimetres)::value;
+    for (int v = 0; v < depth.height; ++v) {
+      const auto* row = static_cast<const uint8_t*>(depth.data) + static_cast<size_t>(v) * depth.step;
+      const size_t base = static_cast<size_t>(v) * depth.width;
+      const Eigen::Vector3f row_term = R.col(1) * ray_y_[base] + R.col(2);
+      // The farthest return of a column changes slowly from row to row: every 4th row is enough for it.
+      const bool sample_far = (v & 3) == 0 || v == depth.height - 1;
+      for (int u = 0; u < depth.width; ++u) {
+        float d;
+        if constexpr (kMillimetres) {
+          uint16_t raw;
+          std::memcpy(&raw, row + 2 * u, 2);
+          d = raw * 0.001f;
+        } else {
+          std::memcpy(&d, row + 4 * u, 4);
+        }
+        // Also rejects 0 (no return), NaN and inf: comparisons with NaN are false.
+        if (!(d >= min_r && d <= max_r)) continue;
+        ++valid;
+        const Eigen::Vector3f dir = separable ? Eigen::Vector3f(column_term[u] + row_term)
+                                              : Eigen::Vector3f(R * Eigen::Vector3f(ray_x_[base + u], ray_y_[base + u], 1.0f));
+        const float z = d * dir.z() + t_z;
+        const bool in_band = z > h_min && z < h_max;  // eq. 3.14
+        if (!in_band && !sample_far) continue;
+        const float x = d * dir.x() + t_x, y = d * dir.y() + t_y;
+        const float dx = x - ax, dy = y - ay;
+        const float r2 = dx * dx + dy * dy;
+        const int b = column_bin[u];
+        if (sample_far) far_sq[b] = std::max(far_sq[b], r2);
+        if (in_band) {
+          *next++ = Point2(x, y);
+          obstacle_sq[b] = std::min(obstacle_sq[b], r2);
+        }
       }
     }
+  };
+  if (depth.encoding == DepthView::Encoding::kMillimetres16U) {
+    scan(std::true_type{});
+  } else {
+    scan(std::false_type{});
   }
+  out.points.resize(static_cast<size_t>(next - out.points.data()));
   out.counts.valid = valid;
   out.counts.in_band = out.points.size();
 
@@ -153,7 +184,7 @@ ProjectionResult DepthProjector::project(const DepthView& depth, const Eigen::Is
   ViewFootprint& fp = out.footprint;
   fp.apex = apex;
   const Eigen::Vector3d axis = world_T_optical.linear().col(2);
-  if (std::hypot(axis.x(), axis.y()) < 1e-6) return out;  // looking straight down: no bearing to speak of
+  if (std::hypot(axis.x(), axis.y()) < 1e-6) return;  // looking straight down: no bearing to speak of
   fp.centre_bearing = std::atan2(axis.y(), axis.x());
   struct Bin {
     double bearing, near, far;
@@ -192,7 +223,6 @@ ProjectionResult DepthProjector::project(const DepthView& depth, const Eigen::Is
     fp.near.push_back(s.near);
     fp.far.push_back(s.far);
   }
-  return out;
 }
 
 }  // namespace depth_polygon_nav

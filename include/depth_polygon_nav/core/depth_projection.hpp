@@ -72,6 +72,8 @@ class DepthProjector {
   /// world_T_optical: the optical frame (x right, y down, z forward) in the world frame (z up).
   /// Throws InputError when the image size or encoding does not fit the camera.
   ProjectionResult project(const DepthView& depth, const Eigen::Isometry3d& world_T_optical) const;
+  /// The same into `out`, reusing its point storage (no allocation once it is large enough).
+  void project(const DepthView& depth, const Eigen::Isometry3d& world_T_optical, ProjectionResult& out) const;
 
   const CameraModel& camera() const { return camera_; }
   const DepthProjectionParams& params() const { return params_; }

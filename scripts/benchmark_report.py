@@ -3,7 +3,8 @@
 
 Convention: a benchmark is named "<Case>__<impl>[/args]". The impl "ours" is this package; every other
 impl of the same case and args is an anchor. For each pair the report prints both medians and the ratio
-anchor / ours (> 1 means ours is faster).
+anchor / ours (> 1 means ours is faster). Times are CPU time per iteration: single-threaded
+benchmarks then measure their own work even while other processes share the cores.
 """
 import json
 import sys
@@ -18,7 +19,7 @@ def medians(paths):
             if b.get("aggregate_name", "median") != "median":
                 continue
             name = b.get("run_name", b["name"]).replace("_median", "")
-            out[name] = (b["real_time"], b.get("time_unit", "ns"))
+            out[name] = (b["cpu_time"], b.get("time_unit", "ns"))
     return out
 
 
