@@ -50,6 +50,7 @@ class DepthToPointsNodelet : public nodelet::Nodelet {
   }
 
   void onDepth(const sensor_msgs::ImageConstPtr& image, const sensor_msgs::CameraInfoConstPtr& info) {
+    std::lock_guard<std::mutex> lock(mutex_);  // the projector and the reused result are per nodelet
     ++frames_;
     geometry_msgs::TransformStamped pose;
     try {
@@ -64,7 +65,8 @@ class DepthToPointsNodelet : public nodelet::Nodelet {
     }
     try {
       const DepthProjector& projector = projectorFor(*info);
-      ProjectionResult result = projector.project(ros_conv::toDepthView(*image), ros_conv::toEigen(pose.transform));
+      ProjectionResult& result = result_;  // reused: no allocation per frame
+      projector.project(ros_conv::toDepthView(*image), ros_conv::toEigen(pose.transform), result);
       if (result.counts.valid == 0) {
         NODELET_WARN_THROTTLE(5.0, "DepthToPoints: no valid depth in the frame (all 0/NaN or outside [%.2f, %.2f] m)",
                               params_.min_range, params_.max_range);
@@ -102,6 +104,8 @@ class DepthToPointsNodelet : public nodelet::Nodelet {
   image_transport::CameraSubscriber camera_sub_;
   ros::Publisher points_pub_, footprint_pub_;
   std::unique_ptr<DepthProjector> projector_;
+  ProjectionResult result_;
+  std::mutex mutex_;
   size_t frames_ = 0, dropped_tf_ = 0, dropped_bad_ = 0;
 };
 

@@ -1,0 +1,18 @@
+<launch>
+  <!-- Depth front end: the head's tf chain and depth image -> obstacle points, in one nodelet manager.
+       Give `manager` to load into an existing manager instead of starting one. -->
+  <arg name="manager" default="dpn_manager"/>
+  <arg name="start_manager" default="true"/>
+  <arg name="depth_topic" default="/camera/depth/image_raw"/>
+  <arg name="camera_info_topic" default="/camera/depth/camera_info"/>
+  <arg name="config" default="$(find depth_polygon_nav)/config/depth_front_end.yaml"/>
+
+  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
+  <rosparam command="load" file="$(arg config)"/>
+  <node pkg="nodelet" type="nodelet" name="head_tf" args="load depth_polygon_nav/HeadTf $(arg manager)" output="screen"/>
+  <node pkg="nodelet" type="nodelet" name="depth_to_points" args="load depth_polygon_nav/DepthToPoints $(arg manager)"
+        output="screen">
+    <remap from="depth/image_raw" to="$(arg depth_topic)"/>
+    <remap from="depth/camera_info" to="$(arg camera_info_topic)"/>
+  </node>
+</launch>
