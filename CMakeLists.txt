@@ -164,7 +164,10 @@ if(CATKIN_ENABLE_TESTING)
     if(NOT has_main)
       target_link_libraries(${name} ${GTEST_MAIN_LIBRARIES})
     endif()
-    add_dependencies(${name} depth_polygon_nav_plugins depth_polygon_nav_nodelets)
+    add_dependencies(${name} depth_polygon_nav_plugins depth_polygon_nav_nodelets dpn)
+    # Tests of the command-line tool run the real binary.
+    target_compile_definitions(${name} PRIVATE DPN_TOOL="$<TARGET_FILE:dpn>"
+      DPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()
 
   # C++ helpers used by rostests: test/rostest/<name>_node.cpp.

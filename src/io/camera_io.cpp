@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <opencv2/imgcodecs.hpp>
+#include <fstream>
 #include <sstream>
 
 #include "depth_polygon_nav/io/json_io.hpp"
@@ -74,6 +75,7 @@ void writeCameraInfoYaml(const std::string& path, const CameraModel& c, const st
 }
 
 cv::Mat readDepthImage(const std::string& path) {
+  if (!std::ifstream(path)) throw FileError("cannot read image '" + path + "'");  // before OpenCV warns about it
   cv::Mat img = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
   if (img.empty()) throw FileError("cannot read image '" + path + "'");
   if (img.type() != CV_16UC1 && img.type() != CV_32FC1)
