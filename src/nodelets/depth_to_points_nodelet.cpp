@@ -2,11 +2,13 @@
 //   subscribes  depth/image_raw + depth/camera_info (image_transport, synchronized), tf
 //   publishes   obstacle_points (sensor_msgs/PointCloud2, world frame, z = 0)
 //               view_footprint  (depth_polygon_nav/ViewFootprintStamped, same stamp)
+//               view_footprint_outline (geometry_msgs/PolygonStamped, for rviz; only when subscribed)
 // A frame whose camera pose is not known within ~tf_timeout is dropped and counted; bad frames are
 // reported (throttled) and dropped; the nodelet keeps running.
 #include <image_transport/image_transport.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
+#include <geometry_msgs/PolygonStamped.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -44,6 +46,7 @@ class DepthToPointsNodelet : public nodelet::Nodelet {
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
     points_pub_ = nh.advertise<sensor_msgs::PointCloud2>("obstacle_points", 5);
     footprint_pub_ = nh.advertise<ViewFootprintStamped>("view_footprint", 5);
+    outline_pub_ = nh.advertise<geometry_msgs::PolygonStamped>("view_footprint_outline", 2);
     it_ = std::make_unique<image_transport::ImageTransport>(nh);
     camera_sub_ = it_->subscribeCamera("depth/image_raw", static_cast<uint32_t>(queue), &DepthToPointsNodelet::onDepth,
                                        this, image_transport::TransportHints("raw", ros::TransportHints(), pnh));
@@ -76,6 +79,17 @@ class DepthToPointsNodelet : public nodelet::Nodelet {
       header.frame_id = world_frame_;
       points_pub_.publish(ros_conv::toCloud(result.points, header));
       footprint_pub_.publish(ros_conv::toMsg(result.footprint, header));
+      if (outline_pub_.getNumSubscribers() > 0) {
+        geometry_msgs::PolygonStamped outline;
+        outline.header = header;
+        for (const Point2& p : result.footprint.outline()) {
+          geometry_msgs::Point32 q;
+          q.x = static_cast<float>(p.x());
+          q.y = static_cast<float>(p.y());
+          outline.polygon.points.push_back(q);
+        }
+        outline_pub_.publish(outline);
+      }
     } catch (const InputError& e) {
       ++dropped_bad_;
       NODELET_ERROR_THROTTLE(5.0, "DepthToPoints: frame dropped: %s", e.what());
@@ -102,7 +116,7 @@ class DepthToPointsNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::unique_ptr<image_transport::ImageTransport> it_;
   image_transport::CameraSubscriber camera_sub_;
-  ros::Publisher points_pub_, footprint_pub_;
+  ros::Publisher points_pub_, footprint_pub_, outline_pub_;
   std::unique_ptr<DepthProjector> projector_;
   ProjectionResult result_;
   std::mutex mutex_;
