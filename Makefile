@@ -25,6 +25,9 @@ setup:
 
 workspace: setup
 	@mkdir -p $(WS)/src $(ROS_HOME)
+	@# catkin caches the test environment at the first configure; the generated Python messages
+	@# directory must exist by then to be on that PYTHONPATH.
+	@mkdir -p $(WS)/devel/lib/python3/dist-packages
 	@ln -sfn $(ROOT) $(WS)/src/depth_polygon_nav
 
 build: workspace

@@ -57,8 +57,8 @@ class DepthToPointsTest(unittest.TestCase):
         cls.lock = threading.Lock()
         cls.clouds = []
         cls.footprints = []
-        rospy.Subscriber("obstacle_points", PointCloud2, cls.on_cloud)
-        rospy.Subscriber("view_footprint", ViewFootprintStamped, cls.on_footprint)
+        cls.cloud_sub = rospy.Subscriber("obstacle_points", PointCloud2, cls.on_cloud)
+        cls.footprint_sub = rospy.Subscriber("view_footprint", ViewFootprintStamped, cls.on_footprint)
         cls.image_pub = rospy.Publisher("camera/depth/image_raw", Image, queue_size=10)
         cls.info_pub = rospy.Publisher("camera/depth/camera_info", CameraInfo, queue_size=10)
         # world -> optical: camera body at (0.5, 0, 1) looking along world x.
@@ -73,8 +73,11 @@ class DepthToPointsTest(unittest.TestCase):
         t.transform.rotation.z, t.transform.rotation.w = -0.5, 0.5
         static.sendTransform(t)
         cls.static = static
-        deadline = rospy.Time.now() + rospy.Duration(20)
-        while cls.image_pub.get_num_connections() == 0 and rospy.Time.now() < deadline:
+        # The nodelet must be subscribed to both inputs and we to its output before frames are sent.
+        deadline = rospy.Time.now() + rospy.Duration(30)
+        while rospy.Time.now() < deadline and not rospy.is_shutdown() and (
+                cls.image_pub.get_num_connections() == 0 or cls.info_pub.get_num_connections() == 0
+                or cls.cloud_sub.get_num_connections() == 0 or cls.footprint_sub.get_num_connections() == 0):
             rospy.sleep(0.1)
 
     @classmethod
@@ -101,13 +104,20 @@ class DepthToPointsTest(unittest.TestCase):
         return False
 
     def test_1_wall_points(self):
-        stamp = rospy.Time.now()
-        self.send(depth_image(stamp), camera_info(stamp))
+        # The first frame may still race the static transform reaching the nodelet: resend until one lands.
+        sent = []
+        for _ in range(20):
+            stamp = rospy.Time.now()
+            sent.append(stamp)
+            self.send(depth_image(stamp), camera_info(stamp))
+            if self.wait_clouds(1, timeout=1.0):
+                break
         self.assertTrue(self.wait_clouds(1), "no obstacle_points published")
         with self.lock:
             cloud = self.clouds[-1]
         self.assertEqual(cloud.header.frame_id, "world")
-        self.assertEqual(cloud.header.stamp, stamp)
+        self.assertIn(cloud.header.stamp, sent)
+        stamp = cloud.header.stamp
         pts = np.array(list(point_cloud2.read_points(cloud, field_names=("x", "y"))))
         expected_rows = sum(1 for v in range(H) if 0.2 < CAMERA_Z - WALL * (v - CY) / FY < 1.2)
         self.assertGreater(len(pts), 0)
