@@ -1,0 +1,29 @@
+<launch>
+  <!-- The whole pipeline in one nodelet manager: head tf, depth -> points, world model, polygonizer, planner.
+       On the robot: roslaunch depth_polygon_nav pipeline.launch (the Kinect driver and localization run
+       alongside). For recorded data use replay.launch. -->
+  <arg name="manager" default="dpn_manager"/>
+  <arg name="mode" default="FRA" doc="world model: FRA (forget what is seen anew) or AWR (add only)"/>
+  <arg name="depth_topic" default="/camera/depth/image_raw"/>
+  <arg name="camera_info_topic" default="/camera/depth/camera_info"/>
+  <arg name="planner" default="true"/>
+
+  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
+    <param name="num_worker_threads" value="4"/>
+  </node>
+  <include file="$(find depth_polygon_nav)/launch/depth_front_end.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="start_manager" value="false"/>
+    <arg name="depth_topic" value="$(arg depth_topic)"/>
+    <arg name="camera_info_topic" value="$(arg camera_info_topic)"/>
+  </include>
+  <include file="$(find depth_polygon_nav)/launch/world_model.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="start_manager" value="false"/>
+    <arg name="mode" value="$(arg mode)"/>
+  </include>
+  <include if="$(arg planner)" file="$(find depth_polygon_nav)/launch/planner.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="start_manager" value="false"/>
+  </include>
+</launch>

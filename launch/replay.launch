@@ -1,0 +1,20 @@
+<launch>
+  <!-- Replays a recorded (or `dpn simulate`d) bag through the pipeline on simulated time, with rviz.
+       roslaunch depth_polygon_nav replay.launch bag:=/abs/path/run.bag [rviz:=false] [rate:=1.0] -->
+  <arg name="bag"/>
+  <arg name="rviz" default="true"/>
+  <arg name="rate" default="1.0"/>
+  <arg name="delay" default="2.0" doc="seconds for the nodelets to subscribe before playback starts"/>
+  <arg name="mode" default="FRA"/>
+  <arg name="planner" default="true"/>
+
+  <param name="use_sim_time" value="true"/>
+  <include file="$(find depth_polygon_nav)/launch/pipeline.launch">
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="planner" value="$(arg planner)"/>
+  </include>
+  <node pkg="rosbag" type="play" name="player" output="screen"
+        args="--clock --delay=$(arg delay) --rate=$(arg rate) $(arg bag)"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find depth_polygon_nav)/rviz/depth_polygon_nav.rviz"/>
+</launch>
