@@ -13,7 +13,7 @@ set(DPN_WARNINGS -Wall -Wextra -Wpedantic)
 set(DPN_CATKIN_COMPONENTS
   roscpp rospy nodelet pluginlib std_msgs std_srvs geometry_msgs sensor_msgs nav_msgs visualization_msgs
   tf2 tf2_ros tf2_eigen tf2_msgs tf2_geometry_msgs image_transport cv_bridge message_filters rosbag
-  laser_geometry pcl_conversions dynamic_reconfigure)
+  laser_geometry pcl_conversions image_geometry dynamic_reconfigure)
 find_package(catkin REQUIRED COMPONENTS ${DPN_CATKIN_COMPONENTS} message_generation)
 
 find_package(Eigen3 REQUIRED)
@@ -164,7 +164,10 @@ if(CATKIN_ENABLE_TESTING)
     if(NOT has_main)
       target_link_libraries(${name} ${GTEST_MAIN_LIBRARIES})
     endif()
-    add_dependencies(${name} depth_polygon_nav_plugins depth_polygon_nav_nodelets)
+    add_dependencies(${name} depth_polygon_nav_plugins depth_polygon_nav_nodelets dpn)
+    # Tests of the command-line tool run the real binary.
+    target_compile_definitions(${name} PRIVATE DPN_TOOL="$<TARGET_FILE:dpn>"
+      DPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()
 
   # C++ helpers used by rostests: test/rostest/<name>_node.cpp.
