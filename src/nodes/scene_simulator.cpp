@@ -3,7 +3,9 @@
 // reported tilt), moves the scene's obstacles, and publishes what `dpn simulate` writes into bags:
 //   /clock (when ~publish_clock), /tf world->base_footprint, /tf_static base_link->laser, joint_states,
 //   camera/depth/image_raw + camera/depth/camera_info (rendered only while someone listens), scan,
-//   ~ground_truth (ObstaclePolygonArray of footprints in the height band), ~collision (std_msgs/Bool, latched).
+//   ~ground_truth (ObstaclePolygonArray of footprints in the height band), ~collision (std_msgs/Bool, latched,
+//   on change: true while the robot touches an obstacle; with ~stop_at_obstacles (default) it stops there, as
+//   on a bumper, instead of driving through).
 // Simulated time starts at ~start_time and runs at ~real_time_factor; run the rest with /use_sim_time true.
 #include <geometry_msgs/Twist.h>
 #include <ros/callback_queue.h>
@@ -32,6 +34,7 @@ class SceneSimulatorNode {
     sim::SimulatorConfig cfg;
     cfg.robot.drive = sim::driveModeFromString(pnh_.param<std::string>("drive", "differential"));
     cfg.seed = static_cast<uint64_t>(std::max(0, pnh_.param("seed", 1)));
+    cfg.stop_at_obstacles = pnh_.param("stop_at_obstacles", true);
     sim::Pose2 start{pnh_.param("start_x", 0.0), pnh_.param("start_y", 0.0), pnh_.param("start_yaw", 0.0)};
     const double pan = pnh_.param("pan", 0.0), tilt = pnh_.param("tilt", 25.0 * M_PI / 180.0);
     sim_ = std::make_unique<sim::Simulator>(io::loadScene(scene_path), cfg, start, pan, tilt);
@@ -85,7 +88,7 @@ class SceneSimulatorNode {
       for (ros::WallTime now = ros::WallTime::now(); now < due && ros::ok(); now = ros::WallTime::now())
         ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(std::min(0.01, (due - now).toSec())));
       if (sim_->time() - last_cmd_time_ > cmd_timeout_) sim_->robot().setCommand(sim::Twist2{});
-      sim_->advanceTo(e.time);
+      if (!sim_->advanceTo(e.time)) bumped_ = true;
       publish(e);
     }
   }
@@ -129,7 +132,9 @@ class SceneSimulatorNode {
   }
 
   void publishTruth(double time, const ros::Time& t) {
-    const bool hit = sim_->inCollision();
+    // Touching: stopped at an obstacle since the last pose, or overlapping one (without stop_at_obstacles).
+    const bool hit = bumped_ || sim_->inCollision();
+    bumped_ = false;
     if (hit != in_collision_ || !collision_published_) {
       std_msgs::Bool b;
       b.data = hit;
@@ -176,7 +181,7 @@ class SceneSimulatorNode {
   sim::SensorSchedule schedule_;
   double rate_factor_ = 1.0, cmd_timeout_ = 0.5, start_time_ = 10.0, scan_rate_ = 10.0;
   double last_cmd_time_ = -1e9, ground_truth_period_ = 1.0, next_truth_ = 0.0;
-  bool publish_clock_ = true, in_collision_ = false, collision_published_ = false;
+  bool publish_clock_ = true, in_collision_ = false, collision_published_ = false, bumped_ = false;
   ros::Publisher clock_pub_, tf_pub_, tf_static_pub_, joints_pub_, depth_pub_, info_pub_, scan_pub_, truth_pub_,
       collision_pub_;
   ros::Subscriber cmd_sub_, ptu_sub_;

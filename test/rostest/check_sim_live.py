@@ -10,6 +10,7 @@ import rospy
 import rostest
 from geometry_msgs.msg import Twist
 from rosgraph_msgs.msg import Clock
+from std_msgs.msg import Bool
 from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan
 from tf2_msgs.msg import TFMessage
 
@@ -135,6 +136,23 @@ class SimLive(unittest.TestCase):
         b = person_centre()
         self.assertGreater(np.linalg.norm(a - b), 0.5)
         self.assertAlmostEqual(a[0], 2.5, delta=0.01)  # walks along x = 2.5
+
+    def test_5_bumper_stops_the_robot_at_the_wall(self):
+        collisions = []
+        sub = rospy.Subscriber("/scene_simulator/collision", Bool, lambda m: collisions.append(m.data))
+        wait_sim(0.5)
+        self.assertEqual(collisions[-1], False)
+        twist = Twist()
+        twist.linear.y = -0.75  # sideways into the right wall at y = -2.45 (holonomic)
+        start = rospy.get_time()
+        while rospy.get_time() - start < 5.0:
+            self.cmd.publish(twist)
+            rospy.sleep(0.1)
+        self.cmd.publish(Twist())
+        _, y = self.pose()
+        self.assertAlmostEqual(y, -2.45 + 0.25, delta=0.02)  # stopped with the disc touching the wall
+        self.assertIn(True, collisions)
+        sub.unregister()
 
 
 if __name__ == "__main__":

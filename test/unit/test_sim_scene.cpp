@@ -180,3 +180,26 @@ TEST(SimScene, ScheduleIsTimeOrdered) {
   }
   EXPECT_EQ(n, 20 + 10 + 1);
 }
+
+TEST(SimScene, StopAtObstaclesActsAsABumper) {
+  Scene scene;
+  SceneObject wall;
+  wall.name = "wall";
+  wall.type = "wall";
+  wall.position = Point2(2.05, 0);
+  wall.parts = {Shape::box({0, 0}, 0.1, 4, 0, 2)};
+  scene.objects = {wall};
+  SimulatorConfig cfg;
+  cfg.stop_at_obstacles = true;
+  Simulator sim(scene, cfg);
+  sim.robot().setCommand({0.5, 0, 0});
+  EXPECT_FALSE(sim.advanceTo(6.0));  // would reach x = 3 through the wall
+  EXPECT_FALSE(sim.inCollision());
+  EXPECT_NEAR(sim.robot().pose().x, 2.0 - cfg.robot.radius, 0.5 * 0.01 + 1e-9);  // within one step
+  EXPECT_EQ(sim.robot().command().vx, 0.0);
+  cfg.stop_at_obstacles = false;
+  Simulator ghost(scene, cfg);
+  ghost.robot().setCommand({0.5, 0, 0});
+  EXPECT_TRUE(ghost.advanceTo(4.0));
+  EXPECT_TRUE(ghost.inCollision());  // x = 2: inside the wall
+}

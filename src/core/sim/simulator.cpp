@@ -40,13 +40,22 @@ Simulator::Simulator(Scene scene, const SimulatorConfig& config, const Pose2& st
   scene_.validate();
 }
 
-void Simulator::advanceTo(double t) {
+bool Simulator::advanceTo(double t) {
+  bool free = true;
   while (time_ < t) {
     const double dt = std::min(config_.max_step, t - time_);
+    const Pose2 before = robot_.pose();
+    const bool was_hit = config_.stop_at_obstacles && inCollision();
     robot_.step(dt);
     ptu_.step(dt);
     time_ = (t - time_ <= config_.max_step) ? t : time_ + dt;
+    if (config_.stop_at_obstacles && !was_hit && inCollision()) {
+      robot_.setPose(before);
+      robot_.setCommand(Twist2{});
+      free = false;
+    }
   }
+  return free;
 }
 
 Eigen::Isometry3d Simulator::worldToFootprint() const {

@@ -32,6 +32,9 @@ struct SimulatorConfig {
   PanTiltParams ptu;
   uint64_t seed = 1;
   double max_step = 0.01;  ///< s, longest integration step
+  /// A step that would move the robot into an obstacle is undone and the robot stops (a bumper), instead
+  /// of driving through it. inCollision() stays true only if it started inside.
+  bool stop_at_obstacles = false;
   void validate() const;
 };
 
@@ -40,8 +43,9 @@ class Simulator {
   Simulator(Scene scene, const SimulatorConfig& config, const Pose2& start = {}, double pan = 0, double tilt = 0);
 
   double time() const { return time_; }  ///< s since the run started
-  /// Integrates robot and head up to run time t (no-op when t <= time()).
-  void advanceTo(double t);
+  /// Integrates robot and head up to run time t (no-op when t <= time()). Returns false when the robot was
+  /// stopped at an obstacle on the way (only with stop_at_obstacles).
+  bool advanceTo(double t);
 
   RobotModel& robot() { return robot_; }
   const RobotModel& robot() const { return robot_; }
