@@ -54,16 +54,8 @@ TEST(SimProjectorShadow, BandLeftOfAPoleMatchesTheBaseline) {
 TEST(SimProjectorShadow, SimulatorFramesLoseTheShadowedPixelsOnly) {
   // With the baseline set to 0 the same frame has no shadow; the shadowed pixels are a small share.
   Scene scene;
-  SceneObject pole;
-  pole.name = "pole";
-  pole.type = "box";
-  pole.position = Point2(1.5, 0);
-  pole.parts = {Shape::box({0, 0}, 0.05, 0.05, 0, 3)};
-  SceneObject wall = pole;
-  wall.name = "wall";
-  wall.position = Point2(3.05, 0);
-  wall.parts = {Shape::box({0, 0}, 0.1, 20, 0, 3)};
-  scene.objects = {pole, wall};
+  scene.objects = {SceneObject::single("pole", {1.5, 0}, Shape::box({0, 0}, 0.05, 0.05, 0, 3)),
+                   SceneObject::single("wall", {3.05, 0}, Shape::box({0, 0}, 0.1, 20, 0, 3))};
   SimulatorConfig with, without;
   without.projector_baseline = 0.0;
   Simulator a(scene, with, Pose2{}, 0, 0.2), b(scene, without, Pose2{}, 0, 0.2);

@@ -183,12 +183,7 @@ TEST(SimScene, ScheduleIsTimeOrdered) {
 
 TEST(SimScene, StopAtObstaclesActsAsABumper) {
   Scene scene;
-  SceneObject wall;
-  wall.name = "wall";
-  wall.type = "wall";
-  wall.position = Point2(2.05, 0);
-  wall.parts = {Shape::box({0, 0}, 0.1, 4, 0, 2)};
-  scene.objects = {wall};
+  scene.objects = {SceneObject::single("wall", {2.05, 0}, Shape::box({0, 0}, 0.1, 4, 0, 2))};
   SimulatorConfig cfg;
   cfg.stop_at_obstacles = true;
   Simulator sim(scene, cfg);

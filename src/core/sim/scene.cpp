@@ -45,6 +45,15 @@ void Shape::validate() const {
   if (kind == Kind::kCylinder && !(radius > 0)) throw InputError("cylinder radius is not positive");
 }
 
+SceneObject SceneObject::single(const std::string& name, const Point2& position, const Shape& part) {
+  SceneObject o;
+  o.name = name;
+  o.type = part.kind == Shape::Kind::kBox ? "box" : "cylinder";
+  o.position = position;
+  o.parts = {part};
+  return o;
+}
+
 Point2 Motion::positionAt(double t) const {
   if (waypoints.empty()) return Point2(0, 0);
   if (!moving() || t <= start_time) return waypoints.front();

@@ -57,6 +57,9 @@ struct SceneObject {
   double yaw = 0.0;
   Shapes parts;           ///< in the object frame; Shape::object is filled in by Scene
   Motion motion;
+
+  /// A still object of one part centred on `position` (part centre (0, 0) in the object frame).
+  static SceneObject single(const std::string& name, const Point2& position, const Shape& part);
 };
 
 struct Scene {
