@@ -13,7 +13,7 @@ set(DPN_WARNINGS -Wall -Wextra -Wpedantic)
 set(DPN_CATKIN_COMPONENTS
   roscpp rospy nodelet pluginlib std_msgs std_srvs geometry_msgs sensor_msgs nav_msgs visualization_msgs
   tf2 tf2_ros tf2_eigen tf2_msgs tf2_geometry_msgs image_transport cv_bridge message_filters rosbag
-  laser_geometry pcl_conversions image_geometry dynamic_reconfigure)
+  laser_geometry pcl_conversions image_geometry dynamic_reconfigure rosgraph_msgs)
 find_package(catkin REQUIRED COMPONENTS ${DPN_CATKIN_COMPONENTS} message_generation)
 
 find_package(Eigen3 REQUIRED)

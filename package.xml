@@ -29,6 +29,7 @@
   <depend>image_transport</depend>
   <depend>cv_bridge</depend>
   <depend>image_geometry</depend>
+  <depend>rosgraph_msgs</depend>
   <depend>message_filters</depend>
   <depend>rosbag</depend>
   <depend>laser_geometry</depend>
