@@ -1,0 +1,21 @@
+#include "depth_polygon_nav/ros/robot_position.hpp"
+
+#include <ros/console.h>
+#include <tf2/exceptions.h>
+
+namespace depth_polygon_nav {
+
+Point2 RobotPosition::at(const ros::Time& stamp, bool* known) {
+  try {
+    const auto t = tf_.lookupTransform(world_frame_, robot_frame_, stamp, timeout_);
+    last_ = Point2(t.transform.translation.x, t.transform.translation.y);
+    if (known) *known = true;
+  } catch (const tf2::TransformException& e) {
+    ROS_WARN_THROTTLE(5.0, "no transform %s -> %s at %.3f (%s); keeping the last robot position (%.2f, %.2f)",
+                      world_frame_.c_str(), robot_frame_.c_str(), stamp.toSec(), e.what(), last_.x(), last_.y());
+    if (known) *known = false;
+  }
+  return last_;
+}
+
+}  // namespace depth_polygon_nav
