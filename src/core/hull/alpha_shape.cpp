@@ -1,0 +1,125 @@
+// CGAL alpha shapes, kept in their own translation unit (heavy templates).
+#include <CGAL/Alpha_shape_2.h>
+#include <CGAL/Alpha_shape_face_base_2.h>
+#include <CGAL/Alpha_shape_vertex_base_2.h>
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "depth_polygon_nav/core/hulls.hpp"
+
+namespace depth_polygon_nav {
+
+namespace {
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Alpha_shape_vertex_base_2<K>;
+using Fb = CGAL::Alpha_shape_face_base_2<K>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using Triangulation = CGAL::Delaunay_triangulation_2<K, Tds>;
+using AlphaShape = CGAL::Alpha_shape_2<Triangulation>;
+using Vertex = AlphaShape::Vertex_handle;
+
+Point2 toPoint(const Vertex& v) { return Point2(v->point().x(), v->point().y()); }
+
+// Clockwise angle in (0, 2 pi] from direction `from` to direction `to`.
+double clockwiseAngle(const Point2& from, const Point2& to) {
+  double a = std::atan2(from.x() * to.y() - from.y() * to.x(), from.dot(to));  // counter-clockwise
+  a = -a;
+  if (a <= 0.0) a += 2.0 * M_PI;
+  return a;
+}
+
+// The regular edges of the shape chained into loops with the interior on the left (outer boundaries come out
+// counter-clockwise, holes clockwise). Where the boundary pinches at a vertex, the walk takes the outgoing
+// edge nearest clockwise to the incoming one, so every loop is simple and pinched parts become own loops.
+std::vector<Points2> boundaryLoops(const AlphaShape& shape) {
+  std::map<Vertex, std::vector<Vertex>> out;
+  for (auto e = shape.alpha_shape_edges_begin(); e != shape.alpha_shape_edges_end(); ++e) {
+    const auto face = e->first;
+    const int i = e->second;
+    Vertex u = face->vertex(AlphaShape::ccw(i)), v = face->vertex(AlphaShape::cw(i));
+    if (shape.classify(face) != AlphaShape::INTERIOR) std::swap(u, v);
+    out[u].push_back(v);
+  }
+  std::vector<Points2> loops;
+  for (auto& [start, targets] : out) {
+    while (!targets.empty()) {
+      Points2 loop{toPoint(start)};
+      Vertex prev = start, cur = targets.back();
+      targets.pop_back();
+      while (cur != start) {
+        loop.push_back(toPoint(cur));
+        auto& next = out[cur];
+        if (next.empty()) break;  // not closed (cannot happen for a regularized shape); drop below
+        const Point2 back = toPoint(prev) - toPoint(cur);
+        size_t pick = 0;
+        for (size_t k = 1; k < next.size(); ++k)
+          if (clockwiseAngle(back, toPoint(next[k]) - toPoint(cur)) <
+              clockwiseAngle(back, toPoint(next[pick]) - toPoint(cur)))
+            pick = k;
+        prev = cur;
+        cur = next[pick];
+        next.erase(next.begin() + static_cast<long>(pick));
+      }
+      if (cur == start && loop.size() >= 3) loops.push_back(std::move(loop));
+    }
+  }
+  return loops;
+}
+
+// Outer loops (positive area), largest first.
+std::vector<Points2> outerLoops(const AlphaShape& shape) {
+  std::vector<Points2> outer;
+  for (auto& loop : boundaryLoops(shape))
+    if (signedArea2(loop) > 0.0) outer.push_back(std::move(loop));
+  std::sort(outer.begin(), outer.end(),
+            [](const Points2& a, const Points2& b) { return signedArea2(a) > signedArea2(b); });
+  return outer;
+}
+}  // namespace
+
+Points2 alphaShapeHull(const Points2& input, double alpha_radius) {
+  const Points2 points = distinctFinitePoints(input);
+  Points2 convex = convexHull(points);
+  if (convex.size() < 3) return convex;
+  std::vector<K::Point_2> pts;
+  pts.reserve(points.size());
+  for (const auto& p : points) pts.emplace_back(p.x(), p.y());
+  AlphaShape shape(pts.begin(), pts.end(), 0.0, AlphaShape::REGULARIZED);
+
+  if (alpha_radius > 0.0) {
+    shape.set_alpha(alpha_radius * alpha_radius);
+    auto outer = outerLoops(shape);
+    return outer.empty() ? convex : outer.front();
+  }
+  // Automatic: walk up the alpha spectrum from CGAL's optimum for one component until the outline is one
+  // simple loop (a pinch at a vertex would otherwise split it); the convex hull ends the walk.
+  constexpr int kMaxSteps = 64;
+  auto alpha = shape.find_optimal_alpha(1);
+  for (int step = 0; alpha != shape.alpha_end() && step < kMaxSteps; ++alpha, ++step) {
+    shape.set_alpha(*alpha);
+    auto outer = outerLoops(shape);
+    if (outer.size() == 1) return outer.front();
+  }
+  return convex;
+}
+
+void AlphaShapeStrategy::onInitialize(const ParameterSource& params) {
+  alpha_radius_ = params.get("alpha_radius", alpha_radius_);
+  if (!std::isfinite(alpha_radius_) || alpha_radius_ < 0.0)
+    throw ParameterError("parameter 'alpha_radius' must be >= 0 (0 = automatic), got " +
+                         std::to_string(alpha_radius_));
+}
+
+Polygon AlphaShapeStrategy::hull(const Points2& points) const {
+  Polygon poly;
+  poly.vertices = alphaShapeHull(points, alpha_radius_);
+  return poly;
+}
+
+}  // namespace depth_polygon_nav
