@@ -5,4 +5,10 @@
       and view_footprint, deduplicated and windowed around the robot; publishes world_points; ~clear, ~save,
       ~load services.</description>
   </class>
+  <class name="depth_polygon_nav/Polygonizer" type="depth_polygon_nav::PolygonizerNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>world_points -> clusters -> hulls -> smoothed polygons (thesis 3.1.4-3.1.6) with the
+      clustering and hull strategies named by the parameters clustering and hull; publishes polygons and
+      polygon_markers.</description>
+  </class>
 </library>

@@ -1,0 +1,20 @@
+<!-- The world model (FRA/AWR point store) and the polygonizer in one nodelet manager.
+     in:  obstacle_points + view_footprint (from DepthToPoints), tf world -> base_footprint
+     out: world_points, polygons, polygon_markers -->
+<launch>
+  <arg name="manager" default="dpn_manager"/>
+  <arg name="start_manager" default="true" doc="false: load into an already running manager"/>
+  <arg name="mode" default="FRA" doc="FRA or AWR"/>
+  <arg name="config" default="$(find depth_polygon_nav)/config/world_model.yaml"/>
+
+  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
+        output="screen"/>
+
+  <rosparam command="load" file="$(arg config)"/>
+  <node pkg="nodelet" type="nodelet" name="world_model" output="screen"
+        args="load depth_polygon_nav/WorldModel $(arg manager)">
+    <param name="mode" value="$(arg mode)"/>
+  </node>
+  <node pkg="nodelet" type="nodelet" name="polygonizer" output="screen"
+        args="load depth_polygon_nav/Polygonizer $(arg manager)"/>
+</launch>

@@ -1,0 +1,315 @@
+// Drives a real nodelet manager running WorldModel (FRA and AWR instances) and Polygonizer
+// (world_model_pipeline.test): publishes obstacle clouds with view footprints, calls ~save/~load/~clear,
+// moves the robot through tf, and checks world_points, polygons and polygon_markers.
+//
+// Scene (world frame, robot at the origin looking along +x), boxes of 16 x 16 points 2 cm apart:
+//   A ahead at 1.0-1.3 m, C hidden behind A at 2.5-2.8 m, B to the left at 2.0-2.3 m, D to the right.
+//   frame 1 sees A, B, C. frame 2 sees A again and D; B is gone, C stays hidden behind A.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <mutex>
+#include <set>
+#include <unistd.h>
+#include <utility>
+
+#include "depth_polygon_nav/LoadWorld.h"
+#include "depth_polygon_nav/ObstaclePolygonArray.h"
+#include "depth_polygon_nav/SaveWorld.h"
+#include "depth_polygon_nav/ViewFootprintStamped.h"
+#include "depth_polygon_nav/core/polygon_ops.hpp"
+#include "depth_polygon_nav/ros/conversions.hpp"
+#include "depth_polygon_nav/ros/footprint_conversions.hpp"
+
+using namespace depth_polygon_nav;
+
+namespace {
+
+struct Box {
+  double x0, y0;
+  Point2 centre() const { return Point2(x0 + 0.15, y0 + 0.15); }
+  bool holds(const Point2& p) const {
+    return p.x() > x0 - 0.01 && p.x() < x0 + 0.31 && p.y() > y0 - 0.01 && p.y() < y0 + 0.31;
+  }
+  Points2 points() const {
+    Points2 out;
+    for (int i = 0; i < 16; ++i)
+      for (int j = 0; j < 16; ++j) out.emplace_back(x0 + 0.005 + 0.02 * i, y0 + 0.005 + 0.02 * j);
+    return out;
+  }
+};
+const Box kA{1.0, -0.15}, kB{2.0, 0.8}, kC{2.5, -0.15}, kD{1.5, -0.6};
+constexpr size_t kBoxPoints = 256;
+
+Points2 join(std::initializer_list<Box> boxes) {
+  Points2 out;
+  for (const Box& b : boxes)
+    for (const auto& p : b.points()) out.push_back(p);
+  return out;
+}
+
+/// Apex at the origin, bearings +-0.6 rad; the bearings of A (|b| <= 0.16) end 5 cm behind A's front.
+ViewFootprint frontView() {
+  ViewFootprint f;
+  for (int i = -30; i <= 30; ++i) {
+    const double b = 0.02 * i;
+    f.bearings.push_back(b);
+    f.near.push_back(0.3);
+    f.far.push_back(std::abs(b) <= 0.16 + 1e-9 ? 1.05 : 3.0);
+  }
+  return f;
+}
+
+size_t countIn(const Points2& pts, const Box& b) {
+  size_t n = 0;
+  for (const auto& p : pts) n += b.holds(p) ? 1 : 0;
+  return n;
+}
+
+class Pipeline : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("obstacle_points", 10);
+    footprint_pub_ = nh_.advertise<ViewFootprintStamped>("view_footprint", 10);
+    awr_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("awr/obstacle_points", 10);
+    world_sub_ = nh_.subscribe<sensor_msgs::PointCloud2>("world_points", 10, [this](const auto& m) {
+      std::lock_guard<std::mutex> l(mutex_);
+      world_ = *m;
+      ++world_count_;
+    });
+    awr_sub_ = nh_.subscribe<sensor_msgs::PointCloud2>("awr/world_points", 10, [this](const auto& m) {
+      std::lock_guard<std::mutex> l(mutex_);
+      awr_ = *m;
+    });
+    polygons_sub_ = nh_.subscribe<ObstaclePolygonArray>("polygons", 10, [this](const auto& m) {
+      std::lock_guard<std::mutex> l(mutex_);
+      polygons_ = *m;
+    });
+    markers_sub_ = nh_.subscribe<visualization_msgs::MarkerArray>("polygon_markers", 10, [this](const auto& m) {
+      std::lock_guard<std::mutex> l(mutex_);
+      markers_ = *m;
+    });
+    setRobot(0.0, 0.0);
+    ASSERT_TRUE(waitFor([&] {
+      return cloud_pub_.getNumSubscribers() > 0 && footprint_pub_.getNumSubscribers() > 0 &&
+             awr_pub_.getNumSubscribers() > 0 && world_count_ > 0;
+    })) << "the nodelets did not come up";
+  }
+
+  void setRobot(double x, double y) {
+    geometry_msgs::TransformStamped t;
+    t.header.stamp = ros::Time::now();
+    t.header.frame_id = "world";
+    t.child_frame_id = "base_footprint";
+    t.transform.translation.x = x;
+    t.transform.translation.y = y;
+    t.transform.rotation.w = 1.0;
+    tf_.sendTransform(t);
+  }
+
+  bool waitFor(const std::function<bool()>& done, double seconds = 10.0) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (ros::ok() && ros::WallTime::now() < end) {
+      {
+        std::lock_guard<std::mutex> l(mutex_);
+        if (done()) return true;
+      }
+      ros::WallDuration(0.02).sleep();
+    }
+    std::lock_guard<std::mutex> l(mutex_);
+    return done();
+  }
+
+  /// One frame to both instances: the FRA one with its footprint, the AWR one with the cloud alone.
+  ros::Time publishFrame(const Points2& points, const ViewFootprint& footprint, const std::string& frame = "world") {
+    std_msgs::Header h;
+    h.stamp = ros::Time::now();
+    h.frame_id = frame;
+    const auto cloud = ros_conv::toCloud(points, h);
+    footprint_pub_.publish(ros_conv::toMsg(footprint, h));
+    cloud_pub_.publish(cloud);
+    awr_pub_.publish(cloud);
+    return h.stamp;
+  }
+
+  bool worldAt(const ros::Time& stamp) { return world_.header.stamp == stamp; }
+  Points2 world() {
+    std::lock_guard<std::mutex> l(mutex_);
+    return ros_conv::fromCloud(world_);
+  }
+
+  /// Whether every box in `present` has a polygon around its centre and no polygon holds a centre in `absent`.
+  bool polygonsMatch(const ros::Time& stamp, std::initializer_list<Box> present, std::initializer_list<Box> absent) {
+    if (polygons_.header.stamp != stamp || polygons_.polygons.size() != present.size()) return false;
+    const Polygons polys = ros_conv::fromMsg(polygons_);
+    auto covered = [&](const Box& b) {
+      for (const auto& p : polys)
+        if (containsPoint(p.vertices, b.centre())) return true;
+      return false;
+    };
+    for (const Box& b : present)
+      if (!covered(b)) return false;
+    for (const Box& b : absent)
+      if (covered(b)) return false;
+    return true;
+  }
+
+  template <class Srv>
+  Srv call(const std::string& name, const std::string& path) {
+    Srv srv;
+    srv.request.path = path;
+    EXPECT_TRUE(ros::service::waitForService(name, ros::Duration(5.0))) << name;
+    EXPECT_TRUE(ros::service::call(name, srv)) << name;
+    return srv;
+  }
+
+  ros::NodeHandle nh_;
+  tf2_ros::StaticTransformBroadcaster tf_;
+  ros::Publisher cloud_pub_, footprint_pub_, awr_pub_;
+  ros::Subscriber world_sub_, awr_sub_, polygons_sub_, markers_sub_;
+  std::mutex mutex_;
+  sensor_msgs::PointCloud2 world_, awr_;
+  size_t world_count_ = 0;
+  ObstaclePolygonArray polygons_;
+  visualization_msgs::MarkerArray markers_;
+};
+
+TEST_F(Pipeline, FraForgetsWhatMovedKeepsWhatIsHiddenAndPolygonizes) {
+  // Frame 1: nothing stored yet, so the footprint removes nothing.
+  const ros::Time t1 = publishFrame(join({kA, kB, kC}), frontView());
+  ASSERT_TRUE(waitFor([&] { return worldAt(t1); })) << "no world_points for frame 1";
+  EXPECT_EQ(world().size(), 3 * kBoxPoints);
+  ASSERT_TRUE(waitFor([&] { return polygonsMatch(t1, {kA, kB, kC}, {kD}); }))
+      << "expected 3 polygons around A, B, C at frame 1, got " << polygons_.polygons.size();
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    ASSERT_FALSE(markers_.markers.empty());
+    EXPECT_EQ(markers_.markers.front().action, visualization_msgs::Marker::DELETEALL);
+    size_t strips = 0, clusters = 0;
+    for (const auto& m : markers_.markers) {
+      strips += m.ns == "polygons" && m.type == visualization_msgs::Marker::LINE_STRIP ? 1 : 0;
+      clusters += m.ns == "clusters" && m.type == visualization_msgs::Marker::POINTS ? 1 : 0;
+    }
+    EXPECT_EQ(strips, 3u);
+    EXPECT_EQ(clusters, 3u);
+  }
+
+  // Frame 2: A seen again, D new, B gone from its place; C is behind A, out of view.
+  const ros::Time t2 = publishFrame(join({kA, kD}), frontView());
+  ASSERT_TRUE(waitFor([&] { return worldAt(t2); })) << "no world_points for frame 2";
+  const Points2 fra = world();
+  EXPECT_EQ(countIn(fra, kA), kBoxPoints);
+  EXPECT_EQ(countIn(fra, kB), 0u) << "B was in view and not seen again: FRA must forget it";
+  EXPECT_EQ(countIn(fra, kC), kBoxPoints) << "C is hidden behind A: FRA must keep it";
+  EXPECT_EQ(countIn(fra, kD), kBoxPoints);
+  EXPECT_EQ(fra.size(), 3 * kBoxPoints);
+  EXPECT_TRUE(waitFor([&] { return polygonsMatch(t2, {kA, kC, kD}, {kB}); }))
+      << "expected 3 polygons around A, C, D at frame 2, got " << polygons_.polygons.size();
+
+  // AWR got the same clouds without footprints and keeps everything (A twice is deduplicated).
+  ASSERT_TRUE(waitFor([&] { return awr_.header.stamp == t2; }));
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    const Points2 awr = ros_conv::fromCloud(awr_);
+    EXPECT_EQ(awr.size(), 4 * kBoxPoints);
+    EXPECT_EQ(countIn(awr, kB), kBoxPoints);
+  }
+
+  // Save, a failed load (world unchanged), clear, load back.
+  const std::string path = "/tmp/dpn_world_pipeline_" + std::to_string(::getpid()) + ".json";
+  const auto saved = call<SaveWorld>("/world_model/save", path);
+  EXPECT_TRUE(saved.response.success) << saved.response.message;
+
+  const auto bad = call<LoadWorld>("/world_model/load", "/nonexistent/dir/world.json");
+  EXPECT_FALSE(bad.response.success);
+  EXPECT_NE(bad.response.message.find("/nonexistent/dir/world.json"), std::string::npos) << bad.response.message;
+  ros::WallDuration(0.3).sleep();
+  EXPECT_EQ(world().size(), 3 * kBoxPoints);
+
+  std_srvs::Trigger clear;
+  ASSERT_TRUE(ros::service::call("/world_model/clear", clear));
+  EXPECT_TRUE(clear.response.success);
+  ASSERT_TRUE(waitFor([&] { return world_.width * world_.height == 0; })) << "clear did not empty world_points";
+  EXPECT_TRUE(waitFor([&] { return polygons_.polygons.empty(); })) << "polygons remain after clear";
+
+  const auto loaded = call<LoadWorld>("/world_model/load", path);
+  EXPECT_TRUE(loaded.response.success) << loaded.response.message;
+  ASSERT_TRUE(waitFor([&] { return world_.width * world_.height == 3 * kBoxPoints; }));
+  auto asSet = [](const Points2& pts) {
+    std::set<std::pair<float, float>> s;
+    for (const auto& p : pts) s.emplace(static_cast<float>(p.x()), static_cast<float>(p.y()));
+    return s;
+  };
+  EXPECT_EQ(asSet(world()), asSet(fra));
+  std::remove(path.c_str());
+}
+
+TEST_F(Pipeline, BadInputKeepsTheWorldAndTheNodeRunning) {
+  std_srvs::Trigger clear;
+  ASSERT_TRUE(ros::service::call("/world_model/clear", clear));
+  ASSERT_TRUE(waitFor([&] { return world_.width * world_.height == 0; }));
+
+  // A cloud in another frame is refused; NaN points are dropped, the rest integrated.
+  publishFrame(kA.points(), frontView(), "camera");
+  Points2 with_nan = kD.points();
+  with_nan.emplace_back(std::numeric_limits<double>::quiet_NaN(), 1.0);
+  with_nan.emplace_back(2.0, std::numeric_limits<double>::quiet_NaN());
+  ViewFootprint nothing_seen = frontView();
+  for (auto& f : nothing_seen.far) f = 0.0;
+  const ros::Time t = publishFrame(with_nan, nothing_seen);
+  ASSERT_TRUE(waitFor([&] { return worldAt(t); }));
+  const Points2 pts = world();
+  EXPECT_EQ(pts.size(), kBoxPoints);
+  EXPECT_EQ(countIn(pts, kD), kBoxPoints);
+
+  // A malformed footprint (arrays of different lengths) drops that frame only.
+  std_msgs::Header h;
+  h.stamp = ros::Time::now();
+  h.frame_id = "world";
+  auto fp = ros_conv::toMsg(frontView(), h);
+  fp.far.pop_back();
+  footprint_pub_.publish(fp);
+  cloud_pub_.publish(ros_conv::toCloud(kB.points(), h));
+  const ros::Time t_ok = publishFrame(kC.points(), frontView());
+  ASSERT_TRUE(waitFor([&] { return worldAt(t_ok); }));
+  const Points2 after = world();
+  EXPECT_EQ(countIn(after, kB), 0u);
+  EXPECT_EQ(countIn(after, kC), kBoxPoints);
+}
+
+TEST_F(Pipeline, WindowFollowsTheRobotFromTf) {
+  const Box near_box{-1.0, 2.0};  // new to the AWR world, so it changes and is published
+  const ros::Time t0 = publishFrame(near_box.points(), ViewFootprint{});
+  ASSERT_TRUE(waitFor([&] { return awr_.header.stamp == t0; }));
+  setRobot(10.0, 0.0);  // the AWR instance keeps points within 5 m of the robot
+  ros::WallDuration(0.3).sleep();
+  const Box far_box{10.5, 0.0};
+  const ros::Time t1 = publishFrame(far_box.points(), ViewFootprint{});
+  ASSERT_TRUE(waitFor([&] { return awr_.header.stamp == t1; }));
+  std::lock_guard<std::mutex> l(mutex_);
+  const Points2 awr = ros_conv::fromCloud(awr_);
+  EXPECT_EQ(countIn(awr, kA), 0u) << "A is 9 m from the robot now";
+  EXPECT_EQ(countIn(awr, near_box), 0u) << "near_box is 11 m from the robot now";
+  EXPECT_EQ(countIn(awr, far_box), kBoxPoints);
+  EXPECT_EQ(awr.size(), kBoxPoints);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "world_model_pipeline_test");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  const int result = RUN_ALL_TESTS();
+  ros::shutdown();
+  return result;
+}
