@@ -26,7 +26,6 @@
 #include "depth_polygon_nav/io/json_io.hpp"
 #include "depth_polygon_nav/io/world_file.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
-#include "depth_polygon_nav/ros/footprint_conversions.hpp"
 #include "depth_polygon_nav/ros/robot_position.hpp"
 #include "depth_polygon_nav/ros/ros_parameter_source.hpp"
 

@@ -27,7 +27,6 @@
 #include "depth_polygon_nav/ViewFootprintStamped.h"
 #include "depth_polygon_nav/core/polygon_ops.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
-#include "depth_polygon_nav/ros/footprint_conversions.hpp"
 
 using namespace depth_polygon_nav;
 
