@@ -29,6 +29,21 @@ void WorldModelParams::validate() const {
     throw ParameterError("max_points: must be in [1, 2^32), got " + std::to_string(max_points));
 }
 
+void checkFootprint(const ViewFootprint& f) {
+  const size_t n = f.bearings.size();
+  if (f.near.size() != n || f.far.size() != n)
+    throw InputError("view footprint: bearings, near and far differ in length (" + std::to_string(n) + ", " +
+                     std::to_string(f.near.size()) + ", " + std::to_string(f.far.size()) + ")");
+  if (!isFinite(f.apex) || !std::isfinite(f.centre_bearing))
+    throw InputError("view footprint: apex or centre_bearing is not finite");
+  for (size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(f.bearings[i]) || !std::isfinite(f.near[i]) || !std::isfinite(f.far[i]))
+      throw InputError("view footprint: bearing, near or far " + std::to_string(i) + " is not finite");
+    if (i > 0 && !(f.bearings[i] > f.bearings[i - 1]))
+      throw InputError("view footprint: bearings do not increase at index " + std::to_string(i));
+  }
+}
+
 WorldModelParams WorldModelParams::from(const ParameterSource& source) {
   WorldModelParams p;
   p.mode = worldUpdateModeFromString(source.get("mode", toString(p.mode)));

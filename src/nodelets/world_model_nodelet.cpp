@@ -109,6 +109,7 @@ class WorldModelNodelet : public nodelet::Nodelet {
     ViewFootprint f;
     try {
       f = ros_conv::fromMsg(*footprint);
+      checkFootprint(f);  // also refuses non-finite values
     } catch (const std::invalid_argument& e) {
       NODELET_ERROR_THROTTLE(5.0, "%s; frame dropped", e.what());
       return;
@@ -167,25 +168,38 @@ class WorldModelNodelet : public nodelet::Nodelet {
     return true;
   }
 
-  bool onSave(SaveWorld::Request& req, SaveWorld::Response& res) {
+  /// Runs `action` (which returns the success message) under the lock; an exception becomes
+  /// success = false with its message, and the world stays as it was.
+  template <class Response, class Action>
+  bool answer(Response& res, const char* what, Action action) {
     std::lock_guard<std::mutex> lock(mutex_);
     try {
-      if (req.path.empty()) throw io::FileError("path is empty");
-      io::saveWorld(req.path, *model_, polygons_, world_frame_);
+      res.message = action();
       res.success = true;
-      res.message = "saved " + std::to_string(model_->size()) + " points and " +
-                    std::to_string(polygons_.size()) + " polygons to " + req.path;
     } catch (const std::exception& e) {
       res.success = false;
       res.message = e.what();
-      NODELET_WARN("save failed: %s", e.what());
+      NODELET_WARN("%s failed, world unchanged: %s", what, e.what());
     }
     return true;
   }
 
+  /// "768 points and 3 polygons to /tmp/w.json"
+  std::string summary(const std::string& preposition, const std::string& path) const {
+    return std::to_string(model_->size()) + " points and " + std::to_string(polygons_.size()) + " polygons " +
+           preposition + " " + path;
+  }
+
+  bool onSave(SaveWorld::Request& req, SaveWorld::Response& res) {
+    return answer(res, "save", [&] {
+      if (req.path.empty()) throw io::FileError("path is empty");
+      io::saveWorld(req.path, *model_, polygons_, world_frame_);
+      return "saved " + summary("to", req.path);
+    });
+  }
+
   bool onLoad(LoadWorld::Request& req, LoadWorld::Response& res) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    try {
+    return answer(res, "load", [&] {
       if (req.path.empty()) throw io::FileError("path is empty");
       const io::WorldFile file = io::readWorldFile(req.path);
       if (file.frame != world_frame_)
@@ -195,15 +209,8 @@ class WorldModelNodelet : public nodelet::Nodelet {
       polygons_ = file.polygons;
       last_stamp_ = ros::Time::now();
       publishIfChanged();
-      res.success = true;
-      res.message = "loaded " + std::to_string(model_->size()) + " points and " +
-                    std::to_string(polygons_.size()) + " polygons from " + req.path;
-    } catch (const std::exception& e) {
-      res.success = false;
-      res.message = e.what();
-      NODELET_WARN("load failed, world unchanged: %s", e.what());
-    }
-    return true;
+      return "loaded " + summary("from", req.path);
+    });
   }
 
   std::mutex mutex_;  // guards everything below that callbacks touch

@@ -291,6 +291,57 @@ TEST_F(WorldFileTest, FailedSaveKeepsThePreviousFile) {
   EXPECT_EQ(io::readWorldFile(path("w.json")).points.size(), 1u);
 }
 
+TEST_F(WorldFileTest, FrameFilesCarryPointsFootprintAndRobot) {
+  nlohmann::json j;
+  j["frame"] = "world";
+  j["points"] = io::pointsToJson({{1, 2}, {3, 4}});
+  j["view_footprint"] = io::footprintToJson(footprintWithObstacle());
+  io::writeJson(path("f0.json"), j);
+  io::FrameFile f = io::readFrameFile(path("f0.json"));
+  EXPECT_EQ(f.points.size(), 2u);
+  EXPECT_EQ(f.footprint.bearings, footprintWithObstacle().bearings);
+  EXPECT_EQ(f.footprint.far, footprintWithObstacle().far);
+  EXPECT_EQ(f.robot, Point2(0, 0));  // the apex, when no robot is given
+  EXPECT_TRUE(f.footprint.contains(kInView));
+  EXPECT_FALSE(f.footprint.contains(kHidden));
+
+  j["robot"] = {0.5, -1.0};
+  j.erase("view_footprint");
+  io::writeJson(path("f1.json"), j);
+  f = io::readFrameFile(path("f1.json"));
+  EXPECT_TRUE(f.footprint.empty());
+  EXPECT_EQ(f.robot, Point2(0.5, -1.0));
+
+  j.erase("robot");
+  io::writeJson(path("f2.json"), j);
+  EXPECT_FALSE(isFinite(io::readFrameFile(path("f2.json")).robot));  // no window for this frame
+}
+
+TEST_F(WorldFileTest, MalformedFootprintsAreRefusedByName) {
+  const nlohmann::json good = io::footprintToJson(footprintWithObstacle());
+  auto expectError = [&](nlohmann::json bad, const std::string& needle) {
+    try {
+      io::footprintFromJson(bad, "fp");
+      ADD_FAILURE() << "accepted: " << bad.dump();
+    } catch (const io::FileError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  nlohmann::json j = good;
+  j["far"].erase(0);
+  expectError(j, "differ in length");
+  j = good;
+  j["bearings"][3] = j["bearings"][2];
+  expectError(j, "do not increase");
+  j = good;
+  j["near"][1] = "x";
+  expectError(j, "near[1]");
+  j = good;
+  j.erase("apex");
+  expectError(j, "apex");
+  expectError(nlohmann::json::array(), "not an object");
+}
+
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();

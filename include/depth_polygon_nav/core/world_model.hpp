@@ -25,6 +25,10 @@ enum class WorldUpdateMode { kAWR, kFRA };
 WorldUpdateMode worldUpdateModeFromString(const std::string& s);
 const char* toString(WorldUpdateMode mode);
 
+/// Throws InputError naming the problem when the footprint's arrays differ in length, a value is not finite
+/// or the bearings do not increase; footprints from messages and files pass through this.
+void checkFootprint(const ViewFootprint& footprint);
+
 struct WorldModelParams {
   WorldUpdateMode mode = WorldUpdateMode::kFRA;
   double resolution = 0.01;     ///< m, dedup grid cell size; 0 disables dedup (every point is kept)
