@@ -3,7 +3,8 @@
 // pcl::PointCloud with the footprint test, append the frame, pcl::VoxelGrid at the same resolution.
 //
 // Scene: a 10 m x 10 m room with furniture, points filling the obstacles' top-down footprints (that is what
-// the in-band pixels of a depth frame project to), the robot in the middle, one 58 degree view.
+// the in-band pixels of a depth frame project to), the robot in the middle, one 58 degree view; frames of the
+// thesis's size (~9.7k points) and of full Kinect resolution (~155k).
 #include <benchmark/benchmark.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_cloud.h>
@@ -24,7 +25,8 @@ constexpr size_t kStored = 25000;
 
 struct Scene {
   Points2 stored;  ///< kStored distinct grid cells
-  Points2 frame;   ///< the points of one frame (what the camera sees in view, re-measured with noise)
+  Points2 frame;       ///< one frame of the thesis's size (~9.7k points: 30 in-band rows)
+  Points2 full_frame;  ///< one full-resolution Kinect frame (~155k points: 480 rows, as DepthToPoints gives)
   ViewFootprint footprint;
 };
 
@@ -66,9 +68,9 @@ const Scene& scene() {
       const int c = static_cast<int>(std::lround((b + half) / step));
       if (c >= 0 && c < columns) f.far[c] = std::min(f.far[c], q.norm() + 0.05);
     }
-    // The frame: 640 image columns x 30 in-band rows, each pixel hitting the nearest obstacle of its
-    // column with 1 cm noise, as the Kinect's points of one frame do (the thesis's sweep averaged ~9k).
-    const int pixels_x = 640, rows = 30;
+    // The frames: 640 image columns, each pixel hitting the nearest obstacle of its column with 1 cm noise,
+    // in row-major image order as DepthToPoints emits them.
+    const int pixels_x = 640;
     const double pixel_step = 2 * half / (pixels_x - 1);
     std::vector<double> hit(pixels_x, 3.5);
     for (const auto& q : sc.stored) {
@@ -76,25 +78,27 @@ const Scene& scene() {
       if (c >= 0 && c < pixels_x) hit[c] = std::min(hit[c], q.norm());
     }
     std::normal_distribution<double> noise(0.0, 0.01);
-    for (int c = 0; c < pixels_x; ++c) {
-      if (hit[c] >= 3.5) continue;  // nothing in range along this column
-      const double b = -half + c * pixel_step;
-      for (int r = 0; r < rows; ++r) {
-        const double range = hit[c] + std::abs(noise(rng));
-        sc.frame.emplace_back(range * std::cos(b) + noise(rng) / 4, range * std::sin(b) + noise(rng) / 4);
-      }
-    }
+    auto render = [&](int rows, Points2& out) {
+      for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < pixels_x; ++c) {
+          if (hit[c] >= 3.5) continue;  // nothing in range along this column
+          const double b = -half + c * pixel_step, range = hit[c] + std::abs(noise(rng));
+          out.emplace_back(range * std::cos(b) + noise(rng) / 4, range * std::sin(b) + noise(rng) / 4);
+        }
+    };
+    render(30, sc.frame);
+    render(480, sc.full_frame);
     return sc;
   }();
   return s;
 }
 
-void setCounters(benchmark::State& state, size_t total) {
+void setCounters(benchmark::State& state, size_t total, const Points2& frame) {
   state.counters["stored"] = static_cast<double>(total);
-  state.counters["frame"] = static_cast<double>(scene().frame.size());
+  state.counters["frame"] = static_cast<double>(frame.size());
 }
 
-void runOurs(benchmark::State& state, WorldUpdateMode mode) {
+void runOurs(benchmark::State& state, WorldUpdateMode mode, const Points2& frame) {
   const Scene& sc = scene();
   WorldModelParams p;
   p.mode = mode;
@@ -102,12 +106,12 @@ void runOurs(benchmark::State& state, WorldUpdateMode mode) {
   p.window_radius = 0.0;
   WorldModel model(p);
   model.replace(sc.stored);
-  for (int i = 0; i < 20; ++i) model.update(sc.frame, sc.footprint, Point2::Zero());  // steady state
+  for (int i = 0; i < 20; ++i) model.update(frame, sc.footprint, Point2::Zero());  // steady state
   for (auto _ : state) {
-    const WorldUpdateStats s = model.update(sc.frame, sc.footprint, Point2::Zero());
+    const WorldUpdateStats s = model.update(frame, sc.footprint, Point2::Zero());
     benchmark::DoNotOptimize(s.total);
   }
-  setCounters(state, model.size());
+  setCounters(state, model.size(), frame);
 }
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
@@ -125,7 +129,7 @@ void voxelize(Cloud::Ptr& cloud) {
   cloud = out;
 }
 
-void runPcl(benchmark::State& state, WorldUpdateMode mode) {
+void runPcl(benchmark::State& state, WorldUpdateMode mode, const Points2& frame) {
   const Scene& sc = scene();
   Cloud::Ptr world(new Cloud);
   appendFrame(*world, sc.stored);
@@ -138,7 +142,7 @@ void runPcl(benchmark::State& state, WorldUpdateMode mode) {
       world->width = static_cast<uint32_t>(pts.size());
       world->height = 1;
     }
-    appendFrame(*world, sc.frame);
+    appendFrame(*world, frame);
     voxelize(world);
   };
   for (int i = 0; i < 20; ++i) step();
@@ -146,13 +150,17 @@ void runPcl(benchmark::State& state, WorldUpdateMode mode) {
     step();
     benchmark::DoNotOptimize(world->size());
   }
-  setCounters(state, world->size());
+  setCounters(state, world->size(), frame);
 }
 
-void FraUpdate25k__ours(benchmark::State& s) { runOurs(s, WorldUpdateMode::kFRA); }
-void FraUpdate25k__pcl_erase_voxelgrid(benchmark::State& s) { runPcl(s, WorldUpdateMode::kFRA); }
-void AwrUpdate25k__ours(benchmark::State& s) { runOurs(s, WorldUpdateMode::kAWR); }
-void AwrUpdate25k__pcl_voxelgrid(benchmark::State& s) { runPcl(s, WorldUpdateMode::kAWR); }
+void FraUpdate25k__ours(benchmark::State& s) { runOurs(s, WorldUpdateMode::kFRA, scene().frame); }
+void FraUpdate25k__pcl_erase_voxelgrid(benchmark::State& s) { runPcl(s, WorldUpdateMode::kFRA, scene().frame); }
+void AwrUpdate25k__ours(benchmark::State& s) { runOurs(s, WorldUpdateMode::kAWR, scene().frame); }
+void AwrUpdate25k__pcl_voxelgrid(benchmark::State& s) { runPcl(s, WorldUpdateMode::kAWR, scene().frame); }
+void FraFullFrame25k__ours(benchmark::State& s) { runOurs(s, WorldUpdateMode::kFRA, scene().full_frame); }
+void FraFullFrame25k__pcl_erase_voxelgrid(benchmark::State& s) {
+  runPcl(s, WorldUpdateMode::kFRA, scene().full_frame);
+}
 
 }  // namespace
 
@@ -160,5 +168,7 @@ BENCHMARK(FraUpdate25k__ours)->Unit(benchmark::kMicrosecond);
 BENCHMARK(FraUpdate25k__pcl_erase_voxelgrid)->Unit(benchmark::kMicrosecond);
 BENCHMARK(AwrUpdate25k__ours)->Unit(benchmark::kMicrosecond);
 BENCHMARK(AwrUpdate25k__pcl_voxelgrid)->Unit(benchmark::kMicrosecond);
+BENCHMARK(FraFullFrame25k__ours)->Unit(benchmark::kMicrosecond);
+BENCHMARK(FraFullFrame25k__pcl_erase_voxelgrid)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -120,10 +120,13 @@ WorldModel::CellKey WorldModel::cellOf(const Point2& p) const {
          static_cast<uint32_t>(index(p.y()));
 }
 
-bool WorldModel::insert(const Point2& p) {
+bool WorldModel::insert(const Point2& p, LastCell& last) {
   if (dedup()) {
     const CellKey key = cellOf(p);
-    if (!cells_.emplace(key, static_cast<uint32_t>(points_.size())).second) return false;
+    // Neighbouring pixels of a depth row mostly fall into one cell: skip the hash lookup for them.
+    if (last.valid && last.key == key) return false;
+    last = {key, true};
+    if (!cells_.try_emplace(key, static_cast<uint32_t>(points_.size())).second) return false;
     keys_.push_back(key);
   }
   points_.push_back(p);
@@ -182,14 +185,13 @@ WorldUpdateStats WorldModel::update(const Points2& points, const ViewFootprint& 
     }
   }
 
-  if (dedup()) cells_.reserve(points_.size() + points.size());
-  points_.reserve(points_.size() + points.size());
+  LastCell last;
   for (const Point2& p : points) {
     if (!isFinite(p)) {
       ++s.invalid;
     } else if (window && (p - robot_xy).squaredNorm() > r2) {
       ++s.outside_window;
-    } else if (insert(p)) {
+    } else if (insert(p, last)) {
       ++s.added;
     } else {
       ++s.deduplicated;
@@ -203,8 +205,9 @@ WorldUpdateStats WorldModel::update(const Points2& points, const ViewFootprint& 
 
 size_t WorldModel::replace(const Points2& points) {
   WorldModel fresh(params_);
+  LastCell last;
   for (const Point2& p : points)
-    if (isFinite(p)) fresh.insert(p);
+    if (isFinite(p)) fresh.insert(p, last);
   fresh.enforceCapacity(last_robot_);
   // Only non-throwing moves from here on.
   points_.swap(fresh.points_);

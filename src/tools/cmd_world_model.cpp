@@ -22,7 +22,8 @@ namespace {
 
 const char* const kUsage =
     "usage: dpn world-model --frames DIR_OR_BAG [--mode FRA|AWR] [--resolution R] [--window-radius W]\n"
-    "                       [--max-points N] [--points-topic T] [--footprint-topic T] [--out world.json]\n"
+    "                       [--max-points N] [--first N] [--points-topic T] [--footprint-topic T]\n"
+    "                       [--out world.json]\n"
     "\n"
     "Feeds the frames, in order, to the world model and prints per-frame statistics and the final count as\n"
     "JSON: {\"mode\": .., \"frames\": [{\"name\", \"input\", \"added\", \"deduplicated\", \"removed_in_view\",\n"
@@ -37,6 +38,7 @@ const char* const kUsage =
     "  --resolution R     dedup grid [m], default 0.01; 0 keeps every point\n"
     "  --window-radius W  [m] around the robot (\"robot\", else the footprint apex); default 0 = no window\n"
     "  --max-points N     cap, default 200000\n"
+    "  --first N          only the first N frames (e.g. 6: the thesis's start-up sweep)\n"
     "  --out FILE         also write the final world (points) as a world file\n";
 
 struct Frame {
@@ -85,8 +87,8 @@ std::vector<Frame> framesFromBag(const std::string& path, const std::string& poi
 }
 
 int runWorldModel(const Args& args) {
-  args.allowOnly({"frames", "mode", "resolution", "window-radius", "max-points", "points-topic",
-                  "footprint-topic", "out", "help"});
+  args.allowOnly({"frames", "mode", "resolution", "window-radius", "max-points", "first",
+                  "points-topic", "footprint-topic", "out", "help"});
   MapParameterSource p;
   p.set("mode", args.str("mode", "FRA"));
   p.set("resolution", std::to_string(args.num("resolution", 0.01)));
@@ -101,12 +103,15 @@ int runWorldModel(const Args& args) {
 
   const std::string source = args.str("frames");
   if (!std::filesystem::exists(source)) throw UsageError("--frames: '" + source + "' does not exist");
-  const std::vector<Frame> frames =
+  const int first = args.integer("first", 0);
+  if (first < 0) throw UsageError("--first: must be >= 0 (0: every frame), got " + std::to_string(first));
+  std::vector<Frame> frames =
       std::filesystem::is_directory(source)
           ? framesFromDirectory(source)
           : framesFromBag(source, args.str("points-topic", "/obstacle_points"),
                           args.str("footprint-topic", "/view_footprint"));
   if (frames.empty()) throw UsageError("--frames: no *.json frame files in '" + source + "'");
+  if (first > 0 && frames.size() > static_cast<size_t>(first)) frames.resize(static_cast<size_t>(first));
 
   WorldModel model(params);
   nlohmann::json per_frame = nlohmann::json::array();

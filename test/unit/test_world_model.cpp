@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <random>
 #include <set>
 #include <utility>
@@ -115,6 +116,40 @@ TEST(WorldModel, FraRemovesExactlyTheStoredPointsTheFootprintContains) {
     const WorldUpdateStats s = m.update({}, f, Point2::Zero());
     EXPECT_EQ(s.total, expected_kept) << "trial " << trial;
     for (const auto& p : m.points()) EXPECT_FALSE(f.contains(p)) << "trial " << trial;
+  }
+}
+
+TEST(WorldModel, MatchesAReferenceStoreOverRandomFramesWithDedupWindowAndRemoval) {
+  // Reference: a map from grid cell to its first point, with the same remove-then-add order.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> coord(-3.0, 3.0), unit(0.0, 1.0);
+  WorldModelParams p = params(WorldUpdateMode::kFRA, 0.05);
+  p.window_radius = 2.5;
+  WorldModel m(p);
+  std::map<std::pair<long, long>, Point2> ref;
+  auto cell = [&](const Point2& q) {
+    return std::make_pair(static_cast<long>(std::floor(q.x() / 0.05)), static_cast<long>(std::floor(q.y() / 0.05)));
+  };
+  for (int frame = 0; frame < 60; ++frame) {
+    const Point2 robot(coord(rng) / 6, coord(rng) / 6);
+    ViewFootprint f = footprintWithObstacle();
+    f.apex = robot;
+    f.centre_bearing = 6.3 * unit(rng);
+    Points2 pts;
+    for (int i = 0; i < 400; ++i) {
+      pts.emplace_back(coord(rng), coord(rng));
+      if (i % 3 == 0) pts.push_back(pts.back() + Point2(0.001, 0.001));  // a neighbour, often in the same cell
+    }
+    for (auto it = ref.begin(); it != ref.end();)
+      it = ((it->second - robot).norm() > p.window_radius || f.contains(it->second)) ? ref.erase(it) : std::next(it);
+    for (const auto& q : pts)
+      if ((q - robot).norm() <= p.window_radius) ref.emplace(cell(q), q);
+    m.update(pts, f, robot);
+
+    ASSERT_EQ(m.size(), ref.size()) << "frame " << frame;
+    std::set<std::pair<double, double>> expected;
+    for (const auto& [c, q] : ref) expected.emplace(q.x(), q.y());
+    ASSERT_EQ(asSet(m.points()), expected) << "frame " << frame;
   }
 }
 

@@ -78,8 +78,12 @@ class WorldModel {
   using CellKey = uint64_t;
   CellKey cellOf(const Point2& p) const;
   bool dedup() const { return params_.resolution > 0.0; }
+  struct LastCell {  // the cell of the previous point handed to insert(), which is surely taken
+    CellKey key = 0;
+    bool valid = false;
+  };
   /// Adds p unless its cell is taken; returns whether it was stored.
-  bool insert(const Point2& p);
+  bool insert(const Point2& p, LastCell& last);
   /// Removes the point at index i by moving the last one into its slot.
   void removeAt(size_t i);
   size_t enforceCapacity(const Point2& robot_xy);
