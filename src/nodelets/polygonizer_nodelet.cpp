@@ -12,7 +12,6 @@
 #include <sensor_msgs/PointCloud2.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include <cctype>
 #include <memory>
 #include <mutex>
 
@@ -22,29 +21,9 @@
 #include "depth_polygon_nav/ros/polygon_markers.hpp"
 #include "depth_polygon_nav/ros/ros_parameter_source.hpp"
 #include "depth_polygon_nav/ros/strategy_loader.hpp"
+#include "depth_polygon_nav/ros/strategy_namespace.hpp"
 
 namespace depth_polygon_nav {
-
-namespace {
-
-/// "depth_polygon_nav/ConcaveHull" -> "concave_hull", "depth_polygon_nav/DBSCAN" -> "dbscan".
-std::string snakeCaseClassName(const std::string& type) {
-  const std::string name = type.substr(type.find_last_of('/') + 1);
-  std::string out;
-  for (size_t i = 0; i < name.size(); ++i) {
-    const unsigned char c = name[i];
-    const bool upper = std::isupper(c);
-    const bool after_lower = i > 0 && (std::islower(static_cast<unsigned char>(name[i - 1])) ||
-                                       std::isdigit(static_cast<unsigned char>(name[i - 1])));
-    const bool acronym_end = i > 0 && i + 1 < name.size() && std::isupper(static_cast<unsigned char>(name[i - 1])) &&
-                             std::islower(static_cast<unsigned char>(name[i + 1]));
-    if (upper && (after_lower || acronym_end)) out += '_';
-    out += static_cast<char>(std::tolower(c));
-  }
-  return out;
-}
-
-}  // namespace
 
 class PolygonizerNodelet : public nodelet::Nodelet {
  private:
@@ -53,8 +32,8 @@ class PolygonizerNodelet : public nodelet::Nodelet {
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     const std::string clustering_type = pnh.param<std::string>("clustering", "depth_polygon_nav/DBSCAN");
     const std::string hull_type = pnh.param<std::string>("hull", "depth_polygon_nav/ConcaveHull");
-    const std::string clustering_ns = pnh.param("clustering_ns", snakeCaseClassName(clustering_type));
-    const std::string hull_ns = pnh.param("hull_ns", snakeCaseClassName(hull_type));
+    const std::string clustering_ns = pnh.param("clustering_ns", strategyNamespace(clustering_type));
+    const std::string hull_ns = pnh.param("hull_ns", strategyNamespace(hull_type));
     try {
       auto clustering = clustering_loader_.create(clustering_type, clustering_ns,
                                                   RosParameterSource(ros::NodeHandle(pnh, clustering_ns)));
