@@ -17,7 +17,7 @@
   <class name="depth_polygon_nav/AffinityPropagation" type="depth_polygon_nav::AffinityPropagationClustering"
          base_class_type="depth_polygon_nav::ClusteringStrategy">
     <description>Affinity propagation for small sets; refuses more than max_points (default 400) points.
-      Parameters: max_points, damping (default 0.5), max_iterations (200), convergence_iterations (15),
+      Parameters: max_points, damping (default 0.9), max_iterations (200), convergence_iterations (15),
       preference (default: median similarity).</description>
   </class>
 </library>

@@ -11,7 +11,11 @@ namespace depth_polygon_nav {
 /// input point.
 Points2 convexHull(const Points2& points);
 
-/// The thesis's hullfit (after P. Wasmeier): start from the convex hull in clockwise order; while an edge
+/// The convex hull with the input points that lie exactly on its edges inserted as vertices (in order).
+Points2 convexHullWithBoundaryPoints(const Points2& points);
+
+/// The thesis's hullfit (after P. Wasmeier): start from the convex hull in clockwise order (with the points on its edges as vertices, so a
+/// replacement never lands on the boundary); while an edge
 /// a->b is longer than max_edge, replace it by a->c->b with c the data point not yet on the hull that has
 /// the smallest non-negative clockwise angle from a->b at a and lies closer to a than |ab|. An edge with no
 /// such point, or whose replacement would touch another edge, stays. Returned counter-clockwise.

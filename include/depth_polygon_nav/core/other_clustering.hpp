@@ -44,7 +44,8 @@ class EuclideanClustering : public ClusteringStrategy {
 
 /// Plugin depth_polygon_nav/AffinityPropagation (Frey & Dueck 2007): similarity -|p - q|^2, preference the
 /// median similarity unless given. Memory and time are O(N^2) per iteration, so inputs above max_points
-/// are refused with InputError. Parameters: max_points (default 400), damping (default 0.5, in [0.5, 1)),
+/// are refused with InputError. Parameters: max_points (default 400), damping (default 0.9, in [0.5, 1);
+/// 0.5 oscillates on symmetric layouts of obstacle points),
 /// max_iterations (default 200), convergence_iterations (default 15), preference (default: median).
 class AffinityPropagationClustering : public ClusteringStrategy {
  public:
@@ -55,7 +56,7 @@ class AffinityPropagationClustering : public ClusteringStrategy {
 
  private:
   int max_points_ = 400;
-  double damping_ = 0.5;
+  double damping_ = 0.9;
   int max_iterations_ = 200;
   int convergence_iterations_ = 15;
   std::optional<double> preference_;

@@ -25,9 +25,16 @@ class StrategyLoader {
   /// base_class is the fully qualified C++ name, e.g. "depth_polygon_nav::ClusteringStrategy".
   explicit StrategyLoader(const std::string& base_class) : loader_("depth_polygon_nav", base_class) {}
 
+  /// A short name without a package ("DBSCAN") means one of ours ("depth_polygon_nav/DBSCAN").
+  static std::string fullName(const std::string& type) {
+    return type.find('/') == std::string::npos ? "depth_polygon_nav/" + type : type;
+  }
+
   /// Creates and initializes the strategy; instance_name is its name and parameter namespace.
-  std::shared_ptr<Base> create(const std::string& type, const std::string& instance_name,
+  /// `type` may be the full plugin name or a short one (see fullName()).
+  std::shared_ptr<Base> create(const std::string& short_or_full_type, const std::string& instance_name,
                                const ParameterSource& params) {
+    const std::string type = fullName(short_or_full_type);
     if (!loader_.isClassAvailable(type)) {
       std::string known;
       for (const auto& n : loader_.getDeclaredClasses()) known += (known.empty() ? "" : ", ") + n;

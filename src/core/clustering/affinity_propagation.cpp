@@ -90,13 +90,15 @@ ClusteringResult AffinityPropagationClustering::cluster(const Points2& points) c
         a[i * n + k] = damping_ * a[i * n + k] + (1.0 - damping_) * fresh;
       }
     }
-    bool same = true;
+    // Converged when the (non-empty) exemplar set stays the same for convergence_iterations rounds.
+    bool same = true, any = false;
     for (size_t k = 0; k < n; ++k) {
       const bool e = r[k * n + k] + a[k * n + k] > 0.0;
       same = same && e == exemplar[k];
+      any = any || e;
       exemplar[k] = e;
     }
-    stable = same ? stable + 1 : 0;
+    stable = same && any ? stable + 1 : 0;
   }
 
   std::vector<size_t> centres;
@@ -108,11 +110,13 @@ ClusteringResult AffinityPropagationClustering::cluster(const Points2& points) c
       if (r[k * n + k] + a[k * n + k] > r[best * n + best] + a[best * n + best]) best = k;
     centres.push_back(best);
   }
+  // Each point joins its most similar exemplar (noise-free similarity, first exemplar on a tie), exemplars
+  // included, so identical exemplars collapse into one cluster.
   for (size_t i = 0; i < n; ++i) {
     int label = 0;
     double best = -std::numeric_limits<double>::infinity();
     for (size_t c = 0; c < centres.size(); ++c) {
-      const double v = centres[c] == i ? std::numeric_limits<double>::infinity() : s[i * n + centres[c]];
+      const double v = -(points[idx[i]] - points[idx[centres[c]]]).squaredNorm();
       if (v > best) {
         best = v;
         label = static_cast<int>(c);

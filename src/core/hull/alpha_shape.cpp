@@ -34,9 +34,32 @@ double clockwiseAngle(const Point2& from, const Point2& to) {
   return a;
 }
 
+// Cuts a closed walk that passes a vertex more than once into loops that each pass it once.
+void splitAtRepeats(const std::vector<Vertex>& walk, std::vector<Points2>& loops) {
+  std::vector<Vertex> stack;
+  std::map<Vertex, size_t> position;
+  auto emit = [&](size_t from) {
+    Points2 loop;
+    for (size_t k = from; k < stack.size(); ++k) {
+      loop.push_back(toPoint(stack[k]));
+      position.erase(stack[k]);
+    }
+    stack.resize(from);
+    if (loop.size() >= 3) loops.push_back(std::move(loop));
+  };
+  for (const Vertex& v : walk) {
+    auto it = position.find(v);
+    if (it != position.end()) emit(it->second);
+    position[v] = stack.size();
+    stack.push_back(v);
+  }
+  emit(0);
+}
+
 // The regular edges of the shape chained into loops with the interior on the left (outer boundaries come out
 // counter-clockwise, holes clockwise). Where the boundary pinches at a vertex, the walk takes the outgoing
-// edge nearest clockwise to the incoming one, so every loop is simple and pinched parts become own loops.
+// edge nearest clockwise to the incoming one, so it never crosses itself; the walk is then cut at the
+// vertices it passes twice, so every loop is simple.
 std::vector<Points2> boundaryLoops(const AlphaShape& shape) {
   std::map<Vertex, std::vector<Vertex>> out;
   for (auto e = shape.alpha_shape_edges_begin(); e != shape.alpha_shape_edges_end(); ++e) {
@@ -49,13 +72,13 @@ std::vector<Points2> boundaryLoops(const AlphaShape& shape) {
   std::vector<Points2> loops;
   for (auto& [start, targets] : out) {
     while (!targets.empty()) {
-      Points2 loop{toPoint(start)};
+      std::vector<Vertex> walk{start};
       Vertex prev = start, cur = targets.back();
       targets.pop_back();
       while (cur != start) {
-        loop.push_back(toPoint(cur));
+        walk.push_back(cur);
         auto& next = out[cur];
-        if (next.empty()) break;  // not closed (cannot happen for a regularized shape); drop below
+        if (next.empty()) break;  // not closed (cannot happen for a regularized shape); dropped below
         const Point2 back = toPoint(prev) - toPoint(cur);
         size_t pick = 0;
         for (size_t k = 1; k < next.size(); ++k)
@@ -66,7 +89,7 @@ std::vector<Points2> boundaryLoops(const AlphaShape& shape) {
         cur = next[pick];
         next.erase(next.begin() + static_cast<long>(pick));
       }
-      if (cur == start && loop.size() >= 3) loops.push_back(std::move(loop));
+      if (cur == start) splitAtRepeats(walk, loops);
     }
   }
   return loops;

@@ -11,7 +11,7 @@ namespace depth_polygon_nav {
 
 Points2 concaveHull(const Points2& input, double max_edge) {
   const Points2 points = distinctFinitePoints(input);
-  Points2 ring = convexHull(points);
+  Points2 ring = convexHullWithBoundaryPoints(points);
   if (ring.size() < 3) return ring;
   std::reverse(ring.begin(), ring.end());  // clockwise, as hullfit works: the interior is right of each edge
 

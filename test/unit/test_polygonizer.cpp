@@ -1,0 +1,136 @@
+// The ROS-free pipeline on the synthetic furnished room, and the concave hull's thesis behaviour (fig. 3.9:
+// concave hulls give back free space that convex hulls block).
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+
+#include <cmath>
+#include <memory>
+
+#include "depth_polygon_nav/core/dbscan.hpp"
+#include "depth_polygon_nav/core/hulls.hpp"
+#include "depth_polygon_nav/core/polygon_iou.hpp"
+#include "depth_polygon_nav/core/polygon_ops.hpp"
+#include "depth_polygon_nav/core/polygonizer.hpp"
+#include "depth_polygon_nav/core/synthetic_scene.hpp"
+
+using namespace depth_polygon_nav;
+using Settings = std::map<std::string, std::string>;
+
+namespace {
+template <class T>
+std::shared_ptr<T> make(const ParameterSource& params = NoParameters()) {
+  auto s = std::make_shared<T>();
+  s->initialize("test", params);
+  return s;
+}
+
+SyntheticScene furnitureOnly() {
+  SyntheticSceneParams p;
+  p.points_per_room = 6000;
+  p.walls = false;
+  p.noise_sigma = 0.005;
+  return makeSyntheticScene(p);
+}
+}  // namespace
+
+TEST(Polygonizer, FurnishedRoomGivesSimplePolygonsPerObstacle) {
+  SyntheticSceneParams params;
+  params.points_per_room = 24000;
+  const SyntheticScene scene = makeSyntheticScene(params);
+  Polygonizer polygonizer(make<DbscanClustering>(), make<ConcaveHullStrategy>());
+  const PolygonizerResult r = polygonizer.run(scene.points);
+  ASSERT_EQ(r.clustering.labels.size(), scene.points.size());
+  EXPECT_GT(r.clustering.eps, 0.0);
+  // 6 furniture pieces plus the walls (the door gap splits nothing: the walls are one chain).
+  EXPECT_GE(r.clustering.clusters, 7);
+  EXPECT_LE(r.clustering.clusters, 12);
+  for (const auto& poly : r.polygons) {
+    SCOPED_TRACE(poly.id);
+    ASSERT_GE(poly.vertices.size(), 3u);
+    EXPECT_TRUE(isSimplePolygon(poly.vertices));
+    EXPECT_GT(signedArea2(poly.vertices), 0.0);
+  }
+  EXPECT_GE(r.time_ms.cluster_ms, 0.0);
+  EXPECT_GE(r.time_ms.hull_ms, 0.0);
+  EXPECT_GE(r.time_ms.smooth_ms, 0.0);
+}
+
+TEST(Polygonizer, NonFiniteAndSmallClusters) {
+  Points2 pts(20, Point2(0, 0));
+  for (int k = 0; k < 20; ++k) pts.emplace_back(0.01 * k, 0.0);
+  for (int k = 0; k < 20; ++k) pts.emplace_back(0.0, 0.01 * k);
+  pts.emplace_back(NAN, 0.0);
+  pts.emplace_back(5.0, 5.0);  // alone: noise
+  Polygonizer polygonizer(make<DbscanClustering>(MapParameterSource(Settings{{"eps", "0.05"}, {"min_points", "2"}})),
+                          make<ConvexHullStrategy>(), SmoothingParams{}, 3);
+  const PolygonizerResult r = polygonizer.run(pts);
+  ASSERT_EQ(r.clustering.labels.size(), pts.size());
+  EXPECT_EQ(r.clustering.labels[60], -1);
+  EXPECT_EQ(r.clustering.labels[61], -1);
+  ASSERT_EQ(r.polygons.size(), 1u);
+  EXPECT_EQ(r.polygons[0].id, 0);
+  EXPECT_EQ(r.polygons[0].vertices.size(), 3u);
+
+  Polygonizer picky(make<DbscanClustering>(MapParameterSource(Settings{{"eps", "0.05"}, {"min_points", "2"}})),
+                    make<ConvexHullStrategy>(), SmoothingParams{}, 100);
+  EXPECT_TRUE(picky.run(pts).polygons.empty());
+  EXPECT_TRUE(picky.run(Points2{}).polygons.empty());
+}
+
+TEST(Polygonizer, RejectsMissingStrategy) {
+  EXPECT_THROW(Polygonizer(nullptr, make<ConvexHullStrategy>()), std::invalid_argument);
+}
+
+TEST(ConcaveHull, FollowsTheLShapedDeskAndBeatsConvexOnIoU) {
+  const SyntheticScene scene = furnitureOnly();
+  Polygonizer convex(make<DbscanClustering>(), make<ConvexHullStrategy>());
+  Polygonizer concave(make<DbscanClustering>(), make<ConcaveHullStrategy>(MapParameterSource(Settings{{"max_edge", "0.1"}})));
+  const auto rc = convex.run(scene.points), rk = concave.run(scene.points);
+  ASSERT_EQ(rc.polygons.size(), scene.furniture.size());
+  const AreaScore sc = scoreAreas(rc.polygons, scene.furniture), sk = scoreAreas(rk.polygons, scene.furniture);
+  // Furniture outlines are closed, so both hulls cover the pieces; the convex hull of the L also blocks the
+  // corner of free space it spans.
+  EXPECT_GT(sc.iou, 0.8);
+  EXPECT_GT(sk.iou, sc.iou + 0.01);
+  EXPECT_GT(sk.iou, 0.9);
+}
+
+TEST(ConcaveHull, LongMaxEdgeIsTheConvexHull) {
+  // A noisy U 1 m wide and 0.5 m deep: the notch is within reach of hullfit's distance rule (a candidate
+  // must be closer to the edge's start than the edge is long). Noise keeps most points off the convex hull,
+  // where hullfit can use them.
+  Points2 u;
+  auto jitter = [](int k) { return 0.004 * std::sin(12.9898 * k); };
+  for (int k = 0; k <= 40; ++k) {
+    u.emplace_back(jitter(k), 0.0125 * k);
+    u.emplace_back(1.0 + jitter(k + 100), 0.0125 * k);
+    u.emplace_back(0.025 * k, jitter(k + 200));
+  }
+  EXPECT_EQ(concaveHull(u, 10.0), convexHullWithBoundaryPoints(u));
+  const Points2 notched = concaveHull(u, 0.05);
+  EXPECT_TRUE(isSimplePolygon(notched));
+  EXPECT_GT(signedArea2(notched), 0.0);
+  EXPECT_LT(polygonArea(notched), 0.25 * polygonArea(convexHull(u)));  // the U's inside is given back
+  for (const auto& p : u) EXPECT_TRUE(containsPoint(notched, p, 1e-9));
+}
+
+TEST(AlphaShape, ExplicitRadiusFollowsTheU) {
+  Points2 u;
+  for (int k = 0; k <= 40; ++k) {
+    u.emplace_back(0.0, 0.025 * k);
+    u.emplace_back(1.0, 0.025 * k);
+    u.emplace_back(0.025 * k, 0.0);
+  }
+  const Points2 a = alphaShapeHull(u, 0.05);
+  ASSERT_GE(a.size(), 3u);
+  EXPECT_TRUE(isSimplePolygon(a));
+  EXPECT_GT(signedArea2(a), 0.0);
+  EXPECT_LT(polygonArea(a), 0.2 * polygonArea(convexHull(u)));
+}
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
