@@ -33,21 +33,21 @@ namespace {
 
 // Repeatedly drops vertex i when drop(prev, i, next) holds and the new edge prev->next crosses nothing.
 void dropVertices(Points2& ring, const std::function<bool(const Point2&, const Point2&, const Point2&)>& drop) {
+  double area2 = signedArea2(ring);
   bool changed = true;
   while (changed && ring.size() > 3) {
     changed = false;
     for (size_t i = 0; i < ring.size() && ring.size() > 3;) {
       const size_t n = ring.size();
       const size_t prev = (i + n - 1) % n, next = (i + 1) % n;
-      if (drop(ring[prev], ring[i], ring[next]) && !chordCrossesRing(ring, prev, next)) {
-        Points2 trial = ring;
-        trial.erase(trial.begin() + static_cast<long>(i));
-        // Area must keep its sign: a removal that folds the ring onto itself is refused.
-        if ((signedArea2(trial) > 0) == (signedArea2(ring) > 0) && signedArea2(trial) != 0.0) {
-          ring.swap(trial);
-          changed = true;
-          continue;
-        }
+      // Removing i takes the triangle (prev, i, next) off the area; the sign must stay (no folding over).
+      const double after = area2 - cross(ring[prev], ring[i], ring[next]);
+      if (drop(ring[prev], ring[i], ring[next]) && after != 0.0 && (after > 0) == (area2 > 0) &&
+          !chordCrossesRing(ring, prev, next)) {
+        ring.erase(ring.begin() + static_cast<long>(i));
+        area2 = after;
+        changed = true;
+        continue;
       }
       ++i;
     }
