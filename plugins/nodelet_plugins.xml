@@ -1,4 +1,16 @@
 <library path="lib/libdepth_polygon_nav_nodelets">
+  <class name="depth_polygon_nav/WorldModel" type="depth_polygon_nav::WorldModelNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>World model of 2D obstacle points (thesis 3.1.6): FRA or AWR updates from obstacle_points
+      and view_footprint, deduplicated and windowed around the robot; publishes world_points; ~clear, ~save,
+      ~load services.</description>
+  </class>
+  <class name="depth_polygon_nav/Polygonizer" type="depth_polygon_nav::PolygonizerNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>world_points -> clusters -> hulls -> smoothed polygons (thesis 3.1.4-3.1.6) with the
+      clustering and hull strategies named by the parameters clustering and hull; publishes polygons and
+      polygon_markers.</description>
+  </class>
   <class name="depth_polygon_nav/DepthToPoints" type="depth_polygon_nav::DepthToPointsNodelet"
          base_class_type="nodelet::Nodelet">
     <description>Depth image + camera_info -> obstacle points (PointCloud2) and view footprint in the world frame.</description>
