@@ -27,9 +27,7 @@ void AffinityPropagationClustering::onInitialize(const ParameterSource& params) 
 ClusteringResult AffinityPropagationClustering::cluster(const Points2& points) const {
   ClusteringResult result;
   result.labels.assign(points.size(), -1);
-  std::vector<size_t> idx;
-  for (size_t i = 0; i < points.size(); ++i)
-    if (isFinite(points[i])) idx.push_back(i);
+  const std::vector<size_t> idx = finiteIndices(points);
   const size_t n = idx.size();
   if (n > static_cast<size_t>(max_points_))
     throw InputError("AffinityPropagation: " + std::to_string(n) + " points is more than max_points = " +

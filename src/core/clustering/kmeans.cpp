@@ -8,6 +8,14 @@
 
 namespace depth_polygon_nav {
 
+std::vector<size_t> finiteIndices(const Points2& points) {
+  std::vector<size_t> idx;
+  idx.reserve(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+    if (isFinite(points[i])) idx.push_back(i);
+  return idx;
+}
+
 int compactLabels(std::vector<int>& labels) {
   std::vector<int> renumber;
   for (int& l : labels) {
@@ -34,9 +42,7 @@ void KMeansClustering::onInitialize(const ParameterSource& params) {
 ClusteringResult KMeansClustering::cluster(const Points2& points) const {
   ClusteringResult result;
   result.labels.assign(points.size(), -1);
-  std::vector<size_t> idx;
-  for (size_t i = 0; i < points.size(); ++i)
-    if (isFinite(points[i])) idx.push_back(i);
+  const std::vector<size_t> idx = finiteIndices(points);
   if (idx.empty()) return result;
 
   const size_t k = std::min(static_cast<size_t>(k_), idx.size());

@@ -17,6 +17,10 @@ bool onSegmentBox(const Point2& a, const Point2& b, const Point2& c) {
 }  // namespace
 
 bool segmentsIntersect(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  // Bounding boxes first: most pairs in a ring are far apart.
+  if (std::max(a.x(), b.x()) < std::min(c.x(), d.x()) || std::max(c.x(), d.x()) < std::min(a.x(), b.x()) ||
+      std::max(a.y(), b.y()) < std::min(c.y(), d.y()) || std::max(c.y(), d.y()) < std::min(a.y(), b.y()))
+    return false;
   const int o1 = orientationSign(a, b, c), o2 = orientationSign(a, b, d);
   const int o3 = orientationSign(c, d, a), o4 = orientationSign(c, d, b);
   if (o1 != o2 && o3 != o4) return true;
