@@ -5,10 +5,12 @@ bindir="$1"; out="$2"
 mkdir -p "$out"
 shopt -s nullglob
 for b in "$bindir"/bench_*; do
-  [[ -x "$b" ]] || continue
+  # Only the benchmark binaries: catkin also puts wrappers of scripts/*.py (bench_report.py) here.
+  [[ -x "$b" && "$b" != *.py ]] || continue
   name=$(basename "$b")
   echo "== $name"
   "$b" --benchmark_repetitions="${BENCH_REPETITIONS:-5}" --benchmark_report_aggregates_only=true \
        --benchmark_out="$out/$name.json" --benchmark_out_format=json ${BENCH_ARGS:-}
 done
 /usr/bin/python3 "$(dirname "$0")/bench_report.py" "$out"/*.json | tee "$out/summary.txt"
+/usr/bin/python3 "$(dirname "$0")/scaling_slope.py" "$out"/*.json | tee -a "$out/summary.txt"
