@@ -21,6 +21,9 @@ Points2 convexHullWithBoundaryPoints(const Points2& points);
 /// such point, or whose replacement would touch another edge, stays. Returned counter-clockwise.
 /// Promise: simple, and every input point inside or on the boundary (the triangle a-c-b cut away holds no
 /// point, since any point in it would have a smaller angle than c).
+/// Limitation (of the method): a cluster that encloses free space, such as all four walls of a room seen as
+/// one cluster, keeps that space inside, because no point across the opening is nearer than the edge is long;
+/// AlphaShape with an explicit alpha_radius gives such a cluster its thin outline instead.
 Points2 concaveHull(const Points2& points, double max_edge);
 
 /// Outer boundary of the regularized CGAL alpha shape with squared radius alpha_radius^2.
