@@ -5,6 +5,7 @@ bindir="$1"; out="$2"
 mkdir -p "$out"
 shopt -s nullglob
 for b in "$bindir"/bench_*; do
+  # Only the benchmark binaries: catkin also puts relays of scripts/*.py here.
   [[ -x "$b" && "$b" != *.py ]] || continue
   name=$(basename "$b")
   echo "== $name"
@@ -12,3 +13,4 @@ for b in "$bindir"/bench_*; do
        --benchmark_out="$out/$name.json" --benchmark_out_format=json ${BENCH_ARGS:-}
 done
 /usr/bin/python3 "$(dirname "$0")/benchmark_report.py" "$out"/*.json | tee "$out/summary.txt"
+/usr/bin/python3 "$(dirname "$0")/scaling_slope.py" "$out"/*.json | tee -a "$out/summary.txt"
