@@ -1,0 +1,23 @@
+// Steps every planner shares: rejecting bad requests with a status, and filling length/clearance/time.
+#pragma once
+
+#include <chrono>
+#include <optional>
+
+#include "depth_polygon_nav/core/obstacle_field.hpp"
+#include "depth_polygon_nav/strategies/planner_strategy.hpp"
+
+namespace depth_polygon_nav::planning {
+
+using Clock = std::chrono::steady_clock;
+
+PlanResult makeResult(PlanStatus status, const std::string& message = "");
+/// invalid_input for non-finite numbers or a negative radius / budget; nullopt when the request is usable.
+std::optional<PlanResult> rejectInput(const PlanRequest& request);
+/// start_in_collision / goal_in_collision, or nullopt.
+std::optional<PlanResult> rejectEndpoints(const PlanRequest& request, const ObstacleField& field);
+/// Sets length, clearance (exact, over every edge) and stats["time_ms"] since t0.
+void finishResult(PlanResult& result, const ObstacleField& field, const Point2& start, Clock::time_point t0);
+double secondsSince(Clock::time_point t0);
+
+}  // namespace depth_polygon_nav::planning

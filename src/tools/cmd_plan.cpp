@@ -1,0 +1,68 @@
+// dpn plan: one planning request from a polygons file, through a planner plugin loaded by name.
+#include <iostream>
+
+#include "depth_polygon_nav/io/json_io.hpp"
+#include "depth_polygon_nav/io/path_json.hpp"
+#include "depth_polygon_nav/ros/strategy_loader.hpp"
+#include "depth_polygon_nav/strategies/planner_strategy.hpp"
+#include "depth_polygon_nav/tools/command.hpp"
+
+namespace depth_polygon_nav::tools {
+namespace {
+
+const char* kUsage =
+    "usage: dpn plan --polygons FILE --start X,Y --goal X,Y --radius R --out FILE\n"
+    "                [--safety R2] [--planner NAME] [--time-budget S] [planner options]\n"
+    "\n"
+    "Plans a collision-free path for a disc robot of radius R among the polygons (as dpn polygonize writes\n"
+    "them) and writes {\"status\", \"length\", \"segments\", \"min_clearance\", \"time_ms\"} to --out.\n"
+    "  --planner NAME     depth_polygon_nav/TangentVisibilityPlanner (default), depth_polygon_nav/OmplPlanner,\n"
+    "                     depth_polygon_nav/GridAStar\n"
+    "  --safety R2        safeguard radius of the tangent planner (thesis 4.4.4); default: off\n"
+    "  --time-budget S    seconds (default 1)\n"
+    "planner options: --ompl-planner RRTstar|PRMstar|BITstar|InformedRRTstar|RRTConnect, --resolution M (grid),\n"
+    "  --safeguard true|false (tangent), --simplify true|false (OMPL), --margin M\n"
+    "Exit status: 0 when a path was found, 3 when planning ended with another status (the file says which).\n";
+
+const std::set<std::string> kStrategyKeys{"resolution", "margin", "max_cells", "simplify", "range", "safeguard"};
+
+int runPlan(const Args& args) {
+  std::set<std::string> known{"polygons", "start", "goal", "radius", "out", "safety", "planner", "time-budget",
+                              "ompl-planner"};
+  known.insert(kStrategyKeys.begin(), kStrategyKeys.end());
+  args.allowOnly(known);
+  PlanRequest req;
+  req.polygons = io::polygonsFromJson(io::readJson(args.str("polygons")), args.str("polygons"));
+  const auto s = args.list("start", 2), g = args.list("goal", 2);
+  req.start = Point2(s[0], s[1]);
+  req.goal = Point2(g[0], g[1]);
+  req.radius = args.num("radius");
+  if (req.radius < 0.0) throw UsageError("--radius must be >= 0");
+  req.safety_radius = args.num("safety", 0.0);
+  req.time_budget = args.num("time-budget", 1.0);
+  if (!(req.time_budget > 0.0)) throw UsageError("--time-budget must be > 0");
+  const std::string out = args.str("out");
+
+  MapParameterSource params;
+  for (const auto& k : kStrategyKeys)
+    if (args.has(k)) params.set(k, args.str(k));
+  if (args.has("ompl-planner")) params.set("planner", args.str("ompl-planner"));
+  StrategyLoader<PlannerStrategy> loader("depth_polygon_nav::PlannerStrategy");
+  auto planner = loader.create(args.str("planner", "depth_polygon_nav/TangentVisibilityPlanner"), "planner", params);
+  const PlanResult result = planner->plan(req);
+  io::writeJson(out, io::planResultToJson(result));
+  std::cout << toString(result.status);
+  if (result.status == PlanStatus::ok)
+    std::cout << " length " << result.length << " m, clearance " << result.clearance << " m, "
+              << result.path.pieces.size() << " pieces, " << result.stats.at("time_ms") << " ms";
+  else if (!result.message.empty())
+    std::cout << ": " << result.message;
+  std::cout << "\n";
+  return result.status == PlanStatus::ok ? 0 : 3;
+}
+
+}  // namespace
+
+DPN_COMMAND("plan", "plan a path among polygons (tangent visibility, OMPL or grid A*)", kUsage, runPlan);
+
+}  // namespace depth_polygon_nav::tools

@@ -1,0 +1,388 @@
+// Planner plugins: one conformance fixture every plugin passes (loaded by name through pluginlib), property
+// tests over random worlds held to the independent PathChecker, and optimality of the tangent planner.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <random>
+
+#include "depth_polygon_nav/core/path_checker.hpp"
+#include "depth_polygon_nav/core/random_world.hpp"
+#include "depth_polygon_nav/ros/strategy_loader.hpp"
+#include "depth_polygon_nav/strategies/planner_strategy.hpp"
+
+using namespace depth_polygon_nav;
+
+namespace {
+
+const char* kTangent = "depth_polygon_nav/TangentVisibilityPlanner";
+const char* kOmpl = "depth_polygon_nav/OmplPlanner";
+const char* kGrid = "depth_polygon_nav/GridAStar";
+
+StrategyLoader<PlannerStrategy>& loader() {
+  static StrategyLoader<PlannerStrategy> l("depth_polygon_nav::PlannerStrategy");
+  return l;
+}
+
+std::shared_ptr<PlannerStrategy> load(const std::string& type, std::map<std::string, std::string> params = {}) {
+  return loader().create(type, "planner", MapParameterSource(std::move(params)));
+}
+
+Polygon box(double x0, double y0, double x1, double y1, int id = 0) {
+  return Polygon{id, {Point2(x0, y0), Point2(x1, y0), Point2(x1, y1), Point2(x0, y1)}};
+}
+
+/// Asserts the checker accepts the path; returns its report.
+PathCheckReport expectValid(const PlanRequest& req, const PlanResult& res, const std::string& what) {
+  PathChecker checker(req.polygons);
+  auto rep = checker.check(res.path, req.start, req.goal, req.radius);
+  EXPECT_TRUE(rep.valid) << what << ": " << rep.problem;
+  EXPECT_NEAR(res.length, res.path.length(), 1e-9) << what;
+  return rep;
+}
+
+struct PlannerCase {
+  std::string label, type;
+  std::map<std::string, std::string> params;
+  bool proves_no_path;  ///< complete planners answer no_path; sampling ones run out of time
+  double budget;
+};
+
+class PlannerConformance : public ::testing::TestWithParam<PlannerCase> {
+ protected:
+  PlanResult run(PlanRequest req) {
+    req.time_budget = GetParam().budget;
+    auto planner = load(GetParam().type, GetParam().params);
+    return planner->plan(req);
+  }
+  static PlanRequest around() {
+    PlanRequest req;
+    req.polygons = {box(1, -1, 2, 1)};
+    req.start = Point2(0, 0);
+    req.goal = Point2(3, 0);
+    req.radius = 0.2;
+    return req;
+  }
+};
+
+TEST_P(PlannerConformance, FreeSpaceIsAStraightLine) {
+  PlanRequest req = around();
+  req.polygons.clear();
+  auto res = run(req);
+  ASSERT_EQ(res.status, PlanStatus::ok) << res.message;
+  expectValid(req, res, "free");
+  EXPECT_NEAR(res.length, 3.0, 1e-6);
+}
+
+TEST_P(PlannerConformance, GoesAroundABox) {
+  PlanRequest req = around();
+  auto res = run(req);
+  ASSERT_EQ(res.status, PlanStatus::ok) << res.message;
+  auto rep = expectValid(req, res, "box");
+  EXPECT_GE(rep.clearance, 0.2 - 1e-7);
+  // Exact optimum: tangents to the 0.2-circles at (1,+-1), (2,+-1) plus two quarter-ish arcs.
+  EXPECT_GT(res.length, 3.0);
+  EXPECT_LT(res.length, 6.0);
+}
+
+TEST_P(PlannerConformance, ClockwiseConcaveAndDegenerateObstacles) {
+  PlanRequest req;
+  // A clockwise U opening to the left, a point and a segment obstacle.
+  Polygon u{0, {Point2(1, -1), Point2(1, -0.6), Point2(2, -0.6), Point2(2, 0.6), Point2(1, 0.6), Point2(1, 1),
+                Point2(2.5, 1), Point2(2.5, -1)}};
+  std::reverse(u.vertices.begin(), u.vertices.end());
+  req.polygons = {u, Polygon{1, {Point2(3.5, 0.0)}}, Polygon{2, {Point2(4.5, -1.0), Point2(4.5, 1.0)}}};
+  req.start = Point2(1.5, 0.0);  // inside the U's mouth
+  req.goal = Point2(6.0, 0.0);
+  req.radius = 0.15;
+  auto res = run(req);
+  ASSERT_EQ(res.status, PlanStatus::ok) << res.message;
+  expectValid(req, res, "concave");
+}
+
+TEST_P(PlannerConformance, StartInCollision) {
+  PlanRequest req = around();
+  req.start = Point2(0.9, 0.0);  // 0.1 from the box, radius 0.2
+  EXPECT_EQ(run(req).status, PlanStatus::start_in_collision);
+  req.start = Point2(1.5, 0.0);  // inside
+  EXPECT_EQ(run(req).status, PlanStatus::start_in_collision);
+}
+
+TEST_P(PlannerConformance, GoalInCollision) {
+  PlanRequest req = around();
+  req.goal = Point2(1.5, 0.5);
+  EXPECT_EQ(run(req).status, PlanStatus::goal_in_collision);
+}
+
+TEST_P(PlannerConformance, InvalidInput) {
+  PlanRequest req = around();
+  req.goal = Point2(std::nan(""), 0.0);
+  EXPECT_EQ(run(req).status, PlanStatus::invalid_input);
+  req = around();
+  req.polygons[0].vertices[1].x() = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(run(req).status, PlanStatus::invalid_input);
+  req = around();
+  req.radius = -1.0;
+  EXPECT_EQ(run(req).status, PlanStatus::invalid_input);
+}
+
+TEST_P(PlannerConformance, EnclosedGoalHasNoPath) {
+  PlanRequest req;
+  // Four touching walls around the goal (segments, some clockwise boxes).
+  req.polygons = {Polygon{0, {Point2(4, -1), Point2(6, -1)}}, box(6, -1, 6.1, 1, 1), Polygon{2, {Point2(6, 1), Point2(4, 1)}},
+                  Polygon{3, {Point2(4, 1), Point2(4, -1)}}};
+  req.start = Point2(0, 0);
+  req.goal = Point2(5, 0);
+  req.radius = 0.1;
+  const auto res = run(req);
+  if (GetParam().proves_no_path) {
+    EXPECT_EQ(res.status, PlanStatus::no_path);
+  } else {
+    EXPECT_EQ(res.status, PlanStatus::timeout);
+  }
+  EXPECT_TRUE(res.path.empty());
+}
+
+TEST_P(PlannerConformance, NarrowGapIsPassedOnlyWhenWideEnough) {
+  PlanRequest req;
+  req.polygons = {box(1, 0.25, 2, 5), box(1, -5, 2, -0.25, 1)};  // gap 0.5 wide around y = 0
+  req.start = Point2(0, 0);
+  req.goal = Point2(3, 0);
+  req.radius = 0.2;
+  auto res = run(req);
+  ASSERT_EQ(res.status, PlanStatus::ok) << res.message;
+  expectValid(req, res, "gap");
+  EXPECT_LT(res.length, 3.2);  // straight through, not around the 10 m walls
+  req.radius = 0.3;  // now the gap is too narrow: the path must go around
+  res = run(req);
+  ASSERT_EQ(res.status, PlanStatus::ok) << res.message;
+  expectValid(req, res, "around");
+  EXPECT_GT(res.length, 10.0);
+}
+
+TEST_P(PlannerConformance, StartEqualsGoal) {
+  PlanRequest req = around();
+  req.goal = req.start;
+  auto res = run(req);
+  ASSERT_EQ(res.status, PlanStatus::ok);
+  EXPECT_NEAR(res.length, 0.0, 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Plugins, PlannerConformance,
+    ::testing::Values(PlannerCase{"tangent", kTangent, {}, true, 1.0},
+                      PlannerCase{"grid", kGrid, {{"resolution", "0.02"}}, true, 5.0},
+                      PlannerCase{"rrtstar", kOmpl, {{"planner", "RRTstar"}}, false, 0.2},
+                      PlannerCase{"prmstar", kOmpl, {{"planner", "PRMstar"}}, false, 0.2},
+                      PlannerCase{"bitstar", kOmpl, {{"planner", "BITstar"}}, false, 0.2},
+                      PlannerCase{"informedrrtstar", kOmpl, {{"planner", "InformedRRTstar"}}, false, 0.2},
+                      PlannerCase{"rrtconnect", kOmpl, {{"planner", "RRTConnect"}}, false, 0.2}),
+    [](const auto& info) { return info.param.label; });
+
+TEST(PlannerLoading, UnknownNamesAreClearErrors) {
+  EXPECT_THROW(load("depth_polygon_nav/NoSuchPlanner"), StrategyLoadError);
+  EXPECT_THROW(load(kOmpl, {{"planner", "RRTsharp"}}), ParameterError);
+  EXPECT_THROW(load(kGrid, {{"resolution", "0"}}), ParameterError);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Property tests over random worlds.
+
+RandomWorldOptions worldOptions(std::mt19937& rng) {
+  RandomWorldOptions o;
+  o.polygons = std::uniform_int_distribution<int>(1, 25)(rng);
+  o.extent = std::uniform_real_distribution<double>(3.0, 12.0)(rng);
+  const double r = std::uniform_real_distribution<double>(-0.1, 0.4)(rng);
+  o.radius = r < 0.0 ? 0.0 : r;
+  o.safety_radius = std::uniform_real_distribution<double>(0.0, 1.0)(rng) < 0.3 ? o.radius * 3.0 : 0.0;
+  return o;
+}
+
+TEST(TangentProperty, RandomWorldsNeverGiveACollidingPath) {
+  auto planner = load(kTangent);
+  std::mt19937 rng(12345);
+  int ok = 0, blocked_ends = 0, none = 0;
+  const int worlds = 3000;
+  for (int w = 0; w < worlds; ++w) {
+    PlanRequest req = randomWorld(worldOptions(rng), rng);
+    const PlanResult res = planner->plan(req);
+    switch (res.status) {
+      case PlanStatus::ok: {
+        ++ok;
+        PathChecker checker(req.polygons);
+        auto rep = checker.check(res.path, req.start, req.goal, req.radius);
+        ASSERT_TRUE(rep.valid) << "world " << w << ": " << rep.problem;
+        EXPECT_NEAR(res.clearance, rep.clearance, 1e-6) << w;
+        break;
+      }
+      case PlanStatus::start_in_collision:
+      case PlanStatus::goal_in_collision: ++blocked_ends; break;
+      case PlanStatus::no_path: ++none; break;
+      default: FAIL() << "world " << w << ": unexpected status " << toString(res.status) << " " << res.message;
+    }
+  }
+  EXPECT_GT(ok, worlds / 2);
+  std::cout << "ok " << ok << ", blocked start/goal " << blocked_ends << ", no path " << none << "\n";
+}
+
+TEST(TangentProperty, NeverLongerThanAFineGridAndCompleteWhereTheGridIs) {
+  auto tangent = load(kTangent);
+  auto grid = load(kGrid, {{"resolution", "0.02"}});
+  std::mt19937 rng(99);
+  int compared = 0;
+  for (int w = 0; w < 150; ++w) {
+    RandomWorldOptions o = worldOptions(rng);
+    o.safety_radius = 0.0;
+    o.extent = 5.0;
+    o.polygons = std::min(o.polygons, 12);
+    PlanRequest req = randomWorld(o, rng);
+    req.time_budget = 10.0;
+    const PlanResult t = tangent->plan(req);
+    const PlanResult g = grid->plan(req);
+    if (g.status == PlanStatus::ok) {
+      // The grid is conservative: where it finds a path, one exists, and the optimum is not longer.
+      ASSERT_EQ(t.status, PlanStatus::ok) << "world " << w << ": grid found a path of " << g.length;
+      expectValid(req, g, "grid world " + std::to_string(w));
+      EXPECT_LE(t.length, g.length + 1e-6) << "world " << w;
+      ++compared;
+    }
+    if (t.status == PlanStatus::ok) expectValid(req, t, "tangent world " + std::to_string(w));
+  }
+  EXPECT_GT(compared, 50);
+}
+
+TEST(TangentProperty, NeverLongerThanOmpl) {
+  auto tangent = load(kTangent);
+  auto rrt = load(kOmpl, {{"planner", "RRTstar"}});
+  std::mt19937 rng(4242);
+  int compared = 0;
+  for (int w = 0; w < 12; ++w) {
+    RandomWorldOptions o = worldOptions(rng);
+    o.safety_radius = 0.0;
+    PlanRequest req = randomWorld(o, rng);
+    req.time_budget = 0.3;
+    const PlanResult t = tangent->plan(req);
+    const PlanResult s = rrt->plan(req);
+    if (s.status == PlanStatus::ok) {
+      expectValid(req, s, "ompl world " + std::to_string(w));
+      ASSERT_EQ(t.status, PlanStatus::ok) << w;
+      EXPECT_LE(t.length, s.length + 1e-6) << "world " << w;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 4);
+}
+
+// r = 0: the classic visibility graph over every vertex (convex or not), built with the PathChecker alone.
+double bruteForceShortest(const PlanRequest& req) {
+  Points2 nodes{req.start, req.goal};
+  for (const auto& p : req.polygons) nodes.insert(nodes.end(), p.vertices.begin(), p.vertices.end());
+  PathChecker checker(req.polygons);
+  const size_t n = nodes.size();
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  std::vector<bool> done(n, false);
+  dist[0] = 0.0;
+  for (size_t it = 0; it < n; ++it) {
+    size_t u = n;
+    for (size_t k = 0; k < n; ++k)
+      if (!done[k] && (u == n || dist[k] < dist[u])) u = k;
+    if (u == n || !std::isfinite(dist[u])) break;
+    done[u] = true;
+    if (u == 1) break;
+    for (size_t v = 0; v < n; ++v) {
+      if (done[v]) continue;
+      const double d = (nodes[v] - nodes[u]).norm();
+      if (dist[u] + d >= dist[v]) continue;
+      Path seg;
+      seg.addSegment(nodes[u], nodes[v]);
+      if (d == 0.0 || checker.check(seg, nodes[u], nodes[v], 0.0).valid) dist[v] = dist[u] + d;
+    }
+  }
+  return dist[1];
+}
+
+TEST(TangentOptimality, ZeroRadiusMatchesBruteForceVisibilityGraph) {
+  auto planner = load(kTangent);
+  std::mt19937 rng(2024);
+  int compared = 0;
+  for (int w = 0; w < 400; ++w) {
+    RandomWorldOptions o;
+    o.polygons = std::uniform_int_distribution<int>(1, 6)(rng);
+    o.extent = 4.0;
+    o.max_vertices = 7;
+    o.radius = 0.0;
+    PlanRequest req = randomWorld(o, rng);
+    const PlanResult res = planner->plan(req);
+    if (res.status == PlanStatus::start_in_collision || res.status == PlanStatus::goal_in_collision) continue;
+    const double best = bruteForceShortest(req);
+    if (!std::isfinite(best)) {
+      EXPECT_EQ(res.status, PlanStatus::no_path) << "world " << w;
+      continue;
+    }
+    ASSERT_EQ(res.status, PlanStatus::ok) << "world " << w << ": brute force found " << best;
+    expectValid(req, res, "r=0 world " + std::to_string(w));
+    EXPECT_NEAR(res.length, best, 1e-6) << "world " << w;
+    ++compared;
+  }
+  EXPECT_GT(compared, 200);
+}
+
+TEST(TangentOptimality, KnownLengthAroundASquare) {
+  // Around the square [1,2]x[-1,1] from (0,0) to (3,0) with r = 0: via (1,1) and (2,1).
+  PlanRequest req;
+  req.polygons = {box(1, -1, 2, 1)};
+  req.start = Point2(0, 0);
+  req.goal = Point2(3, 0);
+  const auto res = load(kTangent)->plan(req);
+  ASSERT_EQ(res.status, PlanStatus::ok);
+  EXPECT_NEAR(res.length, 2.0 * std::sqrt(2.0) + 1.0, 1e-9);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Safeguard (thesis 4.4.4).
+
+TEST(TangentSafeguard, KeepsTheSafetyDistanceWhereThereIsRoom) {
+  PlanRequest req;
+  req.polygons = {box(1, -1, 2, 1)};
+  req.start = Point2(-2, 0);
+  req.goal = Point2(5, 0);
+  req.radius = 0.2;
+  auto planner = load(kTangent);
+  const auto plain = planner->plan(req);
+  req.safety_radius = 0.6;
+  const auto safe = planner->plan(req);
+  ASSERT_EQ(plain.status, PlanStatus::ok);
+  ASSERT_EQ(safe.status, PlanStatus::ok);
+  expectValid(req, safe, "safe");
+  EXPECT_NEAR(plain.clearance, 0.2, 1e-9);
+  EXPECT_NEAR(safe.clearance, 0.6, 1e-6);
+  EXPECT_GT(safe.length, plain.length);
+  bool arc_radius_seen = false;
+  for (const auto& p : safe.path.pieces)
+    if (const auto* a = std::get_if<Arc>(&p)) arc_radius_seen |= std::abs(a->radius - 0.6) < 1e-12;
+  EXPECT_TRUE(arc_radius_seen);
+}
+
+TEST(TangentSafeguard, NarrowGapUsesTheLargestClearanceThatFits) {
+  PlanRequest req;
+  req.polygons = {box(1, 0.5, 2, 6), box(1, -6, 2, -0.5, 1)};  // gap 1.0 wide
+  req.start = Point2(-1, 0);
+  req.goal = Point2(4, 0);
+  req.radius = 0.2;
+  req.safety_radius = 1.6;  // 1.6 and 0.8 do not fit next to the other wall, 0.4 does
+  const auto res = load(kTangent)->plan(req);
+  ASSERT_EQ(res.status, PlanStatus::ok);
+  auto rep = expectValid(req, res, "gap");
+  EXPECT_LT(res.length, 6.0);  // through the gap
+  EXPECT_GE(rep.clearance, 0.2 - 1e-9);
+  for (const auto& p : res.path.pieces)
+    if (const auto* a = std::get_if<Arc>(&p)) EXPECT_NEAR(a->radius, 0.4, 1e-12);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
