@@ -1,0 +1,188 @@
+// rostest client of the Planner nodelet: publishes tf (world -> base_footprint, world -> map), polygons in
+// "world" and a goal in "map"; checks the published path with the PathChecker and exercises ~plan.
+#include <geometry_msgs/TransformStamped.h>
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <mutex>
+
+#include "depth_polygon_nav/ObstaclePolygonArray.h"
+#include "depth_polygon_nav/PlanPath.h"
+#include "depth_polygon_nav/core/path_checker.hpp"
+#include "depth_polygon_nav/ros/conversions.hpp"
+#include "depth_polygon_nav/ros/planner_conversions.hpp"
+
+using namespace depth_polygon_nav;
+
+namespace {
+
+Polygons world() {
+  return {Polygon{0, {Point2(1, -1), Point2(2, -1), Point2(2, 0.5), Point2(1, 0.5)}},
+          Polygon{1, {Point2(3, -0.4), Point2(3, 1.5), Point2(4, 1.5), Point2(4, -0.4)}},  // clockwise
+          Polygon{2, {Point2(2.5, -2.5), Point2(2.5, -1.8)}}};                            // a wall segment
+}
+
+class PlannerNodeletTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    polygons_pub_ = nh_.advertise<ObstaclePolygonArray>("polygons", 1, true);
+    goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("goal", 1, true);
+    segments_sub_ = nh_.subscribe("plan_segments", 1, &PlannerNodeletTest::onSegments, this);
+    path_sub_ = nh_.subscribe("plan", 1, &PlannerNodeletTest::onPath, this);
+    markers_sub_ = nh_.subscribe("planner_markers", 1, &PlannerNodeletTest::onMarkers, this);
+    tf_timer_ = nh_.createTimer(ros::Duration(0.05), [this](const ros::TimerEvent&) { publishTf(); });
+    client_ = nh_.serviceClient<PlanPath>("planner/plan");
+    ASSERT_TRUE(client_.waitForExistence(ros::Duration(20.0)));
+  }
+
+  void publishTf() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    geometry_msgs::TransformStamped robot, map;
+    robot.header.stamp = map.header.stamp = ros::Time::now();
+    robot.header.frame_id = map.header.frame_id = "world";
+    robot.child_frame_id = "base_footprint";
+    robot.transform.translation.x = robot_.x();
+    robot.transform.translation.y = robot_.y();
+    robot.transform.rotation.w = 1.0;
+    map.child_frame_id = "map";
+    map.transform.translation.x = 1.0;  // map = world shifted by +1 m in x
+    map.transform.rotation.w = 1.0;
+    tf_.sendTransform({robot, map});
+  }
+
+  void publishWorld() {
+    std_msgs::Header h;
+    h.frame_id = "world";
+    h.stamp = ros::Time::now();
+    polygons_pub_.publish(ros_conv::toMsg(world(), h));
+  }
+
+  geometry_msgs::PoseStamped pose(const std::string& frame, double x, double y) {
+    geometry_msgs::PoseStamped p;
+    p.header.frame_id = frame;
+    p.pose.position.x = x;
+    p.pose.position.y = y;
+    p.pose.orientation.w = 1.0;
+    return p;
+  }
+
+  template <class Pred>
+  bool waitFor(Pred pred, double seconds) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (ros::ok() && ros::WallTime::now() < end) {
+      ros::spinOnce();
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (pred()) return true;
+      }
+      ros::WallDuration(0.02).sleep();
+    }
+    return false;
+  }
+
+  void onSegments(const LineArcPath::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    segments_ = *m;
+    ++segments_count_;
+  }
+  void onPath(const nav_msgs::Path::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    path_ = *m;
+  }
+  void onMarkers(const visualization_msgs::MarkerArray::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    markers_ = *m;
+  }
+
+  ros::NodeHandle nh_;
+  ros::Publisher polygons_pub_, goal_pub_;
+  ros::Subscriber segments_sub_, path_sub_, markers_sub_;
+  ros::Timer tf_timer_;
+  ros::ServiceClient client_;
+  tf2_ros::TransformBroadcaster tf_;
+  std::mutex mutex_;
+  Point2 robot_ = Point2(0.0, 0.0);
+  LineArcPath segments_;
+  int segments_count_ = 0;
+  nav_msgs::Path path_;
+  visualization_msgs::MarkerArray markers_;
+};
+
+TEST_F(PlannerNodeletTest, PublishesACollisionFreePathAndAnswersTheService) {
+  publishWorld();
+  ros::WallDuration(0.5).sleep();  // let tf reach the nodelet's buffer
+  goal_pub_.publish(pose("map", 4.0, 0.3));  // (5.0, 0.3) in world
+  ASSERT_TRUE(waitFor([&] { return segments_count_ > 0 && !segments_.pieces.empty(); }, 20.0));
+
+  PathChecker checker(world());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    EXPECT_EQ(segments_.header.frame_id, "world");
+    const Path p = ros_conv::fromMsg(segments_);
+    const auto rep = checker.check(p, Point2(0, 0), Point2(5.0, 0.3), 0.2);
+    EXPECT_TRUE(rep.valid) << rep.problem;
+    EXPECT_NEAR(segments_.length, p.length(), 1e-6);
+    ASSERT_GE(path_.poses.size(), 2u);
+    for (const auto& ps : path_.poses)
+      EXPECT_GE(checker.clearance(Point2(ps.pose.position.x, ps.pose.position.y)), 0.2 - 1e-6);
+    EXPECT_NEAR(path_.poses.back().pose.position.x, 5.0, 1e-6);
+    EXPECT_NEAR(path_.poses.back().pose.position.y, 0.3, 1e-6);
+    bool circles = false;
+    for (const auto& m : markers_.markers) circles |= m.ns == "grown_circles" && !m.points.empty();
+    EXPECT_TRUE(circles);
+  }
+
+  // Service: start from tf, another planner by name.
+  PlanPath srv;
+  srv.request.goal = pose("world", 5.0, 0.3);
+  srv.request.planner = "depth_polygon_nav/GridAStar";
+  ASSERT_TRUE(client_.call(srv));
+  EXPECT_EQ(srv.response.status, "ok") << srv.response.message;
+  const auto rep = checker.check(ros_conv::fromMsg(srv.response.segments), Point2(0, 0), Point2(5.0, 0.3), 0.2);
+  EXPECT_TRUE(rep.valid) << rep.problem;
+
+  // Explicit start inside an obstacle.
+  srv.request.planner = "";
+  srv.request.start = pose("world", 1.5, 0.0);
+  ASSERT_TRUE(client_.call(srv));
+  EXPECT_EQ(srv.response.status, "start_in_collision");
+  EXPECT_TRUE(srv.response.segments.pieces.empty());
+
+  // Goal in an unknown frame, unknown planner: defined answers, the nodelet keeps running.
+  srv.request.start = pose("", 0, 0);
+  srv.request.goal = pose("no_such_frame", 1, 1);
+  ASSERT_TRUE(client_.call(srv));
+  EXPECT_EQ(srv.response.status, "invalid_input");
+  srv.request.goal = pose("world", 5.0, 0.3);
+  srv.request.planner = "depth_polygon_nav/NoSuchPlanner";
+  ASSERT_TRUE(client_.call(srv));
+  EXPECT_EQ(srv.response.status, "invalid_input");
+  EXPECT_NE(srv.response.message.find("NoSuchPlanner"), std::string::npos);
+
+  // The robot drives into an obstacle: replanning on new polygons reports it and publishes an empty path.
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    robot_ = Point2(1.5, -0.5);
+  }
+  ros::WallDuration(0.5).sleep();
+  const int before = segments_count_;
+  publishWorld();
+  ASSERT_TRUE(waitFor([&] { return segments_count_ > before; }, 10.0));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    EXPECT_TRUE(segments_.pieces.empty());
+  }
+  srv.request.planner = "";
+  ASSERT_TRUE(client_.call(srv));
+  EXPECT_EQ(srv.response.status, "start_in_collision");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "planner_nodelet_test");
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}
