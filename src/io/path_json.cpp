@@ -23,16 +23,26 @@ double readNumber(const json& j, const char* key, const std::string& what) {
 }
 }  // namespace
 
-json pathToJson(const Path& path) {
-  json segs = json::array();
+nlohmann::ordered_json pathToJson(const Path& path) {
+  using ojson = nlohmann::ordered_json;
+  auto xy = [](const Point2& p) { return ojson::array({p.x(), p.y()}); };
+  ojson segs = ojson::array();
   for (const auto& piece : path.pieces) {
+    ojson j;
     if (const auto* s = std::get_if<Segment>(&piece)) {
-      segs.push_back({{"type", "line"}, {"from", xy(s->from)}, {"to", xy(s->to)}});
+      j["type"] = "line";
+      j["from"] = xy(s->from);
+      j["to"] = xy(s->to);
     } else {
       const auto& a = std::get<Arc>(piece);
-      segs.push_back({{"type", "arc"}, {"center", xy(a.center)}, {"radius", a.radius}, {"from", xy(a.from)},
-                      {"to", xy(a.to)}, {"ccw", a.ccw}});
+      j["type"] = "arc";
+      j["center"] = xy(a.center);
+      j["radius"] = a.radius;
+      j["from"] = xy(a.from);
+      j["to"] = xy(a.to);
+      j["ccw"] = a.ccw;
     }
+    segs.push_back(j);
   }
   return segs;
 }
@@ -61,12 +71,14 @@ Path pathFromJson(const json& segments, const std::string& what) {
   return path;
 }
 
-json planResultToJson(const PlanResult& r) {
-  return {{"status", toString(r.status)},
-          {"length", r.length},
-          {"segments", pathToJson(r.path)},
-          {"min_clearance", r.status == PlanStatus::ok ? json(r.clearance) : json(nullptr)},
-          {"time_ms", r.stats.count("time_ms") ? r.stats.at("time_ms") : 0.0}};
+nlohmann::ordered_json planResultToJson(const PlanResult& r) {
+  nlohmann::ordered_json j;
+  j["status"] = toString(r.status);
+  j["length"] = r.length;
+  j["segments"] = pathToJson(r.path);
+  j["min_clearance"] = r.status == PlanStatus::ok ? nlohmann::ordered_json(r.clearance) : nlohmann::ordered_json(nullptr);
+  j["time_ms"] = r.stats.count("time_ms") ? r.stats.at("time_ms") : 0.0;
+  return j;
 }
 
 json scenarioToJson(const Scenario& s) {

@@ -50,7 +50,7 @@ int runPlan(const Args& args) {
   StrategyLoader<PlannerStrategy> loader("depth_polygon_nav::PlannerStrategy");
   auto planner = loader.create(args.str("planner", "depth_polygon_nav/TangentVisibilityPlanner"), "planner", params);
   const PlanResult result = planner->plan(req);
-  io::writeJson(out, io::planResultToJson(result));
+  io::writeTextAtomically(out, io::planResultToJson(result).dump(2) + "\n");
   std::cout << toString(result.status);
   if (result.status == PlanStatus::ok)
     std::cout << " length " << result.length << " m, clearance " << result.clearance << " m, "

@@ -180,6 +180,43 @@ INSTANTIATE_TEST_SUITE_P(
                       PlannerCase{"rrtconnect", kOmpl, {{"planner", "RRTConnect"}}, false, 0.2}),
     [](const auto& info) { return info.param.label; });
 
+TEST_P(PlannerConformance, AdversarialInputsGiveStatusesNotCrashes) {
+  std::vector<PlanRequest> cases;
+  PlanRequest base = around();
+  PlanRequest r = base;
+  r.polygons.push_back(Polygon{7, {}});  // no vertices
+  r.polygons.push_back(Polygon{8, {Point2(0, 2), Point2(0, 2), Point2(0, 2)}});  // one point, repeated
+  cases.push_back(r);
+  r = base;  // self-intersecting bow tie
+  r.polygons = {Polygon{0, {Point2(1, -1), Point2(2, 1), Point2(2, -1), Point2(1, 1)}}};
+  cases.push_back(r);
+  r = base;  // many collinear vertices and a zero-area ring
+  Polygon line{0, {}};
+  for (int k = 0; k <= 20; ++k) line.vertices.emplace_back(1.5, -1.0 + 0.1 * k);
+  r.polygons = {line, Polygon{1, {Point2(2.5, 1), Point2(2.5, 2), Point2(2.5, 1.5)}}};
+  cases.push_back(r);
+  r = base;  // start exactly at the robot radius from the box
+  r.start = Point2(0.8, 0.0);
+  cases.push_back(r);
+  r = base;  // the robot covers everything
+  r.radius = 10.0;
+  cases.push_back(r);
+  r = base;  // far-away coordinates
+  r.start = Point2(-1e5, 0.0);
+  r.goal = Point2(1e5, 3.0);
+  cases.push_back(r);
+  for (size_t k = 0; k < cases.size(); ++k) {
+    const PlanResult res = run(cases[k]);
+    if (res.status == PlanStatus::ok) expectValid(cases[k], res, "adversarial case " + std::to_string(k));
+    EXPECT_TRUE(res.status == PlanStatus::ok || res.status == PlanStatus::start_in_collision ||
+                res.status == PlanStatus::invalid_input || res.status == PlanStatus::timeout)
+        << k << ": " << toString(res.status) << " " << res.message;
+  }
+  EXPECT_EQ(run(cases[0]).status, PlanStatus::ok);
+  EXPECT_EQ(run(cases[3]).status, PlanStatus::ok);
+  EXPECT_EQ(run(cases[4]).status, PlanStatus::start_in_collision);
+}
+
 TEST(PlannerLoading, UnknownNamesAreClearErrors) {
   EXPECT_THROW(load("depth_polygon_nav/NoSuchPlanner"), StrategyLoadError);
   EXPECT_THROW(load(kOmpl, {{"planner", "RRTsharp"}}), ParameterError);
@@ -376,8 +413,11 @@ TEST(TangentSafeguard, NarrowGapUsesTheLargestClearanceThatFits) {
   auto rep = expectValid(req, res, "gap");
   EXPECT_LT(res.length, 6.0);  // through the gap
   EXPECT_GE(rep.clearance, 0.2 - 1e-9);
-  for (const auto& p : res.path.pieces)
-    if (const auto* a = std::get_if<Arc>(&p)) EXPECT_NEAR(a->radius, 0.4, 1e-12);
+  for (const auto& p : res.path.pieces) {
+    if (const auto* a = std::get_if<Arc>(&p)) {
+      EXPECT_NEAR(a->radius, 0.4, 1e-12);
+    }
+  }
 }
 
 }  // namespace

@@ -14,10 +14,11 @@
 
 namespace depth_polygon_nav::io {
 
-nlohmann::json pathToJson(const Path& path);
+/// Ordered as documented above (type first), so files read the way the format is written down.
+nlohmann::ordered_json pathToJson(const Path& path);
 /// Reads a "segments" array; malformed entries raise FileError naming `what`.
 Path pathFromJson(const nlohmann::json& segments, const std::string& what = "segments");
-nlohmann::json planResultToJson(const PlanResult& result);
+nlohmann::ordered_json planResultToJson(const PlanResult& result);
 
 struct Scenario {
   std::string name;

@@ -1,0 +1,17 @@
+# Planner nodelet (depth_polygon_nav/Planner) defaults; load into the nodelet's private namespace.
+planner: depth_polygon_nav/TangentVisibilityPlanner
+robot_radius: 0.2        # m, the disc the robot is planned as
+safety_radius: 0.5       # m, safeguard r' of the tangent planner (thesis 4.4.4); <= robot_radius turns it off
+time_budget: 1.0         # s
+path_spacing: 0.05       # m between poses of the published nav_msgs/Path
+robot_frame: base_footprint
+tf_timeout: 0.2          # s
+show_graph: false        # publish the examined tangent graph in planner_markers
+TangentVisibilityPlanner:
+  safeguard: true
+GridAStar:
+  resolution: 0.05       # m
+  margin: 1.0            # m around the problem
+OmplPlanner:
+  planner: RRTstar       # RRTstar, PRMstar, BITstar, InformedRRTstar, RRTConnect
+  simplify: true

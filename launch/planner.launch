@@ -1,0 +1,11 @@
+<launch>
+  <!-- The Planner nodelet. Give `manager` to load it into a running nodelet manager (the pipeline's). -->
+  <arg name="manager" default="planner_manager"/>
+  <arg name="start_manager" default="true"/>
+  <arg name="goal_topic" default="/move_base_simple/goal"/>
+  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
+  <node pkg="nodelet" type="nodelet" name="planner" args="load depth_polygon_nav/Planner $(arg manager)" output="screen">
+    <rosparam command="load" file="$(find depth_polygon_nav)/config/planner.yaml"/>
+    <remap from="goal" to="$(arg goal_topic)"/>
+  </node>
+</launch>
