@@ -67,33 +67,35 @@ void rasterize(Grid& g, const ObstacleField& field, double inflate) {
 }  // namespace
 
 PlanResult GridAStarPlanner::plan(const PlanRequest& req) const {
-  const auto t0 = planning::Clock::now();
-  if (auto bad = planning::rejectInput(req)) return *bad;
-  const ObstacleField field(req.polygons, req.radius, {req.start, req.goal});
-  if (auto bad = planning::rejectEndpoints(req, field)) return *bad;
+  return planning::runPlanner(req, [&](const ObstacleField& field, planning::Clock::time_point t0, PlanResult& result) {
+    search(req, field, t0, result);
+  });
+}
 
+void GridAStarPlanner::search(const PlanRequest& req, const ObstacleField& field, std::chrono::steady_clock::time_point t0,
+                              PlanResult& result) const {
   Grid g;
   g.h = resolution_;
   const Point2 pad = Point2::Constant(margin_ + req.radius + 2.0 * g.h);
   g.origin = field.bounds().min - pad;
   const Point2 size = field.bounds().max + pad - g.origin;
   const double cells = std::ceil(size.x() / g.h) * std::ceil(size.y() / g.h);
-  if (cells > max_cells_)
-    return planning::makeResult(PlanStatus::invalid_input, "grid of " + std::to_string(static_cast<long long>(cells)) +
-                                                               " cells exceeds max_cells");
+  if (cells > max_cells_) {
+    result = planning::makeResult(PlanStatus::invalid_input,
+                                  "grid of " + std::to_string(static_cast<long long>(cells)) + " cells exceeds max_cells");
+    return;
+  }
   g.nx = static_cast<int>(std::ceil(size.x() / g.h));
   g.ny = static_cast<int>(std::ceil(size.y() / g.h));
   g.occupied.assign(static_cast<size_t>(g.nx) * g.ny, 0);
   rasterize(g, field, req.radius + g.h * std::sqrt(0.5));
 
-  PlanResult result;
   result.stats["cells"] = cells;
-  if ((req.start - req.goal).norm() <= 1e-12 || field.segmentFree(req.start, req.goal, req.radius)) {
+  if (field.segmentFree(req.start, req.goal, req.radius)) {
     // Straight line is the shortest path; the grid cannot do better.
     result.status = PlanStatus::ok;
     result.path.addSegment(req.start, req.goal);
-    planning::finishResult(result, field, req.start, t0);
-    return result;
+    return;
   }
   // Start and goal join the grid through nearby free cells they see directly.
   auto connectors = [&](const Point2& p) {
@@ -174,8 +176,6 @@ PlanResult GridAStarPlanner::plan(const PlanRequest& req) const {
   } else {
     result.message = "time budget exhausted";
   }
-  planning::finishResult(result, field, req.start, t0);
-  return result;
 }
 
 }  // namespace depth_polygon_nav

@@ -96,33 +96,40 @@ int ObstacleField::cellY(double y) const {
   return std::clamp(static_cast<int>(std::floor((y - origin_.y()) / cell_)), 0, ny_ - 1);
 }
 
-template <class F>
-bool ObstacleField::forEdgesInBox(const Point2& lo, const Point2& hi, F&& f) const {
-  if (++query_ == 0) {
+void ObstacleField::beginQuery() const {
+  if (++query_ == 0) {  // the counter wrapped: forget every old mark
     std::fill(stamp_.begin(), stamp_.end(), 0u);
     query_ = 1;
   }
+}
+
+// Calls f once per query for each edge of cell (i, j); false when f asked to stop.
+template <class F>
+bool ObstacleField::visitCell(int i, int j, F& f) const {
+  const int c = j * nx_ + i;
+  for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+    const int e = cell_edges_[k];
+    if (stamp_[e] == query_) continue;
+    stamp_[e] = query_;
+    if (!f(e)) return false;
+  }
+  return true;
+}
+
+template <class F>
+bool ObstacleField::forEdgesInBox(const Point2& lo, const Point2& hi, F&& f) const {
+  beginQuery();
   const int i0 = cellX(lo.x()), i1 = cellX(hi.x()), j0 = cellY(lo.y()), j1 = cellY(hi.y());
   for (int j = j0; j <= j1; ++j)
-    for (int i = i0; i <= i1; ++i) {
-      const int c = j * nx_ + i;
-      for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-        const int e = cell_edges_[k];
-        if (stamp_[e] == query_) continue;
-        stamp_[e] = query_;
-        if (!f(e)) return false;
-      }
-    }
+    for (int i = i0; i <= i1; ++i)
+      if (!visitCell(i, j, f)) return false;
   return true;
 }
 
 // Visits the edges of every cell the segment passes through, column by column.
 template <class F>
 bool ObstacleField::forEdgesNearSegment(const Point2& a, const Point2& b, F&& f) const {
-  if (++query_ == 0) {
-    std::fill(stamp_.begin(), stamp_.end(), 0u);
-    query_ = 1;
-  }
+  beginQuery();
   const Point2 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
   const Point2 top = origin_ + cell_ * Point2(nx_, ny_);
   if (hi.x() < origin_.x() || hi.y() < origin_.y() || lo.x() > top.x() || lo.y() > top.y()) return true;
@@ -138,15 +145,8 @@ bool ObstacleField::forEdgesNearSegment(const Point2& a, const Point2& b, F&& f)
       ylo = std::max(lo.y(), std::min(ys, ye) - slack);
       yhi = std::min(hi.y(), std::max(ys, ye) + slack);
     }
-    for (int j = cellY(ylo), j1 = cellY(yhi); j <= j1; ++j) {
-      const int c = j * nx_ + i;
-      for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-        const int e = cell_edges_[k];
-        if (stamp_[e] == query_) continue;
-        stamp_[e] = query_;
-        if (!f(e)) return false;
-      }
-    }
+    for (int j = cellY(ylo), j1 = cellY(yhi); j <= j1; ++j)
+      if (!visitCell(i, j, f)) return false;
   }
   return true;
 }

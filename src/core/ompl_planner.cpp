@@ -107,17 +107,12 @@ void OmplPlanner::onInitialize(const ParameterSource& params) {
 }
 
 PlanResult OmplPlanner::plan(const PlanRequest& req) const {
-  const auto t0 = planning::Clock::now();
-  if (auto bad = planning::rejectInput(req)) return *bad;
-  const ObstacleField field(req.polygons, req.radius, {req.start, req.goal});
-  if (auto bad = planning::rejectEndpoints(req, field)) return *bad;
+  return planning::runPlanner(req, [&](const ObstacleField& field, planning::Clock::time_point, PlanResult& result) {
+    search(req, field, result);
+  });
+}
 
-  PlanResult result;
-  if ((req.start - req.goal).norm() <= 1e-12) {
-    result.status = PlanStatus::ok;
-    planning::finishResult(result, field, req.start, t0);
-    return result;
-  }
+void OmplPlanner::search(const PlanRequest& req, const ObstacleField& field, PlanResult& result) const {
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
   const double pad = margin_ + 2.0 * req.radius;
@@ -153,8 +148,6 @@ PlanResult OmplPlanner::plan(const PlanRequest& req) const {
   }
   result.stats["motion_checks_valid"] = static_cast<double>(si->getMotionValidator()->getValidMotionCount());
   result.stats["motion_checks_invalid"] = static_cast<double>(si->getMotionValidator()->getInvalidMotionCount());
-  planning::finishResult(result, field, req.start, t0);
-  return result;
 }
 
 }  // namespace depth_polygon_nav

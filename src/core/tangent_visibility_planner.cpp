@@ -310,36 +310,26 @@ void TangentVisibilityPlanner::onInitialize(const ParameterSource& params) {
 }
 
 PlanResult TangentVisibilityPlanner::plan(const PlanRequest& req) const {
-  const auto t0 = planning::Clock::now();
-  if (auto bad = planning::rejectInput(req)) return *bad;
-  const ObstacleField field(req.polygons, req.radius, {req.start, req.goal});
-  if (auto bad = planning::rejectEndpoints(req, field)) return *bad;
-
-  PlanResult result;
-  const std::vector<VertexCircle> base = convexVertexCircles(field);
-  const bool grow = safeguard_ && req.safety_radius > req.radius + kEps;
-  for (int attempt = grow ? 0 : 1; attempt < 2; ++attempt) {
-    std::vector<VertexCircle> circles = base;
-    std::vector<double> radii;
-    for (const auto& c : circles)
-      radii.push_back(attempt == 0 ? safeguardRadius(c, field, req.radius, req.safety_radius) : req.radius);
-    setRadii(circles, radii, field, req.radius);
-    result = PlanResult();
-    if (req.collect_debug)
-      for (const auto& c : circles) result.circles.push_back({c.c, c.rho});
-    if ((req.start - req.goal).norm() <= 1e-12) {
-      result.status = PlanStatus::ok;
-      break;
+  return planning::runPlanner(req, [&](const ObstacleField& field, planning::Clock::time_point t0, PlanResult& result) {
+    const std::vector<VertexCircle> base = convexVertexCircles(field);
+    const bool grow = safeguard_ && req.safety_radius > req.radius + kEps;
+    for (int attempt = grow ? 0 : 1; attempt < 2; ++attempt) {
+      std::vector<VertexCircle> circles = base;
+      std::vector<double> radii;
+      for (const auto& c : circles)
+        radii.push_back(attempt == 0 ? safeguardRadius(c, field, req.radius, req.safety_radius) : req.radius);
+      setRadii(circles, radii, field, req.radius);
+      result = PlanResult();
+      if (req.collect_debug)
+        for (const auto& c : circles) result.circles.push_back({c.c, c.rho});
+      TangentSearch search(field, std::move(circles), req, t0);
+      result.status = search.run(result);
+      result.stats["safeguard"] = attempt == 0 ? 1.0 : 0.0;
+      if (result.status != PlanStatus::no_path) break;
     }
-    TangentSearch search(field, std::move(circles), req, t0);
-    result.status = search.run(result);
-    result.stats["safeguard"] = attempt == 0 ? 1.0 : 0.0;
-    if (result.status != PlanStatus::no_path) break;
-  }
-  if (result.status == PlanStatus::no_path) result.message = "no collision-free path between start and goal";
-  if (result.status == PlanStatus::timeout) result.message = "time budget exhausted";
-  planning::finishResult(result, field, req.start, t0);
-  return result;
+    if (result.status == PlanStatus::no_path) result.message = "no collision-free path between start and goal";
+    if (result.status == PlanStatus::timeout) result.message = "time budget exhausted";
+  });
 }
 
 }  // namespace depth_polygon_nav

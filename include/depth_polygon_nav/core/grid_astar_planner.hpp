@@ -3,6 +3,9 @@
 // centres are collision-free for radius r), and 8-connected A* finds the shortest cell path.
 #pragma once
 
+#include <chrono>
+
+#include "depth_polygon_nav/core/obstacle_field.hpp"
 #include "depth_polygon_nav/strategies/planner_strategy.hpp"
 
 namespace depth_polygon_nav {
@@ -18,6 +21,9 @@ class GridAStarPlanner : public PlannerStrategy {
   void onInitialize(const ParameterSource& params) override;
 
  private:
+  void search(const PlanRequest& req, const ObstacleField& field, std::chrono::steady_clock::time_point t0,
+              PlanResult& result) const;
+
   double resolution_ = 0.05;
   double margin_ = 1.0;
   double max_cells_ = 2e7;

@@ -64,6 +64,9 @@ class ObstacleField {
   static constexpr double kTolerance = 1e-9;
 
  private:
+  void beginQuery() const;
+  template <class F>
+  bool visitCell(int i, int j, F& f) const;
   template <class F>
   bool forEdgesNearSegment(const Point2& a, const Point2& b, F&& f) const;
   template <class F>

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "depth_polygon_nav/core/obstacle_field.hpp"
 #include "depth_polygon_nav/strategies/planner_strategy.hpp"
 
 namespace depth_polygon_nav {
@@ -22,6 +23,8 @@ class OmplPlanner : public PlannerStrategy {
   void onInitialize(const ParameterSource& params) override;
 
  private:
+  void search(const PlanRequest& req, const ObstacleField& field, PlanResult& result) const;
+
   std::string planner_ = "RRTstar";
   bool simplify_ = true;
   double margin_ = 1.0;
