@@ -81,6 +81,8 @@ void runPlanner(benchmark::State& state, const PlannerStrategy& planner, PlanReq
   state.counters["length"] = res.length;
   state.counters["clearance"] = res.clearance;
   state.counters["vertices"] = static_cast<double>(vertexCount(req));
+  for (const char* k : {"circles", "states_closed", "entries_pushed", "segment_checks"})
+    if (res.stats.count(k)) state.counters[k] = res.stats.at(k);
 }
 
 const PlanRequest& thesis() {
@@ -124,15 +126,15 @@ void BM_Scaling__ours(benchmark::State& s) {
 
 BENCHMARK(BM_ThesisMap__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ThesisMap__grid_astar)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ThesisMap__ompl_rrtstar)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_ThesisMap__ompl_informedrrtstar)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_ThesisMap__ompl_bitstar)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_ThesisMap__ompl_prmstar)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_ThesisMap__ompl_rrtconnect)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_ThesisMap__ompl_rrtstar)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ThesisMap__ompl_informedrrtstar)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ThesisMap__ompl_bitstar)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ThesisMap__ompl_prmstar)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ThesisMap__ompl_rrtconnect)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Vertices1000__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Vertices1000__grid_astar)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Vertices1000__ompl_rrtstar)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_Vertices1000__ompl_bitstar)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Vertices1000__ompl_rrtstar)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Vertices1000__ompl_bitstar)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Scaling__ours)->Arg(100)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)->Arg(4000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

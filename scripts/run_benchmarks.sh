@@ -5,7 +5,7 @@ bindir="$1"; out="$2"
 mkdir -p "$out"
 shopt -s nullglob
 for b in "$bindir"/bench_*; do
-  [[ -x "$b" ]] || continue
+  [[ -x "$b" && "$b" != *.py ]] || continue  # catkin puts relays of scripts/*.py (bench_report.py) here too
   name=$(basename "$b")
   echo "== $name"
   "$b" --benchmark_repetitions="${BENCH_REPETITIONS:-5}" --benchmark_report_aggregates_only=true \

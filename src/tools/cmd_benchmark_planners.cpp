@@ -175,7 +175,33 @@ int runBenchmarkPlanners(const Args& args) {
   }
   const fs::path parent = fs::path(out).parent_path();
   if (!parent.empty()) fs::create_directories(parent);
-  nlohmann::json report{{"time_budget_s", budget}, {"repeat", repeat}, {"results", rows}};
+  // Per planner: success rate, median time, and length relative to "ours" where both found a path.
+  nlohmann::json summary = nlohmann::json::array();
+  std::cout << "\n" << std::left << std::setw(22) << "planner" << "success  median ms  length/ours\n";
+  for (const auto& spec : specs) {
+    std::vector<double> times, ratios;
+    int ok = 0;
+    for (const auto& row : rows) {
+      if (row["planner"] != spec.label) continue;
+      times.push_back(row["time_ms"].get<double>());
+      if (!row["success"].get<bool>()) continue;
+      ++ok;
+      for (const auto& ours : rows)
+        if (ours["planner"] == "ours" && ours["scenario"] == row["scenario"] && ours["success"].get<bool>() &&
+            ours["length"].get<double>() > 0.0)
+          ratios.push_back(row["length"].get<double>() / ours["length"].get<double>());
+    }
+    std::sort(times.begin(), times.end());
+    const double median = times.empty() ? 0.0 : times[times.size() / 2];
+    double mean_ratio = 0.0;
+    for (double r : ratios) mean_ratio += r / static_cast<double>(ratios.size());
+    summary.push_back({{"planner", spec.label}, {"success", ok}, {"runs", times.size()}, {"median_time_ms", median},
+                       {"mean_length_over_ours", ratios.empty() ? nlohmann::json(nullptr) : nlohmann::json(mean_ratio)}});
+    std::cout << std::left << std::setw(22) << spec.label << std::right << std::setw(3) << ok << "/" << std::left
+              << std::setw(5) << times.size() << std::right << std::fixed << std::setprecision(3) << std::setw(10)
+              << median << std::setw(12) << (ratios.empty() ? 0.0 : mean_ratio) << "\n" << std::defaultfloat;
+  }
+  nlohmann::json report{{"time_budget_s", budget}, {"repeat", repeat}, {"results", rows}, {"summary", summary}};
   io::writeJson(out + ".json", report);
   io::writeTextAtomically(out + ".csv", csv.str());
   std::cout << "wrote " << out << ".json, " << out << ".csv\n";
