@@ -154,7 +154,9 @@ TEST_P(PlannerConformance, NarrowGapIsPassedOnlyWhenWideEnough) {
   ASSERT_EQ(res.status, PlanStatus::ok) << res.message;
   expectValid(req, res, "gap");
   // Complete planners go straight through; a sampling planner may find the long way round first.
-  if (GetParam().proves_no_path) EXPECT_LT(res.length, 3.2);
+  if (GetParam().proves_no_path) {
+    EXPECT_LT(res.length, 3.2);
+  }
   req.radius = 0.3;  // now the gap is too narrow: the path must go around
   res = run(req);
   ASSERT_EQ(res.status, PlanStatus::ok) << res.message;
@@ -364,6 +366,121 @@ TEST(TangentOptimality, ZeroRadiusMatchesBruteForceVisibilityGraph) {
     ++compared;
   }
   EXPECT_GT(compared, 200);
+}
+
+// r > 0: a plain graph over every tangent point of circles of radius r around every vertex (convex or not):
+// all four common tangents of every pair, the tangents from start and goal, and the arcs between neighbouring
+// tangent points on each circle, every edge kept only when the PathChecker accepts it. No cones, no turning
+// directions, no lazy checks: its shortest path is the optimum the planner must reach.
+double bruteForceDiscShortest(const PlanRequest& req) {
+  const double r = req.radius;
+  Points2 centers;
+  for (const auto& p : req.polygons) centers.insert(centers.end(), p.vertices.begin(), p.vertices.end());
+  Points2 nodes{req.start, req.goal};
+  std::vector<std::vector<std::pair<int, double>>> adj(2);
+  std::vector<std::vector<int>> on_circle(centers.size());
+  PathChecker checker(req.polygons);
+  auto addNode = [&](const Point2& p, int circle) {
+    nodes.push_back(p);
+    adj.emplace_back();
+    if (circle >= 0) on_circle[circle].push_back(static_cast<int>(nodes.size()) - 1);
+    return static_cast<int>(nodes.size()) - 1;
+  };
+  auto tryEdge = [&](int a, int b) {
+    Path seg;
+    seg.addSegment(nodes[a], nodes[b]);
+    if (!checker.check(seg, nodes[a], nodes[b], r).valid) return;
+    const double d = (nodes[b] - nodes[a]).norm();
+    adj[a].push_back({b, d});
+    adj[b].push_back({a, d});
+  };
+  // Tangent points of the line touching circle (c1, r1) and (c2, r2) on sides s1, s2 (see the planner).
+  auto tangent = [&](const Point2& c1, double r1, int s1, const Point2& c2, double r2, int s2, Point2& p1, Point2& p2) {
+    const Point2 d = c2 - c1;
+    const double dist = d.norm();
+    if (dist < 1e-12) return false;
+    const double sinb = -(s2 * r2 - s1 * r1) / dist;
+    if (std::abs(sinb) > 1.0) return false;
+    const double cosb = std::sqrt(1.0 - sinb * sinb);
+    const Point2 w = d / dist, u(cosb * w.x() - sinb * w.y(), sinb * w.x() + cosb * w.y()), left(-u.y(), u.x());
+    p1 = c1 - s1 * r1 * left;
+    p2 = c2 - s2 * r2 * left;
+    return true;
+  };
+  tryEdge(0, 1);
+  for (size_t i = 0; i < centers.size(); ++i) {
+    for (int end = 0; end < 2; ++end)
+      for (int s = -1; s <= 1; s += 2) {
+        Point2 p1, p2;
+        if (!tangent(nodes[end], 0.0, 1, centers[i], r, s, p1, p2)) continue;
+        const int b = addNode(p2, static_cast<int>(i));
+        tryEdge(end, b);
+      }
+    for (size_t j = i + 1; j < centers.size(); ++j)
+      for (int s1 = -1; s1 <= 1; s1 += 2)
+        for (int s2 = -1; s2 <= 1; s2 += 2) {
+          Point2 p1, p2;
+          if (!tangent(centers[i], r, s1, centers[j], r, s2, p1, p2)) continue;
+          const int a = addNode(p1, static_cast<int>(i)), b = addNode(p2, static_cast<int>(j));
+          tryEdge(a, b);
+        }
+  }
+  for (size_t i = 0; i < centers.size(); ++i) {
+    auto& pts = on_circle[i];
+    auto angle = [&](int n) { return std::atan2(nodes[n].y() - centers[i].y(), nodes[n].x() - centers[i].x()); };
+    std::sort(pts.begin(), pts.end(), [&](int a, int b) { return angle(a) < angle(b); });
+    for (size_t k = 0; k < pts.size() && pts.size() > 1; ++k) {
+      const int a = pts[k], b = pts[(k + 1) % pts.size()];
+      Arc arc{centers[i], r, nodes[a], nodes[b], true};
+      Path p;
+      p.addArc(arc);
+      if (!p.empty() && !checker.check(p, nodes[a], nodes[b], r).valid) continue;
+      adj[a].push_back({b, arc.length()});
+      adj[b].push_back({a, arc.length()});
+    }
+  }
+  std::vector<double> dist(nodes.size(), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  dist[0] = 0.0;
+  open.push({0.0, 0});
+  while (!open.empty()) {
+    const auto [d, u] = open.top();
+    open.pop();
+    if (d > dist[u]) continue;
+    if (u == 1) return d;
+    for (const auto& [v, w] : adj[u])
+      if (d + w < dist[v]) {
+        dist[v] = d + w;
+        open.push({dist[v], v});
+      }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+TEST(TangentOptimality, PositiveRadiusMatchesBruteForceTangentGraph) {
+  auto planner = load(kTangent);
+  std::mt19937 rng(77);
+  int compared = 0;
+  for (int w = 0; w < 120; ++w) {
+    RandomWorldOptions o;
+    o.polygons = std::uniform_int_distribution<int>(1, 5)(rng);
+    o.extent = 4.0;
+    o.max_vertices = 6;
+    o.radius = std::uniform_real_distribution<double>(0.05, 0.3)(rng);
+    PlanRequest req = randomWorld(o, rng);
+    const PlanResult res = planner->plan(req);
+    if (res.status == PlanStatus::start_in_collision || res.status == PlanStatus::goal_in_collision) continue;
+    const double best = bruteForceDiscShortest(req);
+    if (!std::isfinite(best)) {
+      EXPECT_EQ(res.status, PlanStatus::no_path) << "world " << w;
+      continue;
+    }
+    ASSERT_EQ(res.status, PlanStatus::ok) << "world " << w << ": brute force found " << best;
+    EXPECT_NEAR(res.length, best, 1e-6) << "world " << w;
+    ++compared;
+  }
+  EXPECT_GT(compared, 60);
 }
 
 TEST(TangentOptimality, KnownLengthAroundASquare) {
