@@ -494,6 +494,26 @@ TEST(TangentOptimality, KnownLengthAroundASquare) {
   EXPECT_NEAR(res.length, 2.0 * std::sqrt(2.0) + 1.0, 1e-9);
 }
 
+TEST(TangentBudget, ATinyBudgetEndsInTimeout) {
+  std::mt19937 rng(5);
+  RandomWorldOptions o;
+  o.polygons = 300;
+  o.extent = 50.0;
+  o.radius = 0.2;
+  PlanRequest req = randomWorld(o, rng);
+  req.start = Point2(-1, -1);
+  req.goal = Point2(51, 51);
+  auto planner = load(kTangent);
+  req.time_budget = 1e-7;
+  const auto fast = planner->plan(req);
+  EXPECT_EQ(fast.status, PlanStatus::timeout) << toString(fast.status);
+  EXPECT_TRUE(fast.path.empty());
+  req.time_budget = 10.0;
+  const auto full = planner->plan(req);
+  ASSERT_EQ(full.status, PlanStatus::ok);
+  expectValid(req, full, "budget");
+}
+
 // ---------------------------------------------------------------------------------------------------------
 // Safeguard (thesis 4.4.4).
 
