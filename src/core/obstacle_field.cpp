@@ -216,15 +216,31 @@ bool ObstacleField::arcFree(const ArcSpan& arc, double r) const {
   return ok && !insideAny(arc.pointAt(0.5 * arc.sweep));
 }
 
+namespace {
+/// Distance between two axis-aligned boxes: a lower bound of the distance between anything inside them.
+double boxGap(const Point2& lo1, const Point2& hi1, const Point2& lo2, const Point2& hi2) {
+  const double dx = std::max({0.0, lo2.x() - hi1.x(), lo1.x() - hi2.x()});
+  const double dy = std::max({0.0, lo2.y() - hi1.y(), lo1.y() - hi2.y()});
+  return std::hypot(dx, dy);
+}
+}  // namespace
+
 double ObstacleField::clearance(const PathPiece& piece) const {
   double d = std::numeric_limits<double>::infinity();
+  // Every edge is looked at, but the exact distance only where the boxes can beat the best so far.
+  auto scan = [&](const Point2& lo, const Point2& hi, auto&& exact) {
+    for (const auto& e : edges_)
+      if (boxGap(lo, hi, e.a.cwiseMin(e.b), e.a.cwiseMax(e.b)) < d) d = std::min(d, exact(e));
+  };
   if (const auto* s = std::get_if<Segment>(&piece)) {
     if (insideAny(0.5 * (s->from + s->to))) return 0.0;
-    for (const auto& e : edges_) d = std::min(d, segmentSegmentDistance(s->from, s->to, e.a, e.b));
+    scan(s->from.cwiseMin(s->to), s->from.cwiseMax(s->to),
+         [&](const Edge& e) { return segmentSegmentDistance(s->from, s->to, e.a, e.b); });
   } else {
     const ArcSpan span = ArcSpan::fromArc(std::get<Arc>(piece));
     if (insideAny(span.pointAt(0.5 * span.sweep))) return 0.0;
-    for (const auto& e : edges_) d = std::min(d, arcSegmentDistance(span, e.a, e.b));
+    const Point2 ext = Point2::Constant(span.radius);
+    scan(span.center - ext, span.center + ext, [&](const Edge& e) { return arcSegmentDistance(span, e.a, e.b); });
   }
   return d;
 }

@@ -8,6 +8,10 @@ namespace depth_polygon_nav {
 
 double wrapTwoPi(double a) {
   const double two_pi = 2.0 * M_PI;
+  // Differences of two atan2 angles need at most one turn; fmod only for anything wider.
+  if (a < 0.0 && a >= -two_pi) a += two_pi;
+  if (a >= two_pi && a < 2.0 * two_pi) a -= two_pi;
+  if (a >= 0.0 && a < two_pi) return a;
   a = std::fmod(a, two_pi);
   if (a < 0.0) a += two_pi;
   return a >= two_pi ? 0.0 : a;
