@@ -19,4 +19,8 @@
          base_class_type="nodelet::Nodelet">
     <description>Broadcasts the robot's pan/tilt head on tf: base_footprint -> base_link -> ptu -> camera.</description>
   </class>
+  <class name="depth_polygon_nav/Planner" type="depth_polygon_nav::PlannerNodelet" base_class_type="nodelet::Nodelet">
+    <description>Plans line/arc paths on the latest obstacle polygons (planner plugin by name), replanning on
+      new polygons and goals; publishes plan, plan_segments, planner_markers; service ~plan.</description>
+  </class>
 </library>
