@@ -26,36 +26,6 @@ bool ArcSpan::containsAngle(double angle, double tol) const {
   return d <= sweep + tol || d >= 2.0 * M_PI - tol;
 }
 
-double pointSegmentDistance(const Point2& p, const Point2& a, const Point2& b) {
-  const Point2 ab = b - a;
-  const double l2 = ab.squaredNorm();
-  if (l2 <= 0.0) return (p - a).norm();
-  const double t = std::clamp((p - a).dot(ab) / l2, 0.0, 1.0);
-  return (p - (a + t * ab)).norm();
-}
-
-namespace {
-int orientation(const Point2& a, const Point2& b, const Point2& c) {
-  const double v = cross(a, b, c);
-  return v > 0.0 ? 1 : (v < 0.0 ? -1 : 0);
-}
-bool onSegment(const Point2& a, const Point2& b, const Point2& p) {
-  return std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) && std::min(a.y(), b.y()) <= p.y() &&
-         p.y() <= std::max(a.y(), b.y());
-}
-}  // namespace
-
-bool segmentsIntersect(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
-  const int o1 = orientation(a, b, c), o2 = orientation(a, b, d);
-  const int o3 = orientation(c, d, a), o4 = orientation(c, d, b);
-  if (o1 != o2 && o3 != o4) return true;
-  if (o1 == 0 && onSegment(a, b, c)) return true;
-  if (o2 == 0 && onSegment(a, b, d)) return true;
-  if (o3 == 0 && onSegment(c, d, a)) return true;
-  if (o4 == 0 && onSegment(c, d, b)) return true;
-  return false;
-}
-
 double segmentSegmentDistance(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
   if (segmentsIntersect(a, b, c, d)) return 0.0;
   return std::min(std::min(pointSegmentDistance(a, c, d), pointSegmentDistance(b, c, d)),

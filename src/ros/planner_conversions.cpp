@@ -46,7 +46,7 @@ Path fromMsg(const LineArcPath& msg) {
     if (p.type == LineArcPiece::LINE)
       path.pieces.emplace_back(Segment{point(p.from), point(p.to)});
     else if (p.type == LineArcPiece::ARC)
-      path.pieces.emplace_back(Arc{point(p.center), p.radius, point(p.from), point(p.to), p.ccw});
+      path.pieces.emplace_back(Arc{point(p.center), p.radius, point(p.from), point(p.to), p.ccw != 0});
     else
       throw std::invalid_argument("path piece of unknown type " + std::to_string(p.type));
   }

@@ -4,6 +4,7 @@
 
 #include "depth_polygon_nav/core/geometry.hpp"
 #include "depth_polygon_nav/core/path.hpp"
+#include "depth_polygon_nav/core/polygon_ops.hpp"  // pointSegmentDistance, segmentsIntersect
 
 namespace depth_polygon_nav {
 
@@ -23,9 +24,6 @@ struct ArcSpan {
   bool containsAngle(double angle, double tol = 1e-12) const;
 };
 
-double pointSegmentDistance(const Point2& p, const Point2& a, const Point2& b);
-/// True when the closed segments ab and cd share a point.
-bool segmentsIntersect(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 double segmentSegmentDistance(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 double pointArcDistance(const Point2& p, const ArcSpan& arc);
 double arcSegmentDistance(const ArcSpan& arc, const Point2& a, const Point2& b);
