@@ -1,6 +1,6 @@
 # Planner nodelet (depth_polygon_nav/Planner) defaults; load into the nodelet's private namespace.
 planner: depth_polygon_nav/TangentVisibilityPlanner
-robot_radius: 0.2        # m, the disc the robot is planned as
+robot_radius: 0.25       # m, the disc the robot is planned as (Pioneer P3-DX)
 safety_radius: 0.5       # m, safeguard r' of the tangent planner (thesis 4.4.4); <= robot_radius turns it off
 time_budget: 1.0         # s
 path_spacing: 0.05       # m between poses of the published nav_msgs/Path

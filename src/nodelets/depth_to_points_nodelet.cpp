@@ -99,14 +99,9 @@ class DepthToPointsNodelet : public nodelet::Nodelet {
   /// The projector caches per-pixel rays; rebuild it only when the intrinsics change.
   const DepthProjector& projectorFor(const sensor_msgs::CameraInfo& info) {
     CameraModel camera = ros_conv::toCameraModel(info);
-    if (!projector_ || !sameIntrinsics(projector_->camera(), camera))
+    if (!projector_ || !projector_->camera().sameIntrinsics(camera))
       projector_ = std::make_unique<DepthProjector>(camera, params_);  // throws InputError on bad intrinsics
     return *projector_;
-  }
-
-  static bool sameIntrinsics(const CameraModel& a, const CameraModel& b) {
-    return a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy && a.cx == b.cx &&
-           a.cy == b.cy && a.D == b.D && a.distortion_model == b.distortion_model;
   }
 
   std::string world_frame_;

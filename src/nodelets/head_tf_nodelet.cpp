@@ -4,14 +4,10 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
-#include <sensor_msgs/JointState.h>
-#include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
-#include <cmath>
-#include <memory>
-
+#include "depth_polygon_nav/ros/head_transforms.hpp"
 #include "depth_polygon_nav/ros/robot_geometry_params.hpp"
 
 namespace depth_polygon_nav {
@@ -26,59 +22,35 @@ class HeadTfNodelet : public nodelet::Nodelet {
       NODELET_ERROR("HeadTf: bad robot geometry parameter (%s); using the defaults", e.what());
       geometry_ = RobotGeometry();
     }
-    pnh.param<std::string>("footprint_frame", footprint_frame_, "base_footprint");
-    pnh.param<std::string>("base_frame", base_frame_, "base_link");
-    pnh.param<std::string>("ptu_base_frame", ptu_base_frame_, "ptu_base");
-    pnh.param<std::string>("ptu_frame", ptu_frame_, "ptu_link");
-    pnh.param<std::string>("camera_frame", camera_frame_, "camera_link");
-    pnh.param<std::string>("optical_frame", optical_frame_, "camera_depth_optical_frame");
-    pnh.param<std::string>("pan_joint", pan_joint_, "ptu_pan");
-    pnh.param<std::string>("tilt_joint", tilt_joint_, "ptu_tilt");
-
-    ros::Time now = ros::Time::now();
-    std::vector<geometry_msgs::TransformStamped> fixed = {
-        stamped(geometry_.baseFootprintToBaseLink(), footprint_frame_, base_frame_, now),
-        stamped(geometry_.baseLinkToPtuBase(), base_frame_, ptu_base_frame_, now),
-        stamped(geometry_.ptuLinkToCameraLink(), ptu_frame_, camera_frame_, now),
-        stamped(RobotGeometry::cameraLinkToOptical(), camera_frame_, optical_frame_, now)};
-    static_broadcaster_.sendTransform(fixed);
+    ros_conv::HeadFrames& f = frames_;
+    pnh.param("footprint_frame", f.footprint, f.footprint);
+    pnh.param("base_frame", f.base, f.base);
+    pnh.param("ptu_base_frame", f.ptu_base, f.ptu_base);
+    pnh.param("ptu_frame", f.ptu, f.ptu);
+    pnh.param("camera_frame", f.camera, f.camera);
+    pnh.param("optical_frame", f.optical, f.optical);
+    pnh.param("pan_joint", f.pan_joint, f.pan_joint);
+    pnh.param("tilt_joint", f.tilt_joint, f.tilt_joint);
+    static_broadcaster_.sendTransform(ros_conv::headStaticTransforms(geometry_, frames_, ros::Time::now()));
     joints_sub_ = getNodeHandle().subscribe("joint_states", 20, &HeadTfNodelet::onJoints, this);
   }
 
-  static geometry_msgs::TransformStamped stamped(const Eigen::Isometry3d& t, const std::string& parent,
-                                                 const std::string& child, const ros::Time& stamp) {
-    geometry_msgs::TransformStamped m = tf2::eigenToTransform(t);
-    m.header.frame_id = parent;
-    m.header.stamp = stamp;
-    m.child_frame_id = child;
-    return m;
-  }
-
   void onJoints(const sensor_msgs::JointState::ConstPtr& msg) {
-    int pan_i = -1, tilt_i = -1;
-    for (size_t i = 0; i < msg->name.size(); ++i) {
-      if (msg->name[i] == pan_joint_) pan_i = static_cast<int>(i);
-      if (msg->name[i] == tilt_joint_) tilt_i = static_cast<int>(i);
-    }
-    if (pan_i < 0 && tilt_i < 0) return;  // another mechanism's joints on the same topic
-    auto position = [&](int i, double last) {
-      return i >= 0 && static_cast<size_t>(i) < msg->position.size() ? msg->position[i] : last;
-    };
-    const double pan = position(pan_i, pan_), tilt = position(tilt_i, tilt_);
-    if (!std::isfinite(pan) || !std::isfinite(tilt)) {
-      NODELET_ERROR_THROTTLE(5.0, "HeadTf: joint state with non-finite pan/tilt ignored");
+    try {
+      const auto joints = ros_conv::readPanTilt(*msg, frames_, joints_);
+      if (!joints) return;  // another mechanism's joints on the same topic
+      joints_ = *joints;
+    } catch (const std::invalid_argument& e) {
+      NODELET_ERROR_THROTTLE(5.0, "HeadTf: %s, ignored", e.what());
       return;
     }
-    pan_ = pan;
-    tilt_ = tilt;
-    broadcaster_.sendTransform(stamped(geometry_.ptuBaseToPtuLink(pan_, tilt_), ptu_base_frame_, ptu_frame_,
-                                       msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp));
+    const ros::Time stamp = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
+    broadcaster_.sendTransform(ros_conv::headJointTransform(geometry_, frames_, joints_, stamp));
   }
 
   RobotGeometry geometry_;
-  std::string footprint_frame_, base_frame_, ptu_base_frame_, ptu_frame_, camera_frame_, optical_frame_;
-  std::string pan_joint_, tilt_joint_;
-  double pan_ = 0.0, tilt_ = 0.0;
+  ros_conv::HeadFrames frames_;
+  ros_conv::PanTilt joints_;
   tf2_ros::StaticTransformBroadcaster static_broadcaster_;
   tf2_ros::TransformBroadcaster broadcaster_;
   ros::Subscriber joints_sub_;

@@ -5,6 +5,7 @@
 //   parameters (private): clustering, hull (pluginlib names), clustering_ns / hull_ns (the strategies'
 //   parameter namespaces, by default the class name in snake case: ~dbscan/eps, ~concave_hull/max_edge),
 //   smoothing/{min_vertex_distance, collinear_tolerance, douglas_peucker_tolerance}, min_cluster_size,
+//   max_polygon_extent (m; larger clusters are hulled per tile of that size, 0 = never),
 //   max_rate (Hz: at most this many runs per second; a run happens only when a new cloud arrived).
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
@@ -44,7 +45,8 @@ class PolygonizerNodelet : public nodelet::Nodelet {
       if (min_cluster_size < 1)
         throw ParameterError("min_cluster_size: must be >= 1, got " + std::to_string(min_cluster_size));
       polygonizer_ = std::make_unique<Polygonizer>(clustering, hull, smoothing,
-                                                   static_cast<size_t>(min_cluster_size));
+                                                   static_cast<size_t>(min_cluster_size),
+                                                   pnh.param("max_polygon_extent", 1.5));
     } catch (const std::exception& e) {
       NODELET_ERROR("cannot set up the polygonizer (%s); it stays inactive", e.what());
       return;

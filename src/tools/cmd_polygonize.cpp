@@ -12,7 +12,7 @@ namespace depth_polygon_nav::tools {
 namespace {
 
 int runPolygonize(const Args& args) {
-  std::set<std::string> known{"points", "out", "clustering", "hull", "min-polygon-points"};
+  std::set<std::string> known{"points", "out", "clustering", "hull", "min-polygon-points", "max-extent"};
   known.insert(clusteringOptions().begin(), clusteringOptions().end());
   known.insert(hullAndSmoothingOptions().begin(), hullAndSmoothingOptions().end());
   args.allowOnly(known);
@@ -29,7 +29,8 @@ int runPolygonize(const Args& args) {
       clustering_loader.create(args.str("clustering", "DBSCAN"), "clustering",
                                strategyParameters(args, clusteringOptions())),
       hull_loader.create(args.str("hull", "ConcaveHull"), "hull", hull_and_smoothing),
-      SmoothingParams::fromParameters(hull_and_smoothing), static_cast<size_t>(min_points));
+      SmoothingParams::fromParameters(hull_and_smoothing), static_cast<size_t>(min_points),
+      args.num("max-extent", 0.0));
   const PolygonizerResult result = polygonizer.run(points);
 
   nlohmann::json out{{"frame", input.is_object() ? input.value("frame", "world") : "world"},
@@ -58,7 +59,8 @@ DPN_COMMAND("polygonize", "points file -> obstacle polygons (cluster, hull, smoo
                         "  --clustering NAME      clustering plugin (default DBSCAN)\n"
                         "  --hull NAME            hull plugin: ConvexHull, ConcaveHull (default), AlphaShape\n"
                         "  --min-polygon-points N clusters with fewer points get no polygon (default 3)\n"
-                        "polygons are counter-clockwise; id = cluster label.\n") +
+                        "  --max-extent M         hull clusters larger than M metres per M x M tile (default 0 = off)\n"
+                        "polygons are counter-clockwise, numbered from 0.\n") +
                 kClusteringOptionsHelp + kHullOptionsHelp,
             runPolygonize);
 

@@ -7,6 +7,7 @@
 #include "depth_polygon_nav/core/robot_geometry.hpp"
 #include "depth_polygon_nav/io/camera_io.hpp"
 #include "depth_polygon_nav/io/json_io.hpp"
+#include "depth_polygon_nav/io/world_file.hpp"
 #include "depth_polygon_nav/tools/command.hpp"
 
 namespace depth_polygon_nav::tools {
@@ -23,7 +24,8 @@ Projects one depth image into 2D obstacle points of the world frame (metres).
   --h-min/--h-max  height band kept as obstacles, exclusive (default 0.05 / 1.5 m)
   --min-range/--max-range  depths kept (default 0.5 / 3.5 m)
   --out          {"frame": "world", "points": [[x, y], ...], "counts": {...}, "footprint": [[x, y], ...],
-                  "time_ms": T}
+                  "view_footprint": {...}, "time_ms": T}; footprint is the view footprint's outline,
+                  view_footprint the footprint itself as `dpn world-model --frames DIR` reads it
 )";
 
 int runProject(const Args& args) {
@@ -55,6 +57,7 @@ int runProject(const Args& args) {
   j["points"] = io::pointsToJson(result.points);
   j["counts"] = {{"pixels", result.counts.pixels}, {"valid", result.counts.valid}, {"in_band", result.counts.in_band}};
   j["footprint"] = io::pointsToJson(result.footprint.outline());
+  j["view_footprint"] = io::footprintToJson(result.footprint);  // what `dpn world-model --frames` reads
   j["time_ms"] = ms;
   io::writeJson(out_path, j);
   std::cout << "projected " << result.counts.pixels << " pixels: " << result.counts.valid << " valid, "

@@ -7,17 +7,14 @@
 #include <cmath>
 
 #include "depth_polygon_nav/core/robot_geometry.hpp"
+#include "depth_polygon_nav/ros/head_transforms.hpp"
 
 using namespace depth_polygon_nav;
 
 namespace {
 
 geometry_msgs::TransformStamped stamped(const Eigen::Isometry3d& t, const std::string& parent, const std::string& child) {
-  geometry_msgs::TransformStamped m = tf2::eigenToTransform(t);
-  m.header.frame_id = parent;
-  m.header.stamp = ros::Time(10.0);
-  m.child_frame_id = child;
-  return m;
+  return ros_conv::stampedTransform(t, parent, child, ros::Time(10.0));
 }
 
 struct ThesisPose {
@@ -39,12 +36,10 @@ TEST_P(HeadChain, MatchesThesisEquations) {
   world_T_footprint.translation() = Eigen::Vector3d(q.x, q.y, 0);
   world_T_footprint.linear() = Eigen::AngleAxisd(q.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   buffer.setTransform(stamped(world_T_footprint, "world", "base_footprint"), "test");
-  buffer.setTransform(stamped(g.baseFootprintToBaseLink(), "base_footprint", "base_link"), "test", true);
-  buffer.setTransform(stamped(g.baseLinkToPtuBase(), "base_link", "ptu_base"), "test", true);
-  buffer.setTransform(stamped(g.ptuBaseToPtuLink(q.pan, q.tilt), "ptu_base", "ptu_link"), "test");
-  buffer.setTransform(stamped(g.ptuLinkToCameraLink(), "ptu_link", "camera_link"), "test", true);
-  buffer.setTransform(stamped(RobotGeometry::cameraLinkToOptical(), "camera_link", "camera_depth_optical_frame"),
-                      "test", true);
+  // Exactly what the HeadTf nodelet broadcasts.
+  const ros_conv::HeadFrames frames;
+  for (const auto& t : ros_conv::headStaticTransforms(g, frames, ros::Time(10.0))) buffer.setTransform(t, "test", true);
+  buffer.setTransform(ros_conv::headJointTransform(g, frames, {q.pan, q.tilt}, ros::Time(10.0)), "test");
   // optical <- world: P^c = R P^w + T, the form of eq. 5.5.
   const Eigen::Isometry3d camera_T_world =
       tf2::transformToEigen(buffer.lookupTransform("camera_depth_optical_frame", "world", ros::Time(10.0)));

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <memory>
+#include <Eigen/Geometry>
 
 #include "depth_polygon_nav/core/dbscan.hpp"
 #include "depth_polygon_nav/core/hulls.hpp"
@@ -133,4 +134,46 @@ TEST(AlphaShape, ExplicitRadiusFollowsTheU) {
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
+}
+
+TEST(Polygonizer, TilingKeepsTheRoomInsideTheWallsFree) {
+  // Walls of a 6 x 5 m room with a door gap: one cluster. Its single hull covers the room, robot and all;
+  // hulled per 1 m tile, the pieces follow the walls and leave the middle free, and still cover the walls.
+  SyntheticSceneParams params;
+  params.points_per_room = 12000;
+  params.noise_sigma = 0.005;
+  const SyntheticScene scene = makeSyntheticScene(params);
+  Eigen::AlignedBox2d box;
+  for (const auto& p : scene.points) box.extend(p);
+  const Point2 centre = box.center();
+  auto coveringCentre = [&](const Polygons& polys) {
+    size_t n = 0;
+    for (const auto& poly : polys) n += (poly.vertices.size() >= 3 && containsPoint(poly.vertices, centre)) ? 1 : 0;
+    return n;
+  };
+  const Polygonizer whole(make<DbscanClustering>(), make<ConvexHullStrategy>());
+  EXPECT_GE(coveringCentre(whole.run(scene.points).polygons), 1u);
+
+  const Polygonizer tiled(make<DbscanClustering>(), make<ConvexHullStrategy>(), SmoothingParams(), 3, 1.0);
+  const PolygonizerResult r = tiled.run(scene.points);
+  EXPECT_EQ(coveringCentre(r.polygons), 0u);
+  for (size_t i = 0; i < r.polygons.size(); ++i) EXPECT_EQ(r.polygons[i].id, static_cast<int>(i));
+  // Every clustered point lies in (or on) one of the tile hulls, give or take what smoothing shaves off
+  // (vertices within min_vertex_distance or collinear_tolerance of their neighbours).
+  size_t outside = 0;
+  for (size_t i = 0; i < scene.points.size(); ++i) {
+    if (r.clustering.labels[i] < 0) continue;
+    bool inside = false;
+    for (const auto& poly : r.polygons) {
+      constexpr double kShaved = 0.011;
+      inside = poly.vertices.size() >= 3 ? containsPoint(poly.vertices, scene.points[i], kShaved)
+                                         : pointSegmentDistance(scene.points[i], poly.vertices.front(),
+                                                                poly.vertices.back()) < kShaved;
+      if (inside) break;
+    }
+    outside += inside ? 0 : 1;
+  }
+  EXPECT_EQ(outside, 0u);
+  EXPECT_THROW(Polygonizer(make<DbscanClustering>(), make<ConvexHullStrategy>(), SmoothingParams(), 3, -1.0),
+               std::invalid_argument);
 }

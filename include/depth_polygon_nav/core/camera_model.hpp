@@ -26,6 +26,12 @@ struct CameraModel {
   /// Throws InputError for a zero or non-finite focal length, a non-positive size, an unknown model.
   void validate() const;
 
+  /// Same size, K and distortion: a projector built for one serves the other.
+  bool sameIntrinsics(const CameraModel& o) const {
+    return width == o.width && height == o.height && fx == o.fx && fy == o.fy && cx == o.cx && cy == o.cy &&
+           distortion_model == o.distortion_model && D == o.D;
+  }
+
   /// The Kinect depth camera the thesis used: 640x480 with a 57 x 43 degree field of view.
   static CameraModel kinect(int width = 640, int height = 480, double hfov_deg = 57.0, double vfov_deg = 43.0);
 };

@@ -1,6 +1,10 @@
 #include "depth_polygon_nav/core/polygonizer.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
 #include <chrono>
 #include <stdexcept>
 
@@ -15,13 +19,33 @@ double msSince(Clock::time_point t0) {
 
 Polygonizer::Polygonizer(std::shared_ptr<const ClusteringStrategy> clustering,
                          std::shared_ptr<const HullStrategy> hull, SmoothingParams smoothing,
-                         size_t min_cluster_size)
+                         size_t min_cluster_size, double max_extent)
     : clustering_(std::move(clustering)),
       hull_(std::move(hull)),
       smoothing_(smoothing),
-      min_cluster_size_(min_cluster_size) {
+      min_cluster_size_(min_cluster_size),
+      max_extent_(max_extent) {
   if (!clustering_ || !hull_) throw std::invalid_argument("Polygonizer needs a clustering and a hull strategy");
+  if (!(std::isfinite(max_extent_) && max_extent_ >= 0.0))
+    throw std::invalid_argument("max_extent must be >= 0 (0 = no tiling), got " + std::to_string(max_extent_));
   smoothing_.validate();
+}
+
+std::vector<Points2> Polygonizer::tiles(const Points2& cluster) const {
+  Eigen::AlignedBox2d box;
+  for (const auto& p : cluster) box.extend(p);
+  if (max_extent_ <= 0.0 || box.sizes().maxCoeff() <= max_extent_) return {cluster};
+  // Square tiles anchored at the box corner; neighbouring tiles' hulls meet within one point spacing,
+  // so the pieces still block what the whole cluster blocked, without closing off the space it encloses.
+  std::map<std::pair<long, long>, Points2> by_tile;
+  for (const auto& p : cluster) {
+    const Point2 rel = (p - box.min()) / max_extent_;
+    by_tile[{static_cast<long>(std::floor(rel.x())), static_cast<long>(std::floor(rel.y()))}].push_back(p);
+  }
+  std::vector<Points2> out;
+  out.reserve(by_tile.size());
+  for (auto& [key, pts] : by_tile) out.push_back(std::move(pts));
+  return out;
 }
 
 PolygonizerResult Polygonizer::run(const Points2& points) const {
@@ -55,9 +79,11 @@ PolygonizerResult Polygonizer::run(const Points2& points) const {
   t0 = Clock::now();
   for (size_t c = 0; c < members.size(); ++c) {
     if (members[c].size() < min_cluster_size_ || members[c].empty()) continue;
-    Polygon poly = hull_->hull(members[c]);
-    poly.id = static_cast<int>(c);
-    result.polygons.push_back(std::move(poly));
+    for (const Points2& part : tiles(members[c])) {
+      Polygon poly = hull_->hull(part);
+      poly.id = static_cast<int>(result.polygons.size());
+      result.polygons.push_back(std::move(poly));
+    }
   }
   result.time_ms.hull_ms = msSince(t0);
 

@@ -1,0 +1,42 @@
+// The sensor head's transforms as tf messages: what the HeadTf nodelet broadcasts, and what offline tools
+// feed a tf2::BufferCore when they replay a bag without it.
+#pragma once
+
+#include <geometry_msgs/TransformStamped.h>
+#include <sensor_msgs/JointState.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "depth_polygon_nav/core/robot_geometry.hpp"
+
+namespace depth_polygon_nav::ros_conv {
+
+struct HeadFrames {
+  std::string footprint = "base_footprint", base = "base_link", ptu_base = "ptu_base", ptu = "ptu_link",
+              camera = "camera_link", optical = "camera_depth_optical_frame";
+  std::string pan_joint = "ptu_pan", tilt_joint = "ptu_tilt";
+};
+
+geometry_msgs::TransformStamped stampedTransform(const Eigen::Isometry3d& t, const std::string& parent,
+                                                 const std::string& child, const ros::Time& stamp);
+
+/// The fixed parts: footprint -> base -> ptu_base, ptu -> camera -> optical.
+std::vector<geometry_msgs::TransformStamped> headStaticTransforms(const RobotGeometry& geometry,
+                                                                  const HeadFrames& frames, const ros::Time& stamp);
+
+struct PanTilt {
+  double pan = 0.0, tilt = 0.0;  ///< rad, as reported (REP-103 signs, tilt without the offset)
+};
+
+/// The pan/tilt readings of a joint state; a joint the message does not carry keeps its `last` value.
+/// nullopt when the message carries neither joint (another mechanism's joints on the same topic).
+/// Throws std::invalid_argument for a non-finite reading.
+std::optional<PanTilt> readPanTilt(const sensor_msgs::JointState& msg, const HeadFrames& frames, PanTilt last);
+
+/// ptu_base -> ptu_link for the readings, stamped `stamp`.
+geometry_msgs::TransformStamped headJointTransform(const RobotGeometry& geometry, const HeadFrames& frames,
+                                                   const PanTilt& joints, const ros::Time& stamp);
+
+}  // namespace depth_polygon_nav::ros_conv

@@ -1,0 +1,49 @@
+#include "depth_polygon_nav/ros/head_transforms.hpp"
+
+#include <tf2_eigen/tf2_eigen.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace depth_polygon_nav::ros_conv {
+
+geometry_msgs::TransformStamped stampedTransform(const Eigen::Isometry3d& t, const std::string& parent,
+                                                 const std::string& child, const ros::Time& stamp) {
+  geometry_msgs::TransformStamped m = tf2::eigenToTransform(t);
+  m.header.frame_id = parent;
+  m.header.stamp = stamp;
+  m.child_frame_id = child;
+  return m;
+}
+
+std::vector<geometry_msgs::TransformStamped> headStaticTransforms(const RobotGeometry& g, const HeadFrames& f,
+                                                                  const ros::Time& stamp) {
+  return {stampedTransform(g.baseFootprintToBaseLink(), f.footprint, f.base, stamp),
+          stampedTransform(g.baseLinkToPtuBase(), f.base, f.ptu_base, stamp),
+          stampedTransform(g.ptuLinkToCameraLink(), f.ptu, f.camera, stamp),
+          stampedTransform(RobotGeometry::cameraLinkToOptical(), f.camera, f.optical, stamp)};
+}
+
+std::optional<PanTilt> readPanTilt(const sensor_msgs::JointState& msg, const HeadFrames& f, PanTilt last) {
+  bool found = false;
+  for (size_t i = 0; i < msg.name.size() && i < msg.position.size(); ++i) {
+    if (msg.name[i] == f.pan_joint) {
+      last.pan = msg.position[i];
+      found = true;
+    } else if (msg.name[i] == f.tilt_joint) {
+      last.tilt = msg.position[i];
+      found = true;
+    }
+  }
+  if (!found) return std::nullopt;
+  if (!std::isfinite(last.pan) || !std::isfinite(last.tilt))
+    throw std::invalid_argument("joint state with a non-finite pan/tilt reading");
+  return last;
+}
+
+geometry_msgs::TransformStamped headJointTransform(const RobotGeometry& g, const HeadFrames& f, const PanTilt& j,
+                                                   const ros::Time& stamp) {
+  return stampedTransform(g.ptuBaseToPtuLink(j.pan, j.tilt), f.ptu_base, f.ptu, stamp);
+}
+
+}  // namespace depth_polygon_nav::ros_conv

@@ -1,0 +1,150 @@
+// dpn project-bag: the depth front end over a recorded bag, offline. Reads the depth images, camera infos,
+// tf and pan/tilt joint states a robot (or `dpn simulate`) records, puts the head transforms the HeadTf
+// nodelet would broadcast next to the recorded tf, and writes what DepthToPoints would publish:
+// /obstacle_points and /view_footprint, one pair per depth frame, for `dpn world-model --frames`.
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/JointState.h>
+#include <tf2/buffer_core.h>
+#include <tf2/exceptions.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "depth_polygon_nav/core/depth_projection.hpp"
+#include "depth_polygon_nav/io/json_io.hpp"
+#include "depth_polygon_nav/ros/conversions.hpp"
+#include "depth_polygon_nav/ros/head_transforms.hpp"
+#include "depth_polygon_nav/tools/command.hpp"
+
+namespace depth_polygon_nav::tools {
+namespace {
+
+const char* kUsage =
+    R"(usage: dpn project-bag --bag IN.bag --out OUT.bag [--first N] [--h-min H] [--h-max H]
+                       [--min-range R] [--max-range R] [--depth-topic T] [--info-topic T]
+                       [--world-frame F]
+
+Runs the depth front end (HeadTf + DepthToPoints) over a recorded bag offline and writes
+/obstacle_points (PointCloud2, world frame) and /view_footprint for every depth frame whose camera pose
+the recorded tf and joint states give. Prints how many frames were projected and dropped.
+  --first N        only the first N depth frames (e.g. 6: the thesis's start-up sweep)
+  --depth-topic    default /camera/depth/image_raw;  --info-topic  default /camera/depth/camera_info
+  --world-frame    default world
+)";
+
+int runProjectBag(const Args& args) {
+  args.allowOnly({"bag", "out", "first", "h-min", "h-max", "min-range", "max-range", "depth-topic", "info-topic",
+                  "world-frame"});
+  const std::string in_path = args.str("bag"), out_path = args.str("out");
+  const std::string depth_topic = args.str("depth-topic", "/camera/depth/image_raw");
+  const std::string info_topic = args.str("info-topic", "/camera/depth/camera_info");
+  const std::string world = args.str("world-frame", "world");
+  const int first = args.integer("first", 0);
+  if (first < 0) throw UsageError("--first must be >= 0 (0: every frame)");
+  DepthProjectionParams params;
+  params.h_min = args.num("h-min", params.h_min);
+  params.h_max = args.num("h-max", params.h_max);
+  params.min_range = args.num("min-range", params.min_range);
+  params.max_range = args.num("max-range", params.max_range);
+  try {
+    params.validate();
+  } catch (const InputError& e) {
+    throw UsageError(e.what());
+  }
+  if (!std::filesystem::exists(in_path)) throw UsageError("--bag: '" + in_path + "' does not exist");
+
+  rosbag::Bag in;
+  try {
+    in.open(in_path, rosbag::bagmode::Read);
+  } catch (const rosbag::BagException& e) {
+    throw io::FileError("cannot read bag '" + in_path + "': " + e.what());
+  }
+  // Pass 1: the whole tf history (recorded plus the head's), so any frame can be looked up at its stamp.
+  rosbag::View all(in);
+  tf2::BufferCore tf(ros::Duration(std::max(10.0, (all.getEndTime() - all.getBeginTime()).toSec() + 10.0)));
+  const RobotGeometry geometry;
+  const ros_conv::HeadFrames frames;
+  for (const auto& t : ros_conv::headStaticTransforms(geometry, frames, all.getBeginTime()))
+    tf.setTransform(t, "head", true);
+  ros_conv::PanTilt joints;
+  std::map<ros::Time, sensor_msgs::CameraInfo::ConstPtr> infos;
+  for (const rosbag::MessageInstance& m : rosbag::View(in, rosbag::TopicQuery({"/tf", "/tf_static", "/joint_states", info_topic}))) {
+    if (auto msg = m.instantiate<tf2_msgs::TFMessage>()) {
+      for (const auto& t : msg->transforms) tf.setTransform(t, "bag", m.getTopic() == "/tf_static");
+    } else if (auto js = m.instantiate<sensor_msgs::JointState>()) {
+      try {
+        if (auto j = ros_conv::readPanTilt(*js, frames, joints)) {
+          joints = *j;
+          tf.setTransform(ros_conv::headJointTransform(geometry, frames, joints, js->header.stamp), "head");
+        }
+      } catch (const std::invalid_argument&) {
+        // a non-finite reading: the head keeps its last pose, as HeadTf does
+      }
+    } else if (auto info = m.instantiate<sensor_msgs::CameraInfo>()) {
+      infos[info->header.stamp] = info;
+    }
+  }
+
+  // Pass 2: project each depth frame at its stamp.
+  rosbag::Bag out;
+  const std::string tmp = out_path + ".tmp";
+  out.open(tmp, rosbag::bagmode::Write);
+  std::unique_ptr<DepthProjector> projector;
+  ProjectionResult result;
+  size_t projected = 0, no_info = 0, no_tf = 0, bad = 0, points = 0;
+  for (const rosbag::MessageInstance& m : rosbag::View(in, rosbag::TopicQuery(depth_topic))) {
+    if (first > 0 && projected >= static_cast<size_t>(first)) break;
+    auto image = m.instantiate<sensor_msgs::Image>();
+    if (!image) continue;
+    const auto info = infos.find(image->header.stamp);
+    if (info == infos.end()) {
+      ++no_info;
+      continue;
+    }
+    geometry_msgs::TransformStamped pose;
+    try {
+      pose = tf.lookupTransform(world, image->header.frame_id, image->header.stamp);
+    } catch (const tf2::TransformException&) {
+      ++no_tf;
+      continue;
+    }
+    try {
+      const CameraModel camera = ros_conv::toCameraModel(*info->second);
+      if (!projector || !projector->camera().sameIntrinsics(camera))
+        projector = std::make_unique<DepthProjector>(camera, params);
+      projector->project(ros_conv::toDepthView(*image), ros_conv::toEigen(pose.transform), result);
+    } catch (const InputError& e) {
+      ++bad;
+      std::cerr << "dpn project-bag: frame at " << image->header.stamp << " dropped: " << e.what() << "\n";
+      continue;
+    }
+    std_msgs::Header header;
+    header.stamp = image->header.stamp;
+    header.frame_id = world;
+    out.write("/obstacle_points", header.stamp, ros_conv::toCloud(result.points, header));
+    out.write("/view_footprint", header.stamp, ros_conv::toMsg(result.footprint, header));
+    ++projected;
+    points += result.points.size();
+  }
+  out.close();
+  std::filesystem::rename(tmp, out_path);
+  std::cout << "projected " << projected << " depth frames (" << points << " obstacle points) -> " << out_path;
+  if (no_info + no_tf + bad > 0)
+    std::cout << "; dropped " << no_info << " without camera_info, " << no_tf << " without a camera pose, " << bad
+              << " invalid";
+  std::cout << "\n";
+  return projected > 0 ? 0 : 1;
+}
+
+}  // namespace
+
+DPN_COMMAND("project-bag", "depth front end over a recorded bag -> obstacle points + footprints bag", kUsage,
+            runProjectBag);
+
+}  // namespace depth_polygon_nav::tools
