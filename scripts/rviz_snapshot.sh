@@ -12,6 +12,8 @@ export ROS_MASTER_URI="http://localhost:$port"
 export ROS_HOME="${ROS_HOME:-$(mktemp -d)}"
 export LIBGL_ALWAYS_SOFTWARE=1
 gx="${goal%,*}" gy="${goal#*,}"
+rospack find depth_polygon_nav > /dev/null 2>&1 ||
+  { echo "rviz_snapshot: depth_polygon_nav is not on ROS_PACKAGE_PATH (source .build/ws/devel/setup.bash)" >&2; exit 2; }
 xvfb-run -a -s "-screen 0 1280x800x24" bash -c "
   roslaunch -p $port depth_polygon_nav replay.launch bag:='$bag' > '$ROS_HOME/replay.log' 2>&1 &
   launch=\$!
