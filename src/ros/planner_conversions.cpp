@@ -1,4 +1,5 @@
 #include "depth_polygon_nav/ros/planner_conversions.hpp"
+#include "depth_polygon_nav/ros/marker_helpers.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -78,13 +79,7 @@ visualization_msgs::MarkerArray plannerMarkers(const PlanResult& result, const s
   clear.action = visualization_msgs::Marker::DELETEALL;
   arr.markers.push_back(clear);
   auto base = [&](const std::string& ns, int id, int type) {
-    visualization_msgs::Marker m;
-    m.header = header;
-    m.ns = ns;
-    m.id = id;
-    m.type = type;
-    m.action = visualization_msgs::Marker::ADD;
-    m.pose.orientation.w = 1.0;
+    visualization_msgs::Marker m = makeMarker(header, ns, id, type);
     m.scale.x = 0.02;
     m.color.a = 1.0;
     return m;

@@ -1,4 +1,5 @@
 #include "depth_polygon_nav/ros/polygon_markers.hpp"
+#include "depth_polygon_nav/ros/marker_helpers.hpp"
 
 #include <cmath>
 #include <map>
@@ -32,14 +33,7 @@ std_msgs::ColorRGBA labelColour(int label) {
 
 namespace {
 visualization_msgs::Marker marker(const std_msgs::Header& header, const char* ns, int id, int type) {
-  visualization_msgs::Marker m;
-  m.header = header;
-  m.ns = ns;
-  m.id = id;
-  m.type = type;
-  m.action = visualization_msgs::Marker::ADD;
-  m.pose.orientation.w = 1.0;
-  return m;
+  return makeMarker(header, ns, id, type);
 }
 
 geometry_msgs::Point toPoint(const Point2& p) {

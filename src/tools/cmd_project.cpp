@@ -9,6 +9,7 @@
 #include "depth_polygon_nav/io/json_io.hpp"
 #include "depth_polygon_nav/io/world_file.hpp"
 #include "depth_polygon_nav/tools/command.hpp"
+#include "depth_polygon_nav/tools/projection_options.hpp"
 
 namespace depth_polygon_nav::tools {
 namespace {
@@ -29,19 +30,12 @@ Projects one depth image into 2D obstacle points of the world frame (metres).
 )";
 
 int runProject(const Args& args) {
-  args.allowOnly({"depth", "camera-info", "camera-pose", "h-min", "h-max", "min-range", "max-range", "out"});
+  std::set<std::string> known{"depth", "camera-info", "camera-pose", "out"};
+  known.insert(projectionOptions().begin(), projectionOptions().end());
+  args.allowOnly(known);
   const std::string out_path = args.str("out");
   const std::vector<double> pose = args.list("camera-pose", 6);
-  DepthProjectionParams params;
-  params.h_min = args.num("h-min", params.h_min);
-  params.h_max = args.num("h-max", params.h_max);
-  params.min_range = args.num("min-range", params.min_range);
-  params.max_range = args.num("max-range", params.max_range);
-  try {
-    params.validate();
-  } catch (const InputError& e) {
-    throw UsageError(e.what());
-  }
+  const DepthProjectionParams params = projectionParams(args);
   const CameraModel camera = io::readCameraInfoYaml(args.str("camera-info"));
   const cv::Mat depth = io::readDepthImage(args.str("depth"));
 

@@ -21,6 +21,7 @@
 #include "depth_polygon_nav/ros/conversions.hpp"
 #include "depth_polygon_nav/ros/head_transforms.hpp"
 #include "depth_polygon_nav/tools/command.hpp"
+#include "depth_polygon_nav/tools/projection_options.hpp"
 
 namespace depth_polygon_nav::tools {
 namespace {
@@ -39,24 +40,16 @@ the recorded tf and joint states give. Prints how many frames were projected and
 )";
 
 int runProjectBag(const Args& args) {
-  args.allowOnly({"bag", "out", "first", "h-min", "h-max", "min-range", "max-range", "depth-topic", "info-topic",
-                  "world-frame"});
+  std::set<std::string> known{"bag", "out", "first", "depth-topic", "info-topic", "world-frame"};
+  known.insert(projectionOptions().begin(), projectionOptions().end());
+  args.allowOnly(known);
   const std::string in_path = args.str("bag"), out_path = args.str("out");
   const std::string depth_topic = args.str("depth-topic", "/camera/depth/image_raw");
   const std::string info_topic = args.str("info-topic", "/camera/depth/camera_info");
   const std::string world = args.str("world-frame", "world");
   const int first = args.integer("first", 0);
   if (first < 0) throw UsageError("--first must be >= 0 (0: every frame)");
-  DepthProjectionParams params;
-  params.h_min = args.num("h-min", params.h_min);
-  params.h_max = args.num("h-max", params.h_max);
-  params.min_range = args.num("min-range", params.min_range);
-  params.max_range = args.num("max-range", params.max_range);
-  try {
-    params.validate();
-  } catch (const InputError& e) {
-    throw UsageError(e.what());
-  }
+  const DepthProjectionParams params = projectionParams(args);
   if (!std::filesystem::exists(in_path)) throw UsageError("--bag: '" + in_path + "' does not exist");
 
   rosbag::Bag in;
