@@ -7,6 +7,7 @@
   <arg name="depth_topic" default="/camera/depth/image_raw"/>
   <arg name="camera_info_topic" default="/camera/depth/camera_info"/>
   <arg name="planner" default="true"/>
+  <arg name="fusion" default="true" doc="grid fusion of Kinect and laser, virtual scan (thesis 5.2)"/>
 
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
     <param name="num_worker_threads" value="4"/>
@@ -16,6 +17,10 @@
     <arg name="start_manager" value="false"/>
     <arg name="depth_topic" value="$(arg depth_topic)"/>
     <arg name="camera_info_topic" value="$(arg camera_info_topic)"/>
+  </include>
+  <include if="$(arg fusion)" file="$(find depth_polygon_nav)/launch/grid_fusion.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="start_manager" value="false"/>
   </include>
   <include file="$(find depth_polygon_nav)/launch/world_model.launch">
     <arg name="manager" value="$(arg manager)"/>

@@ -7,4 +7,8 @@
          base_class_type="nodelet::Nodelet">
     <description>Broadcasts the robot's pan/tilt head on tf: base_footprint -> base_link -> ptu -> camera.</description>
   </class>
+  <class name="depth_polygon_nav/GridFusion" type="depth_polygon_nav::GridFusionNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>Kinect obstacles + 2D laser -> fused occupancy grid and a virtual laser scan (thesis 5.2).</description>
+  </class>
 </library>

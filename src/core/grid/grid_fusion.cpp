@@ -8,35 +8,6 @@
 
 namespace depth_polygon_nav {
 
-GridWindow GridFusionParams::window() const {
-  GridWindow w;
-  w.resolution = resolution;
-  w.width = static_cast<int>(std::lround(size_x / resolution));
-  w.height = static_cast<int>(std::lround(size_y / resolution));
-  return w;
-}
-
-void GridFusionParams::validate() const {
-  if (!(resolution > 0.0) || !std::isfinite(resolution)) throw InputError("resolution must be positive");
-  if (!(size_x >= resolution) || !(size_y >= resolution) || !std::isfinite(size_x) || !std::isfinite(size_y))
-    throw InputError("size_x and size_y must be finite and at least one cell");
-  if (size_x / resolution * size_y / resolution > 1e8) throw InputError("grid of more than 1e8 cells");
-  if (!(recentre_distance >= 0.0) || 2 * recentre_distance > std::min(size_x, size_y))
-    throw InputError("recentre_distance must be in [0, half the window size]");
-  if (!(laser_max_range >= 0.0) || !std::isfinite(laser_max_range))
-    throw InputError("laser_max_range must be >= 0 (0: the scan's range_max)");
-  try {
-    kinect.validate();
-  } catch (const InputError& e) {
-    throw InputError(std::string("kinect: ") + e.what());
-  }
-  try {
-    laser.validate();
-  } catch (const InputError& e) {
-    throw InputError(std::string("laser: ") + e.what());
-  }
-}
-
 namespace {
 const GridFusionParams& validated(const GridFusionParams& p) {
   p.validate();

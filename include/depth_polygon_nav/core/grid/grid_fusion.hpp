@@ -8,11 +8,13 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "depth_polygon_nav/core/depth_projection.hpp"
 #include "depth_polygon_nav/core/grid/occupancy_grid.hpp"
 #include "depth_polygon_nav/core/grid/planar_scan.hpp"
+#include "depth_polygon_nav/core/parameters.hpp"
 
 namespace depth_polygon_nav {
 
@@ -32,6 +34,22 @@ struct GridFusionParams {
 
   GridWindow window() const;  ///< the window size in cells (origin 0)
   void validate() const;      ///< throws InputError naming the value
+  /// Keys as the fields; the sensor models under "kinect/" and "laser/" (e.g. "laser/p_hit"). Not validated.
+  static GridFusionParams from(const ParameterSource& source);
+};
+
+/// The virtual scan's beams: every value left NaN is taken from the laser scan it is computed for, so by
+/// default the virtual scan has the real one's geometry and can replace it beam for beam.
+struct VirtualScanParams {
+  double angle_min = kUnset, angle_max = kUnset, angle_increment = kUnset;  ///< rad
+  double range_min = kUnset, range_max = kUnset;                             ///< m
+  static constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
+
+  /// Keys "virtual_scan/angle_min" etc.; absent keys stay unset.
+  static VirtualScanParams from(const ParameterSource& source);
+  /// The geometry for `laser` with its ranges sized to the beam count (filled with +inf). Throws InputError
+  /// when the result is not a valid scan geometry.
+  PlanarScan geometryFor(const PlanarScan& laser) const;
 };
 
 struct KinectUpdateCounts {

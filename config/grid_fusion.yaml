@@ -1,0 +1,27 @@
+# GridFusion: Kinect grid + laser grid -> fused grid -> virtual scan (thesis 5.2, tables 5.3/5.4).
+grid_fusion:
+  world_frame: world
+  tf_timeout: 0.1          # s to wait for the laser pose at the scan stamp; scans without one are dropped
+  queue_size: 10
+  grid_period: 0.2         # s between grid messages (the virtual scan follows every scan)
+  size_x: 10.0             # m, rolling window around the robot
+  size_y: 10.0
+  resolution: 0.05         # m per cell
+  recentre_distance: 1.0   # m the robot may stray from the window centre before the window moves
+  laser_max_range: 0.0     # m; beyond it laser readings only clear (0: the scan's range_max)
+  unknown_is_obstacle: false  # virtual scan: whether never-observed cells stop a beam
+  kinect:                  # sensor model of the Kinect grid (probabilities)
+    p_hit: 0.7
+    p_miss: 0.4
+    p_min: 0.12
+    p_max: 0.97
+    p_occupied: 0.6
+    p_free: 0.45
+  laser:
+    p_hit: 0.7
+    p_miss: 0.4
+    p_min: 0.12
+    p_max: 0.97
+    p_occupied: 0.6
+    p_free: 0.45
+  # virtual_scan: angle_min/angle_max/angle_increment (rad), range_min/range_max (m); unset: the laser's.
