@@ -1,8 +1,8 @@
 # GridFusion: Kinect grid + laser grid -> fused grid -> virtual scan (thesis 5.2, tables 5.3/5.4).
 grid_fusion:
   world_frame: world
-  tf_timeout: 0.1          # s to wait for the laser pose at the scan stamp; scans without one are dropped
-  queue_size: 10
+  tf_timeout: 0.1          # s after a scan's stamp to wait for the laser pose; then the scan is dropped
+  queue_size: 10           # scans waiting for their pose at most (and the subscriber queues)
   grid_period: 0.2         # s between grid messages (the virtual scan follows every scan)
   size_x: 10.0             # m, rolling window around the robot
   size_y: 10.0

@@ -8,7 +8,7 @@
 //               kinect_grid, laser_grid (nav_msgs/OccupancyGrid, only while subscribed)
 // Each sensor is placed at its own capture time: the Kinect points arrive in the world frame (DepthToPoints
 // looked up the camera at the image stamp); the laser pose is looked up at the scan stamp, and a scan
-// without one within ~tf_timeout is dropped and counted.
+// without one ~tf_timeout after its stamp is dropped, counted and reported (throttled).
 #include <message_filters/subscriber.h>
 #include <message_filters/time_synchronizer.h>
 #include <nodelet/nodelet.h>
@@ -17,7 +17,8 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
-#include <atomic>
+#include <algorithm>
+#include <deque>
 #include <memory>
 #include <mutex>
 
@@ -40,6 +41,7 @@ class GridFusionNodelet : public nodelet::Nodelet {
     pnh.param("grid_period", grid_period_, 0.2);
     int queue = 10;
     pnh.param("queue_size", queue, queue);
+    queue_size_ = static_cast<size_t>(std::max(1, queue));
     const RosParameterSource source(pnh);
     try {
       fusion_ = std::make_unique<GridFusion>(GridFusionParams::from(source));
@@ -60,6 +62,7 @@ class GridFusionNodelet : public nodelet::Nodelet {
     footprint_sub_.subscribe(nh, "view_footprint", static_cast<uint32_t>(queue));
     sync_ = std::make_unique<KinectSync>(points_sub_, footprint_sub_, static_cast<uint32_t>(queue));
     sync_->registerCallback(&GridFusionNodelet::onKinect, this);
+    timer_ = nh.createTimer(ros::Duration(0.02), &GridFusionNodelet::onTimer, this);
   }
 
   void onKinect(const sensor_msgs::PointCloud2ConstPtr& cloud, const ViewFootprintStamped::ConstPtr& footprint) {
@@ -80,34 +83,65 @@ class GridFusionNodelet : public nodelet::Nodelet {
     }
   }
 
+  /// Scans wait in a queue until tf can place them, instead of blocking a manager thread in a lookup: a
+  /// blocked worker would also hold up the other nodelets (HeadTf's joint transforms among them).
   void onScan(const sensor_msgs::LaserScanConstPtr& msg) {
-    ++scans_;
-    geometry_msgs::TransformStamped pose;  // waited for without the lock: Kinect frames go on meanwhile
-    try {
-      pose = tf_buffer_->lookupTransform(world_frame_, msg->header.frame_id, msg->header.stamp,
-                                         ros::Duration(tf_timeout_));
-    } catch (const tf2::TransformException& e) {
-      ++dropped_scans_;
-      NODELET_WARN_THROTTLE(5.0, "GridFusion: no transform %s <- %s at %.3f, scan dropped (%zu of %zu so far): %s",
-                            world_frame_.c_str(), msg->header.frame_id.c_str(), msg->header.stamp.toSec(),
-                            dropped_scans_.load(), scans_.load(), e.what());
-      return;
-    }
     std::lock_guard<std::mutex> lock(mutex_);
+    ++scans_;
+    pending_.push_back(msg);
+    if (pending_.size() > queue_size_) {
+      ++dropped_scans_;
+      NODELET_WARN_THROTTLE(5.0, "GridFusion: %zu scans wait for their transform, oldest dropped (%zu of %zu so far)",
+                            pending_.size(), dropped_scans_, scans_);
+      pending_.pop_front();
+    }
+    processPending();
+  }
+
+  void onTimer(const ros::TimerEvent&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    processPending();
+  }
+
+  /// In arrival order: fuse every scan tf can place now; drop one still unplaceable after ~tf_timeout.
+  void processPending() {
+    while (!pending_.empty()) {
+      const sensor_msgs::LaserScanConstPtr msg = pending_.front();
+      std::string error;
+      if (tf_buffer_->canTransform(world_frame_, msg->header.frame_id, msg->header.stamp, &error)) {
+        pending_.pop_front();
+        try {
+          fuseScan(*msg, tf_buffer_->lookupTransform(world_frame_, msg->header.frame_id, msg->header.stamp));
+        } catch (const tf2::TransformException& e) {  // the buffer was cleared in between (time jumped back)
+          ++dropped_scans_;
+          NODELET_WARN_THROTTLE(5.0, "GridFusion: scan dropped: %s", e.what());
+        }
+        continue;
+      }
+      if ((ros::Time::now() - msg->header.stamp).toSec() <= tf_timeout_) return;  // tf may still come
+      pending_.pop_front();
+      ++dropped_scans_;
+      NODELET_WARN_THROTTLE(5.0, "GridFusion: no transform %s <- %s at %.3f within %.2f s, scan dropped (%zu of %zu "
+                            "so far): %s", world_frame_.c_str(), msg->header.frame_id.c_str(),
+                            msg->header.stamp.toSec(), tf_timeout_, dropped_scans_, scans_, error.c_str());
+    }
+  }
+
+  void fuseScan(const sensor_msgs::LaserScan& msg, const geometry_msgs::TransformStamped& pose) {
     try {
-      const PlanarScan scan = ros_conv::fromMsg(*msg);
+      const PlanarScan scan = ros_conv::fromMsg(msg);
       const PlanarPose laser = ros_conv::toPlanarPose(ros_conv::toEigen(pose.transform));
       fusion_->addScan(scan, laser);
       fusion_->fuse();
       PlanarScan virtual_scan = virtual_params_.geometryFor(scan);
       fusion_->virtualScan(laser, virtual_scan);
-      virtual_pub_.publish(ros_conv::toMsg(virtual_scan, msg->header, msg->scan_time));
+      virtual_pub_.publish(ros_conv::toMsg(virtual_scan, msg.header, msg.scan_time));
     } catch (const InputError& e) {
       ++dropped_scans_;
       NODELET_ERROR_THROTTLE(5.0, "GridFusion: scan dropped: %s", e.what());
       return;
     }
-    publishGrids(msg->header.stamp);
+    publishGrids(msg.header.stamp);
   }
 
   void publishGrids(const ros::Time& stamp) {
@@ -145,8 +179,10 @@ class GridFusionNodelet : public nodelet::Nodelet {
   std::vector<int8_t> states_;        ///< reused
   ros::Time last_grid_;
   std::mutex mutex_;
-  std::atomic<size_t> scans_{0}, dropped_scans_{0};
-  size_t frames_ = 0, dropped_frames_ = 0;
+  std::deque<sensor_msgs::LaserScanConstPtr> pending_;  ///< scans waiting for their transform
+  size_t queue_size_ = 10;
+  ros::Timer timer_;
+  size_t scans_ = 0, dropped_scans_ = 0, frames_ = 0, dropped_frames_ = 0;
 };
 
 }  // namespace depth_polygon_nav

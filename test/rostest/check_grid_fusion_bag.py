@@ -84,9 +84,32 @@ class GridFusionBag(unittest.TestCase):
         for name in ("fused_grid", "kinect_grid", "laser_grid"):
             cls.subs.append(rospy.Subscriber("/" + name, OccupancyGrid, cls.on_grid, callback_args=name,
                                              queue_size=5))
+        cls.scan_pub = rospy.Publisher("/scan", LaserScan, queue_size=5)
+        cls.injected = {}
         time.sleep(1.5)  # let the subscriptions connect before playback starts
-        subprocess.check_call(["rosbag", "play", "--clock", "-q", cls.bag])
+        player = subprocess.Popen(["rosbag", "play", "--clock", "-q", cls.bag])
+        time.sleep(4.0)
+        cls.inject_bad_scans()
+        player.wait()
         time.sleep(1.5)
+
+    @classmethod
+    def inject_bad_scans(cls):
+        """During playback: a scan in a frame tf does not know (dropped) and one of NaNs in the laser frame
+        (every reading skipped; the virtual scan still comes from the grid)."""
+        with cls.lock:
+            template = cls.scans[max(cls.scans)]
+        for name, frame, value in (("unknown_frame", "no_such_frame", 2.0), ("all_nan", "laser", float("nan"))):
+            msg = LaserScan()
+            msg.header.frame_id = frame
+            msg.header.stamp = rospy.Time.now() + rospy.Duration(0.013)  # between the bag's own scan stamps
+            msg.angle_min, msg.angle_max = template.angle_min, template.angle_max
+            msg.angle_increment = template.angle_increment
+            msg.range_min, msg.range_max = template.range_min, template.range_max
+            msg.ranges = [value] * len(template.ranges)
+            cls.injected[name] = msg.header.stamp.to_nsec()
+            cls.scan_pub.publish(msg)
+            time.sleep(0.3)
 
     @classmethod
     def tearDownClass(cls):
@@ -115,6 +138,10 @@ class GridFusionBag(unittest.TestCase):
     def test_1_one_virtual_scan_per_scan(self):
         self.assertGreater(len(self.scans), 80)  # 10 s at 10 Hz
         self.assertGreaterEqual(len(self.virtual), 0.9 * len(self.scans))
+        # The scan without a transform was dropped; the NaN scan was answered; later scans still were.
+        self.assertNotIn(self.injected["unknown_frame"], self.virtual)
+        self.assertIn(self.injected["all_nan"], self.virtual)
+        self.assertGreater(len([s for s in self.virtual if s > self.injected["all_nan"]]), 20)
         for stamp, v in self.virtual.items():
             self.assertIn(stamp, self.scans)  # stamped like the scan it was computed for
             real = self.scans[stamp]
@@ -160,6 +187,8 @@ class GridFusionBag(unittest.TestCase):
         checked, farther = 0, 0
         for stamp, virt in self.virtual.items():
             real = self.scans[stamp]
+            if stamp in self.injected.values():
+                continue
             for r, v in zip(real.ranges, virt.ranges):
                 if math.isfinite(r) and r < 4.5:  # inside the 10 m window around the robot
                     checked += 1

@@ -82,6 +82,47 @@ TEST(GridFusionParams, RejectsBadValuesByName) {
   EXPECT_THROW(GridFusion{p}, InputError);
 }
 
+TEST(GridFusionParams, ReadFromParameterKeys) {
+  const MapParameterSource src({{"size_x", "6"}, {"resolution", "0.1"}, {"laser/p_hit", "0.8"},
+                                {"kinect/p_free", "0.3"}, {"unknown_is_obstacle", "true"}});
+  const GridFusionParams p = GridFusionParams::from(src);
+  EXPECT_EQ(p.size_x, 6.0);
+  EXPECT_EQ(p.size_y, 10.0);
+  EXPECT_EQ(p.laser.p_hit, 0.8);
+  EXPECT_EQ(p.kinect.p_hit, 0.7);
+  EXPECT_EQ(p.kinect.p_free, 0.3);
+  EXPECT_TRUE(p.unknown_is_obstacle);
+  EXPECT_EQ(p.window().width, 60);
+  EXPECT_EQ(p.window().height, 100);
+  const MapParameterSource bad(std::map<std::string, std::string>{{"size_x", "ten"}});
+  EXPECT_THROW(GridFusionParams::from(bad), ParameterError);
+}
+
+TEST(VirtualScanParams, TheLaserGeometryUnlessSetOtherwise) {
+  PlanarScan laser;
+  laser.angle_min = -1.0;
+  laser.angle_increment = 0.01;
+  laser.range_min = 0.02;
+  laser.range_max = 8.0;
+  laser.ranges.assign(201, 1.0f);
+  const PlanarScan same = VirtualScanParams().geometryFor(laser);
+  EXPECT_EQ(same.angle_min, -1.0);
+  EXPECT_EQ(same.angle_increment, 0.01);
+  EXPECT_EQ(same.range_max, 8.0);
+  EXPECT_EQ(same.ranges.size(), 201u);
+  VirtualScanParams v = VirtualScanParams::from(MapParameterSource(
+      {{"virtual_scan/angle_min", "-0.5"}, {"virtual_scan/angle_max", "0.5"}, {"virtual_scan/range_max", "4"}}));
+  const PlanarScan narrow = v.geometryFor(laser);
+  EXPECT_EQ(narrow.angle_min, -0.5);
+  EXPECT_EQ(narrow.ranges.size(), 101u);
+  EXPECT_EQ(narrow.range_max, 4.0);
+  v.angle_max = -0.6;  // before angle_min
+  EXPECT_THROW(v.geometryFor(laser), InputError);
+  v = {};
+  v.range_max = 0.01;  // below range_min
+  EXPECT_THROW(v.geometryFor(laser), InputError);
+}
+
 TEST(LaserGrid, FreeAlongTheBeamOccupiedAtTheHitUnknownBehind) {
   GridFusion f;
   const PlanarPose pose{Point2(0.3, -0.2), 0.0};
