@@ -23,4 +23,8 @@
     <description>Plans line/arc paths on the latest obstacle polygons (planner plugin by name), replanning on
       new polygons and goals; publishes plan, plan_segments, planner_markers; service ~plan.</description>
   </class>
+  <class name="depth_polygon_nav/GridFusion" type="depth_polygon_nav::GridFusionNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>Kinect obstacles + 2D laser -> fused occupancy grid and a virtual laser scan (thesis 5.2).</description>
+  </class>
 </library>
