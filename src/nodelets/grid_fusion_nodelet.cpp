@@ -25,6 +25,7 @@
 #include "depth_polygon_nav/core/grid/grid_fusion.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
 #include "depth_polygon_nav/ros/grid_conversions.hpp"
+#include "depth_polygon_nav/ros/tf_wait_queue.hpp"
 #include "depth_polygon_nav/ros/ros_parameter_source.hpp"
 
 namespace depth_polygon_nav {
@@ -41,7 +42,8 @@ class GridFusionNodelet : public nodelet::Nodelet {
     pnh.param("grid_period", grid_period_, 0.2);
     int queue = 10;
     pnh.param("queue_size", queue, queue);
-    queue_size_ = static_cast<size_t>(std::max(1, queue));
+    pending_ = std::make_unique<ros_conv::TfWaitQueue<sensor_msgs::LaserScanConstPtr>>(
+        static_cast<size_t>(std::max(1, queue)), tf_timeout_);
     const RosParameterSource source(pnh);
     try {
       fusion_ = std::make_unique<GridFusion>(GridFusionParams::from(source));
@@ -83,18 +85,11 @@ class GridFusionNodelet : public nodelet::Nodelet {
     }
   }
 
-  /// Scans wait in a queue until tf can place them, instead of blocking a manager thread in a lookup: a
-  /// blocked worker would also hold up the other nodelets (HeadTf's joint transforms among them).
   void onScan(const sensor_msgs::LaserScanConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     ++scans_;
-    pending_.push_back(msg);
-    if (pending_.size() > queue_size_) {
-      ++dropped_scans_;
-      NODELET_WARN_THROTTLE(5.0, "GridFusion: %zu scans wait for their transform, oldest dropped (%zu of %zu so far)",
-                            pending_.size(), dropped_scans_, scans_);
-      pending_.pop_front();
-    }
+    pending_->push(msg, msg->header.frame_id, msg->header.stamp,
+                   [this](const sensor_msgs::LaserScanConstPtr& m, const std::string& why, bool) { dropScan(m, why); });
     processPending();
   }
 
@@ -103,28 +98,18 @@ class GridFusionNodelet : public nodelet::Nodelet {
     processPending();
   }
 
-  /// In arrival order: fuse every scan tf can place now; drop one still unplaceable after ~tf_timeout.
   void processPending() {
-    while (!pending_.empty()) {
-      const sensor_msgs::LaserScanConstPtr msg = pending_.front();
-      std::string error;
-      if (tf_buffer_->canTransform(world_frame_, msg->header.frame_id, msg->header.stamp, &error)) {
-        pending_.pop_front();
-        try {
-          fuseScan(*msg, tf_buffer_->lookupTransform(world_frame_, msg->header.frame_id, msg->header.stamp));
-        } catch (const tf2::TransformException& e) {  // the buffer was cleared in between (time jumped back)
-          ++dropped_scans_;
-          NODELET_WARN_THROTTLE(5.0, "GridFusion: scan dropped: %s", e.what());
-        }
-        continue;
-      }
-      if ((ros::Time::now() - msg->header.stamp).toSec() <= tf_timeout_) return;  // tf may still come
-      pending_.pop_front();
-      ++dropped_scans_;
-      NODELET_WARN_THROTTLE(5.0, "GridFusion: no transform %s <- %s at %.3f within %.2f s, scan dropped (%zu of %zu "
-                            "so far): %s", world_frame_.c_str(), msg->header.frame_id.c_str(),
-                            msg->header.stamp.toSec(), tf_timeout_, dropped_scans_, scans_, error.c_str());
-    }
+    pending_->process(
+        *tf_buffer_, world_frame_,
+        [this](const sensor_msgs::LaserScanConstPtr& m, const geometry_msgs::TransformStamped& pose) { fuseScan(*m, pose); },
+        [this](const sensor_msgs::LaserScanConstPtr& m, const std::string& why, bool) { dropScan(m, why); });
+  }
+
+  void dropScan(const sensor_msgs::LaserScanConstPtr& msg, const std::string& why) {
+    ++dropped_scans_;
+    NODELET_WARN_THROTTLE(5.0, "GridFusion: scan %s <- %s at %.3f dropped (%zu of %zu so far): %s",
+                          world_frame_.c_str(), msg->header.frame_id.c_str(), msg->header.stamp.toSec(),
+                          dropped_scans_, scans_, why.c_str());
   }
 
   void fuseScan(const sensor_msgs::LaserScan& msg, const geometry_msgs::TransformStamped& pose) {
@@ -179,8 +164,7 @@ class GridFusionNodelet : public nodelet::Nodelet {
   std::vector<int8_t> states_;        ///< reused
   ros::Time last_grid_;
   std::mutex mutex_;
-  std::deque<sensor_msgs::LaserScanConstPtr> pending_;  ///< scans waiting for their transform
-  size_t queue_size_ = 10;
+  std::unique_ptr<ros_conv::TfWaitQueue<sensor_msgs::LaserScanConstPtr>> pending_;  ///< scans waiting for tf
   ros::Timer timer_;
   size_t scans_ = 0, dropped_scans_ = 0, frames_ = 0, dropped_frames_ = 0;
 };
