@@ -1,0 +1,85 @@
+// Messages waiting for tf: handed on in order once their transform exists, dropped after the timeout or
+// when too many wait.
+#include <gtest/gtest.h>
+#include <ros/time.h>
+#include <tf2_ros/buffer.h>
+
+#include <vector>
+
+#include "depth_polygon_nav/ros/tf_wait_queue.hpp"
+
+using depth_polygon_nav::ros_conv::TfWaitQueue;
+
+namespace {
+
+geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child, const ros::Time& t) {
+  geometry_msgs::TransformStamped m;
+  m.header.frame_id = parent;
+  m.header.stamp = t;
+  m.child_frame_id = child;
+  m.transform.rotation.w = 1.0;
+  m.transform.translation.x = 1.5;
+  return m;
+}
+
+struct Log {
+  std::vector<int> ready, dropped, overflow;
+  double x = 0.0;
+  TfWaitQueue<int>::Ready onReady() {
+    return [this](const int& i, const geometry_msgs::TransformStamped& t) {
+      ready.push_back(i);
+      x = t.transform.translation.x;
+    };
+  }
+  TfWaitQueue<int>::Dropped onDropped() {
+    return [this](const int& i, const std::string&, bool full) { (full ? overflow : dropped).push_back(i); };
+  }
+};
+
+}  // namespace
+
+TEST(TfWaitQueue, WaitsForTheTransformThenHandsOnInOrder) {
+  tf2_ros::Buffer tf;
+  TfWaitQueue<int> q(10, 5.0);
+  Log log;
+  const ros::Time t = ros::Time::now();
+  q.push(1, "camera", t, log.onDropped());
+  q.push(2, "camera", t + ros::Duration(0.1), log.onDropped());
+  q.process(tf, "world", log.onReady(), log.onDropped());
+  EXPECT_TRUE(log.ready.empty());
+  EXPECT_EQ(q.size(), 2u);
+  tf.setTransform(transform("world", "camera", t), "test");
+  q.process(tf, "world", log.onReady(), log.onDropped());
+  EXPECT_EQ(log.ready, std::vector<int>({1}));  // 2 needs a transform at t + 0.1: extrapolation is refused
+  EXPECT_DOUBLE_EQ(log.x, 1.5);
+  tf.setTransform(transform("world", "camera", t + ros::Duration(0.2)), "test");
+  q.process(tf, "world", log.onReady(), log.onDropped());
+  EXPECT_EQ(log.ready, std::vector<int>({1, 2}));
+  EXPECT_TRUE(log.dropped.empty());
+  EXPECT_EQ(q.size(), 0u);
+}
+
+TEST(TfWaitQueue, DropsWhatStaysUnplaceablePastTheTimeout) {
+  tf2_ros::Buffer tf;
+  TfWaitQueue<int> q(10, 0.5);
+  Log log;
+  q.push(7, "nowhere", ros::Time::now() - ros::Duration(1.0), log.onDropped());  // already older than 0.5 s
+  q.push(8, "nowhere", ros::Time::now(), log.onDropped());
+  q.process(tf, "world", log.onReady(), log.onDropped());
+  EXPECT_EQ(log.dropped, std::vector<int>({7}));
+  EXPECT_EQ(q.size(), 1u);  // 8 may still get its transform
+}
+
+TEST(TfWaitQueue, DropsTheOldestWhenFull) {
+  TfWaitQueue<int> q(2, 5.0);
+  Log log;
+  for (int i = 0; i < 4; ++i) q.push(i, "camera", ros::Time::now(), log.onDropped());
+  EXPECT_EQ(log.overflow, std::vector<int>({0, 1}));
+  EXPECT_EQ(q.size(), 2u);
+}
+
+int main(int argc, char** argv) {
+  ros::Time::init();
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
