@@ -13,6 +13,7 @@ from collections import defaultdict
 
 def main(paths):
     series = defaultdict(list)
+    units = {}
     for path in paths:
         with open(path) as f:
             data = json.load(f)
@@ -24,6 +25,7 @@ def main(paths):
             if not arg.isdigit():
                 continue
             series[family].append((int(arg), b["real_time"]))
+            units[family] = b.get("time_unit", "ns")
     for family, points in sorted(series.items()):
         points.sort()
         if len(points) < 2:
@@ -33,7 +35,7 @@ def main(paths):
         mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
         slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
         sizes = ", ".join(f"{n}:{t:.3g}" for n, t in points)
-        print(f"{family:40s} slope {slope:5.2f}   ({sizes}, time in {data['benchmarks'][0].get('time_unit', 'ns')})")
+        print(f"{family:40s} slope {slope:5.2f}   ({sizes}, time in {units[family]})")
 
 
 if __name__ == "__main__":
