@@ -84,22 +84,15 @@ if(DPN_CFG_FILES)
 endif()
 
 file(GLOB_RECURSE DPN_NODELET_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/nodelets/*.cpp)
-if(NOT DPN_NODELET_SOURCES)
-  set(DPN_NODELET_SOURCES ${PROJECT_SOURCE_DIR}/src/ros/conversions.cpp)
-endif()
 add_library(depth_polygon_nav_nodelets ${DPN_NODELET_SOURCES})
 target_compile_options(depth_polygon_nav_nodelets PRIVATE ${DPN_WARNINGS})
 target_link_libraries(depth_polygon_nav_nodelets PUBLIC depth_polygon_nav_ros)
 
 # Plugins: only PLUGINLIB_EXPORT_CLASS lines; the strategies themselves live in the core.
 file(GLOB DPN_PLUGIN_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plugins/*.cpp)
-if(DPN_PLUGIN_SOURCES)
-  add_library(depth_polygon_nav_plugins ${DPN_PLUGIN_SOURCES})
-  target_compile_options(depth_polygon_nav_plugins PRIVATE ${DPN_WARNINGS})
-  target_link_libraries(depth_polygon_nav_plugins PUBLIC depth_polygon_nav_core ${catkin_LIBRARIES})
-else()
-  add_custom_target(depth_polygon_nav_plugins)
-endif()
+add_library(depth_polygon_nav_plugins ${DPN_PLUGIN_SOURCES})
+target_compile_options(depth_polygon_nav_plugins PRIVATE ${DPN_WARNINGS})
+target_link_libraries(depth_polygon_nav_plugins PUBLIC depth_polygon_nav_core ${catkin_LIBRARIES})
 
 # dpn command-line tool: one file per subcommand, each registers itself.
 file(GLOB DPN_TOOL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tools/*.cpp)
@@ -122,13 +115,11 @@ if(DPN_PY_SCRIPTS)
   catkin_install_python(PROGRAMS ${DPN_PY_SCRIPTS} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
-install(TARGETS depth_polygon_nav_core depth_polygon_nav_io depth_polygon_nav_ros depth_polygon_nav_nodelets dpn
+install(TARGETS depth_polygon_nav_core depth_polygon_nav_io depth_polygon_nav_ros depth_polygon_nav_nodelets
+  depth_polygon_nav_plugins dpn
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-if(DPN_PLUGIN_SOURCES)
-  install(TARGETS depth_polygon_nav_plugins LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-endif()
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch rviz config plugins DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
   FILES_MATCHING PATTERN "*.launch" PATTERN "*.rviz" PATTERN "*.yaml" PATTERN "*.xml")
