@@ -11,6 +11,8 @@ JOBS  ?= 2
 export PATH := /usr/bin:/bin:/usr/sbin:/sbin:$(PATH)
 export ROS_HOME ?= $(WS)/ros_home
 export PYTHONDONTWRITEBYTECODE := 1
+# Paths below the checkout are hashed relative to it, so another clone of the repository hits the cache.
+export CCACHE_BASEDIR ?= $(ROOT)
 CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON
 SOURCE := source $(WS)/devel/setup.bash
 # rostest runs its own master on a fixed port: one run at a time per machine.
