@@ -27,4 +27,10 @@
          base_class_type="nodelet::Nodelet">
     <description>Kinect obstacles + 2D laser -> fused occupancy grid and a virtual laser scan (thesis 5.2).</description>
   </class>
+  <class name="depth_polygon_nav/Avoidance" type="depth_polygon_nav::AvoidanceNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>Obstacle avoidance loop (thesis 4.4.5): follows plan_segments with pure pursuit, checks the
+      path ahead against obstacle_points, stops and waits for the next plan when it is blocked, resumes the
+      old path when the blockage goes away; publishes cmd_vel and ~state.</description>
+  </class>
 </library>

@@ -1,0 +1,18 @@
+# Avoidance nodelet (depth_polygon_nav/Avoidance) defaults; load into the nodelet's private namespace.
+rate: 10.0                  # Hz of cmd_vel
+world_frame: world
+robot_frame: base_footprint
+# Path follower (pure pursuit on the path's arc length)
+lookahead: 0.4              # m
+max_linear: 0.4             # m/s
+max_angular: 1.2            # rad/s
+max_linear_accel: 0.6       # m/s^2
+max_angular_accel: 3.0      # rad/s^2
+goal_tolerance: 0.1         # m
+rotate_in_place_angle: 1.0  # rad: a steering target further off the heading is turned to on the spot
+# Blocking check (thesis 4.4.5): obstacle points within robot_radius + margin of the next check_distance of path
+robot_radius: 0.25          # m, as the Planner's
+margin: 0.0                 # m added to robot_radius (the thesis uses the radius alone)
+check_distance: 1.2         # m of path ahead of the robot
+clear_time: 1.0             # s the old path must stay clear before it is driven on
+replan_timeout: 15.0        # s stopped without a plan before the state becomes failed

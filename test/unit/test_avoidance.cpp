@@ -1,0 +1,280 @@
+// Path follower and avoidance supervisor (thesis 4.4.5) driving a simulated differential-drive robot.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "depth_polygon_nav/core/avoidance_supervisor.hpp"
+#include "depth_polygon_nav/core/camera_model.hpp"
+#include "depth_polygon_nav/core/path_follower.hpp"
+
+using namespace depth_polygon_nav;
+
+namespace {
+
+constexpr double kDt = 0.05;
+
+/// Exact unicycle step over dt.
+void drive(PlanarPose& p, const VelocityCommand& c, double dt) {
+  if (std::abs(c.angular) < 1e-9) {
+    p.position += c.linear * dt * Point2(std::cos(p.yaw), std::sin(p.yaw));
+  } else {
+    const double r = c.linear / c.angular, y1 = p.yaw + c.angular * dt;
+    p.position += r * Point2(std::sin(y1) - std::sin(p.yaw), std::cos(p.yaw) - std::cos(y1));
+    p.yaw = y1;
+  }
+}
+
+Path line(Point2 a, Point2 b) {
+  Path p;
+  p.addSegment(a, b);
+  return p;
+}
+
+/// A segment along +x into a quarter turn left (radius 1) and a segment up.
+Path lineArcLine() {
+  Path p;
+  p.addSegment({0, 0}, {2, 0});
+  p.addArc(Arc{{2, 1}, 1.0, {2, 0}, {3, 1}, true});
+  p.addSegment({3, 1}, {3, 3});
+  return p;
+}
+
+struct FollowRun {
+  PlanarPose pose;
+  double max_cross = 0.0;  ///< largest distance from the path after `settle` metres of progress
+  double max_v = 0.0, max_w = 0.0, max_dv = 0.0;
+  int steps = 0;
+};
+
+FollowRun follow(PathFollower& f, PlanarPose pose, double settle, double distance_to(const Point2&), int max_steps = 2000) {
+  FollowRun r;
+  VelocityCommand prev;
+  // Until arrived and stopped.
+  for (; r.steps < max_steps && !(f.goalReached() && f.lastCommand().linear == 0.0 && f.lastCommand().angular == 0.0);
+       ++r.steps) {
+    const VelocityCommand c = f.update(pose, kDt);
+    r.max_v = std::max(r.max_v, std::abs(c.linear));
+    r.max_w = std::max(r.max_w, std::abs(c.angular));
+    r.max_dv = std::max(r.max_dv, std::abs(c.linear - prev.linear) / kDt);
+    prev = c;
+    drive(pose, c, kDt);
+    if (f.progress() > settle) r.max_cross = std::max(r.max_cross, distance_to(pose.position));
+  }
+  r.pose = pose;
+  return r;
+}
+
+double toLineArcLine(const Point2& p) {
+  const double d1 = (p.x() <= 2) ? std::hypot(std::max(0.0, -p.x()), p.y()) : 1e9;
+  const double d2 = (p.x() >= 2 && p.y() <= 1) ? std::abs((p - Point2(2, 1)).norm() - 1.0) : 1e9;
+  const double d3 = (p.y() >= 1) ? std::abs(p.x() - 3) : 1e9;
+  return std::min({d1, d2, d3});
+}
+
+}  // namespace
+
+TEST(PathFollower, ConvergesOntoALineAndStopsAtTheGoal) {
+  FollowerParams params;
+  PathFollower f(params);
+  f.setPath(line({0, 0}, {5, 0}));
+  // Starts 0.5 m beside the line, heading 30 deg away from it.
+  const FollowRun r = follow(f, PlanarPose{{0, 0.5}, 0.5}, 2.5, [](const Point2& p) { return std::abs(p.y()); });
+  ASSERT_TRUE(f.goalReached()) << "steps " << r.steps;
+  EXPECT_LT(r.max_cross, 0.03);
+  EXPECT_LT((r.pose.position - Point2(5, 0)).norm(), params.goal_tolerance + 1e-9);
+  EXPECT_LE(r.max_v, params.max_linear + 1e-9);
+  EXPECT_LE(r.max_w, params.max_angular + 1e-9);
+  EXPECT_LE(r.max_dv, params.max_linear_accel + 1e-6);
+  // Arrived means stopped: the robot does not move any more.
+  const PlanarPose before = r.pose;
+  PlanarPose after = before;
+  for (int i = 0; i < 20; ++i) drive(after, f.update(after, kDt), kDt);
+  EXPECT_EQ((after.position - before.position).norm(), 0.0);
+}
+
+TEST(PathFollower, FollowsAnArcAndTurnsOnTheSpotFirst) {
+  FollowerParams params;
+  PathFollower f(params);
+  f.setPath(lineArcLine());
+  // Starts on the path facing backwards: it must turn around first, then track segment, arc and segment.
+  const FollowRun r = follow(f, PlanarPose{{0, 0}, M_PI}, 0.5, toLineArcLine);
+  ASSERT_TRUE(f.goalReached());
+  EXPECT_LT(r.max_cross, 0.12);  // pure pursuit cuts the corners by a part of the lookahead
+  EXPECT_LT((r.pose.position - Point2(3, 3)).norm(), params.goal_tolerance + 1e-9);
+  EXPECT_NEAR(f.progress(), f.track().length(), params.lookahead);
+}
+
+TEST(PathFollower, ArcOnlyPathConvergesFromOutside) {
+  PathFollower f;
+  Path p;
+  p.addArc(Arc{{0, 0}, 1.5, {1.5, 0}, {-1.5, 0}, true});  // a half circle ccw
+  f.setPath(p);
+  const FollowRun r = follow(f, PlanarPose{{1.9, 0}, M_PI / 2}, 1.5,
+                       [](const Point2& q) { return std::abs(q.norm() - 1.5); });
+  ASSERT_TRUE(f.goalReached());
+  EXPECT_LT(r.max_cross, 0.06);
+}
+
+TEST(PathFollower, NoPathOrBadPoseGivesZero) {
+  PathFollower f;
+  VelocityCommand c = f.update(PlanarPose{}, kDt);
+  EXPECT_EQ(c.linear, 0.0);
+  EXPECT_EQ(c.angular, 0.0);
+  f.setPath(line({0, 0}, {3, 0}));
+  c = f.update(PlanarPose{{std::nan(""), 0}, 0}, kDt);
+  EXPECT_EQ(c.linear, 0.0);
+  FollowerParams bad;
+  bad.lookahead = -1;
+  EXPECT_THROW(PathFollower{bad}, InputError);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+namespace {
+
+struct Loop {
+  AvoidanceSupervisor sup;
+  PlanarPose pose;
+  double t = 0.0;
+  bool replan_requested = false;
+  SupervisorOutput out;
+
+  explicit Loop(const SupervisorParams& p = {}) : sup(p) {}
+  void step(int n = 1) {
+    for (int i = 0; i < n; ++i) {
+      out = sup.update(pose, t);
+      replan_requested |= out.request_replan;
+      drive(pose, out.command, kDt);
+      t += kDt;
+    }
+  }
+  /// Steps until `s` or the step budget is used.
+  bool until(AvoidanceState s, int max_steps = 2000) {
+    for (int i = 0; i < max_steps; ++i) {
+      step();
+      if (out.state == s) return true;
+    }
+    return false;
+  }
+};
+
+}  // namespace
+
+TEST(AvoidanceSupervisor, BlockageStopsTheRobotAndRequestsAReplan) {
+  Loop loop;
+  loop.sup.setPath(line({0, 0}, {6, 0}));
+  loop.step();
+  EXPECT_EQ(loop.out.state, AvoidanceState::following);
+  ASSERT_TRUE(loop.until(AvoidanceState::following));
+  loop.step(60);  // up to speed, past x = 1
+  ASSERT_GT(loop.out.command.linear, 0.3);
+  const double x_seen = loop.pose.position.x();
+  // A person steps onto the path 1.2 m ahead (within check_distance 1.5).
+  loop.sup.setObstacles({Point2(x_seen + 1.2, 0.1), Point2(x_seen + 1.25, 0.15)});
+  loop.step();
+  EXPECT_EQ(loop.out.state, AvoidanceState::blocked);
+  EXPECT_FALSE(loop.replan_requested);
+  ASSERT_TRUE(loop.until(AvoidanceState::replanning, 100));
+  EXPECT_TRUE(loop.replan_requested);
+  EXPECT_EQ(loop.out.command.linear, 0.0);
+  // Stopped well before the obstacle (braking within the acceleration limit).
+  EXPECT_LT(loop.pose.position.x(), x_seen + 1.2 - 0.25);
+  // Waiting: no motion while the blockage stays.
+  const Point2 stop = loop.pose.position;
+  EXPECT_EQ(loop.out.command.angular, 0.0);
+  loop.step(40);
+  EXPECT_EQ(loop.out.state, AvoidanceState::replanning);
+  EXPECT_EQ((loop.pose.position - stop).norm(), 0.0);
+}
+
+TEST(AvoidanceSupervisor, ObstacleBesideOrBeyondTheCheckedStretchDoesNotBlock) {
+  SupervisorParams params;
+  params.margin = 0.05;
+  Loop loop(params);
+  loop.sup.setPath(line({0, 0}, {6, 0}));
+  loop.sup.setObstacles({Point2(1.0, 0.35), Point2(1.0, -0.32), Point2(4.0, 0.0), Point2(-0.5, 0.0)});
+  loop.step(20);
+  EXPECT_EQ(loop.out.state, AvoidanceState::following);
+  EXPECT_FALSE(loop.sup.pathBlocked());
+  loop.sup.setObstacles({Point2(1.0, 0.29)});  // within robot_radius 0.25 + margin 0.05
+  EXPECT_TRUE(loop.sup.pathBlocked());
+}
+
+TEST(AvoidanceSupervisor, ResumesTheOldPathWhenTheBlockageGoesAway) {
+  SupervisorParams params;
+  params.clear_time = 1.0;
+  Loop loop(params);
+  loop.sup.setPath(line({0, 0}, {4, 0}));
+  loop.step(40);
+  loop.sup.setObstacles({Point2(loop.pose.position.x() + 1.0, 0.0)});
+  ASSERT_TRUE(loop.until(AvoidanceState::replanning, 100));
+  const double progress = loop.sup.follower().progress();
+  // The person walked past; the planner found no path in the meantime (an empty one does not count).
+  loop.sup.setPath(Path{});
+  loop.sup.setObstacles({});
+  const double cleared = loop.t;
+  ASSERT_TRUE(loop.until(AvoidanceState::following, 100));
+  EXPECT_GE(loop.t - cleared, params.clear_time - 1e-9);
+  EXPECT_NEAR(loop.sup.follower().progress(), progress, 0.05);  // the same path, where it was left
+  ASSERT_TRUE(loop.until(AvoidanceState::done));
+  EXPECT_LT((loop.pose.position - Point2(4, 0)).norm(), params.follower.goal_tolerance + 1e-9);
+}
+
+TEST(AvoidanceSupervisor, AcceptsANewPathAroundTheObstacle) {
+  Loop loop;
+  loop.sup.setPath(line({0, 0}, {4, 0}));
+  loop.step(30);
+  const Point2 person(loop.pose.position.x() + 1.0, 0.0);
+  loop.sup.setObstacles({person});
+  ASSERT_TRUE(loop.until(AvoidanceState::replanning, 100));
+  // The planner's new path from the current pose, around the person (0.8 m to the side).
+  Path detour;
+  const Point2 here = loop.pose.position;
+  detour.addSegment(here, {person.x(), 0.8});
+  detour.addSegment({person.x(), 0.8}, {4, 0});
+  loop.sup.setPath(detour);
+  loop.step();
+  EXPECT_EQ(loop.out.state, AvoidanceState::following);
+  ASSERT_TRUE(loop.until(AvoidanceState::done));
+  EXPECT_LT((loop.pose.position - Point2(4, 0)).norm(), 0.1 + 1e-9);
+}
+
+TEST(AvoidanceSupervisor, GivesUpAfterTheReplanTimeout) {
+  SupervisorParams params;
+  params.replan_timeout = 2.0;
+  Loop loop(params);
+  loop.sup.setPath(line({0, 0}, {4, 0}));
+  loop.sup.setObstacles({Point2(1.0, 0.0)});
+  ASSERT_TRUE(loop.until(AvoidanceState::replanning, 100));
+  const double since = loop.t;
+  ASSERT_TRUE(loop.until(AvoidanceState::failed, 200));
+  EXPECT_NEAR(loop.t - since, params.replan_timeout, 2 * kDt);
+  EXPECT_EQ(loop.out.command.linear, 0.0);
+  // A new path starts over.
+  loop.sup.setObstacles({});
+  loop.sup.setPath(line(loop.pose.position, {0, 2}));
+  loop.step();
+  EXPECT_EQ(loop.out.state, AvoidanceState::following);
+}
+
+TEST(AvoidanceSupervisor, IdleWithoutPath) {
+  Loop loop;
+  loop.sup.setPath(Path{});
+  loop.step(5);
+  EXPECT_EQ(loop.out.state, AvoidanceState::idle);
+  EXPECT_EQ(loop.out.command.linear, 0.0);
+  EXPECT_EQ(toString(AvoidanceState::replanning), "replanning");
+  SupervisorParams bad;
+  bad.check_distance = -1.0;
+  EXPECT_THROW(AvoidanceSupervisor{bad}, InputError);
+}
+
+TEST(AvoidanceSupervisor, ParametersByName) {
+  MapParameterSource src({{"lookahead", "0.6"}, {"clear_time", "2.5"}, {"robot_radius", "0.3"}});
+  const SupervisorParams p = supervisorParamsFrom(src);
+  EXPECT_EQ(p.follower.lookahead, 0.6);
+  EXPECT_EQ(p.clear_time, 2.5);
+  EXPECT_EQ(p.robot_radius, 0.3);
+  EXPECT_EQ(p.check_distance, SupervisorParams{}.check_distance);
+  src.set("max_linear", "0");
+  EXPECT_THROW(supervisorParamsFrom(src), InputError);
+}
