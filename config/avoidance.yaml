@@ -6,13 +6,13 @@ robot_frame: base_footprint
 lookahead: 0.4              # m
 max_linear: 0.4             # m/s
 max_angular: 1.2            # rad/s
-max_linear_accel: 0.6       # m/s^2
+max_linear_accel: 1.0       # m/s^2 (braking too)
 max_angular_accel: 3.0      # rad/s^2
 goal_tolerance: 0.1         # m
 rotate_in_place_angle: 1.0  # rad: a steering target further off the heading is turned to on the spot
 # Blocking check (thesis 4.4.5): obstacle points within robot_radius + margin of the next check_distance of path
 robot_radius: 0.25          # m, as the Planner's
-margin: 0.0                 # m added to robot_radius (the thesis uses the radius alone)
+margin: 0.05                # m added to robot_radius
 check_distance: 1.2         # m of path ahead of the robot
 clear_time: 1.0             # s the old path must stay clear before it is driven on
 replan_timeout: 15.0        # s stopped without a plan before the state becomes failed

@@ -97,9 +97,12 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
   last_time_ = now;
   SupervisorOutput out;
 
+  // After a stop every path, new or old, has to stay clear for clear_time before the robot drives it:
+  // a person right in front of the sensor is not seen (the Kinect's minimum range), so a path that merely
+  // looks clear at once is not trusted.
   if (new_path_) {
     new_path_ = false;
-    enter(AvoidanceState::following, now);
+    if (state_ != AvoidanceState::blocked && state_ != AvoidanceState::replanning) enter(AvoidanceState::following, now);
   }
 
   switch (state_) {
@@ -138,7 +141,7 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
         enter(AvoidanceState::replanning, now);
         out.request_replan = true;
       }
-      // A blockage that went away (a person walked past): resume the old path after clear_time.
+      // A blockage that went away (a person walked past) or a new path around it: drive after clear_time.
       if (pathBlocked()) {
         clear_since_ = -1.0;
       } else {

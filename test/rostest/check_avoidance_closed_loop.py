@@ -41,7 +41,7 @@ class Watcher:
 
     def on_state(self, msg):
         with self.lock:
-            self.states.append((rospy.get_time(), msg.data))
+            self.states.append((rospy.get_time(), msg.data, self.pose))
 
 
 def wait_sim(seconds):
@@ -78,6 +78,9 @@ class AvoidanceClosedLoop(unittest.TestCase):
             with watcher.lock:
                 pose = watcher.pose
                 state = watcher.states[-1][1] if watcher.states else None
+            if pose is None:
+                rospy.sleep(0.1)
+                continue
             if math.hypot(pose[0] - goal_xy[0], pose[1] - goal_xy[1]) < tolerance and state == "done":
                 arrived_at = rospy.get_time()
                 break
@@ -87,8 +90,9 @@ class AvoidanceClosedLoop(unittest.TestCase):
         with watcher.lock:
             pose, states, collisions = watcher.pose, list(watcher.states), list(watcher.collisions)
             driven = watcher.path_length
-        names = [s for _, s in states]
-        rospy.loginfo("avoidance states: %s", " -> ".join(names))
+        names = [s for _, s, _ in states]
+        rospy.loginfo("avoidance states: %s", " -> ".join(
+            "%s@%.1fs%s" % (s, t - sent, "" if p is None else "(%.2f,%.2f)" % p) for t, s, p in states))
         rospy.loginfo("arrived after %s s of simulated time, %.2f m driven, %.1f s wall time",
                       None if arrived_at is None else "%.1f" % (arrived_at - sent), driven, time.time() - t0)
         self.assertEqual(collisions, [], "the robot touched an obstacle")

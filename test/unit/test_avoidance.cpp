@@ -232,10 +232,28 @@ TEST(AvoidanceSupervisor, AcceptsANewPathAroundTheObstacle) {
   detour.addSegment(here, {person.x(), 0.8});
   detour.addSegment({person.x(), 0.8}, {4, 0});
   loop.sup.setPath(detour);
+  const double arrived = loop.t;
   loop.step();
-  EXPECT_EQ(loop.out.state, AvoidanceState::following);
+  EXPECT_EQ(loop.out.state, AvoidanceState::replanning);  // clear, but not yet for clear_time
+  EXPECT_LT((loop.sup.follower().path().end() - Point2(4, 0)).norm(), 1e-12);
+  ASSERT_TRUE(loop.until(AvoidanceState::following, 100));
+  EXPECT_NEAR(loop.t - arrived, SupervisorParams{}.clear_time + kDt, kDt + 1e-9);
+  EXPECT_NEAR(loop.sup.follower().path().length(), detour.length(), 1e-12);
   ASSERT_TRUE(loop.until(AvoidanceState::done));
   EXPECT_LT((loop.pose.position - Point2(4, 0)).norm(), 0.1 + 1e-9);
+}
+
+TEST(AvoidanceSupervisor, ANewPathThroughTheObstacleKeepsTheRobotWaiting) {
+  Loop loop;
+  loop.sup.setPath(line({0, 0}, {4, 0}));
+  loop.sup.setObstacles({Point2(1.0, 0.0)});
+  ASSERT_TRUE(loop.until(AvoidanceState::replanning, 100));
+  for (int i = 0; i < 5; ++i) {
+    loop.sup.setPath(line(loop.pose.position, {4, 0.1}));  // the same way again (the model lags behind)
+    loop.step(10);
+    EXPECT_EQ(loop.out.state, AvoidanceState::replanning);
+    EXPECT_EQ(loop.out.command.linear, 0.0);
+  }
 }
 
 TEST(AvoidanceSupervisor, GivesUpAfterTheReplanTimeout) {

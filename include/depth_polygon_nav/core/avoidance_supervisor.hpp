@@ -5,12 +5,14 @@
 //
 //   idle ──path──> following ──goal reached──> done
 //                   │    ^
-//        blocked ahead   │ new path, or the old path clear for clear_time
+//        blocked ahead   │ the path (a new one, or else the old one) clear for clear_time
 //                   v    │
 //                blocked ──stopped──> replanning ──replan_timeout──> failed
 //
-// A new non-empty path is accepted in every state. An empty path (the planner found none) is not a new
-// path: the supervisor keeps the one it has and drives it only while its own check finds it clear.
+// A new non-empty path replaces the old one in every state; while blocked or replanning it, like the old
+// one, must stay clear for clear_time before the robot drives it (what stands right in front of the sensor
+// is not seen, so a path that only looks clear is not trusted at once). An empty path (the planner found
+// none) is not a new path: the supervisor keeps the one it has.
 #pragma once
 
 #include <string>
