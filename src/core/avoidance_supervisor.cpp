@@ -80,9 +80,8 @@ bool AvoidanceSupervisor::pathBlocked() const {
   hi.array() += r;
   for (const auto& q : obstacles_) {
     if (!isFinite(q) || (q.array() < lo.array()).any() || (q.array() > hi.array()).any()) continue;
-    for (size_t i = 0; i + 1 < ahead.size(); ++i)
+    for (size_t i = 0; i + 1 < ahead.size(); ++i)  // slice() gives at least two points
       if (pointSegmentDistance(q, ahead[i], ahead[i + 1]) < r) return true;
-    if (ahead.size() == 1 && (q - ahead.front()).norm() < r) return true;
   }
   return false;
 }

@@ -132,6 +132,7 @@ class AvoidanceNodelet : public nodelet::Nodelet {
   void publishState(AvoidanceState s) {
     if (s == AvoidanceState::failed)
       NODELET_WARN("no new plan within ~replan_timeout while blocked: giving up until a new path arrives");
+    if (s != state_) NODELET_INFO("state %s -> %s", toString(state_).c_str(), toString(s).c_str());
     state_ = s;
     std_msgs::String msg;
     msg.data = toString(s);
