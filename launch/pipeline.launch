@@ -7,6 +7,7 @@
   <arg name="depth_topic" default="/camera/depth/image_raw"/>
   <arg name="camera_info_topic" default="/camera/depth/camera_info"/>
   <arg name="planner" default="true"/>
+  <arg name="avoidance" default="false" doc="drive the plan: Avoidance nodelet on cmd_vel (thesis 4.4.5)"/>
   <arg name="fusion" default="true" doc="grid fusion of Kinect and laser, virtual scan (thesis 5.2)"/>
 
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
@@ -28,6 +29,10 @@
     <arg name="mode" value="$(arg mode)"/>
   </include>
   <include if="$(arg planner)" file="$(find depth_polygon_nav)/launch/planner.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="start_manager" value="false"/>
+  </include>
+  <include if="$(arg avoidance)" file="$(find depth_polygon_nav)/launch/avoidance.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="start_manager" value="false"/>
   </include>
