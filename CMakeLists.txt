@@ -29,16 +29,6 @@ add_message_files(DIRECTORY msg)
 add_service_files(DIRECTORY srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs nav_msgs visualization_msgs)
 
-file(GLOB DPN_CFG_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cfg/*.cfg)
-if(DPN_CFG_FILES)
-  set(DPN_CFG_REL)
-  foreach(cfg ${DPN_CFG_FILES})
-    file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${cfg})
-    list(APPEND DPN_CFG_REL ${rel})
-  endforeach()
-  generate_dynamic_reconfigure_options(${DPN_CFG_REL})
-endif()
-
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES depth_polygon_nav_core depth_polygon_nav_io depth_polygon_nav_ros depth_polygon_nav_nodelets
@@ -79,9 +69,6 @@ add_library(depth_polygon_nav_ros ${DPN_ROS_SOURCES})
 target_compile_options(depth_polygon_nav_ros PRIVATE ${DPN_WARNINGS})
 target_link_libraries(depth_polygon_nav_ros PUBLIC depth_polygon_nav_io ${catkin_LIBRARIES})
 add_dependencies(depth_polygon_nav_ros ${PROJECT_NAME}_generate_messages_cpp)
-if(DPN_CFG_FILES)
-  add_dependencies(depth_polygon_nav_ros ${PROJECT_NAME}_gencfg)
-endif()
 
 file(GLOB_RECURSE DPN_NODELET_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/nodelets/*.cpp)
 add_library(depth_polygon_nav_nodelets ${DPN_NODELET_SOURCES})

@@ -51,7 +51,10 @@ class DepthToPointsNodelet : public nodelet::Nodelet {
     footprint_pub_ = nh.advertise<ViewFootprintStamped>("view_footprint", 5);
     outline_pub_ = nh.advertise<geometry_msgs::PolygonStamped>("view_footprint_outline", 2);
     it_ = std::make_unique<image_transport::ImageTransport>(nh);
-    pending_ = std::make_unique<ros_conv::TfWaitQueue<Frame>>(static_cast<size_t>(std::max(1, queue)), tf_timeout_);
+    pending_ = std::make_unique<ros_conv::TfWaitQueue<Frame>>(
+        *tf_buffer_, world_frame_, static_cast<size_t>(std::max(1, queue)), tf_timeout_,
+        [this](const Frame& f, const geometry_msgs::TransformStamped& pose) { projectFrame(*f.first, *f.second, pose); },
+        [this](const Frame& f, const std::string& why, bool) { dropFrame(f, why); });
     timer_ = nh.createTimer(ros::Duration(0.02), &DepthToPointsNodelet::onTimer, this);
     camera_sub_ = it_->subscribeCamera("depth/image_raw", static_cast<uint32_t>(queue), &DepthToPointsNodelet::onDepth,
                                        this, image_transport::TransportHints("raw", ros::TransportHints(), pnh));
@@ -62,21 +65,12 @@ class DepthToPointsNodelet : public nodelet::Nodelet {
   void onDepth(const sensor_msgs::ImageConstPtr& image, const sensor_msgs::CameraInfoConstPtr& info) {
     std::lock_guard<std::mutex> lock(mutex_);  // the projector and the reused result are per nodelet
     ++frames_;
-    pending_->push({image, info}, image->header.frame_id, image->header.stamp,
-                   [this](const Frame& f, const std::string& why, bool) { dropFrame(f, why); });
-    processPending();
+    pending_->push({image, info}, image->header.frame_id, image->header.stamp);
   }
 
   void onTimer(const ros::TimerEvent&) {
     std::lock_guard<std::mutex> lock(mutex_);
-    processPending();
-  }
-
-  void processPending() {
-    pending_->process(
-        *tf_buffer_, world_frame_,
-        [this](const Frame& f, const geometry_msgs::TransformStamped& pose) { projectFrame(*f.first, *f.second, pose); },
-        [this](const Frame& f, const std::string& why, bool) { dropFrame(f, why); });
+    pending_->process();
   }
 
   void dropFrame(const Frame& f, const std::string& why) {

@@ -42,8 +42,6 @@ class GridFusionNodelet : public nodelet::Nodelet {
     pnh.param("grid_period", grid_period_, 0.2);
     int queue = 10;
     pnh.param("queue_size", queue, queue);
-    pending_ = std::make_unique<ros_conv::TfWaitQueue<sensor_msgs::LaserScanConstPtr>>(
-        static_cast<size_t>(std::max(1, queue)), tf_timeout_);
     const RosParameterSource source(pnh);
     try {
       fusion_ = std::make_unique<GridFusion>(GridFusionParams::from(source));
@@ -55,6 +53,10 @@ class GridFusionNodelet : public nodelet::Nodelet {
 
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(30.0));
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    pending_ = std::make_unique<ros_conv::TfWaitQueue<sensor_msgs::LaserScanConstPtr>>(
+        *tf_buffer_, world_frame_, static_cast<size_t>(std::max(1, queue)), tf_timeout_,
+        [this](const sensor_msgs::LaserScanConstPtr& m, const geometry_msgs::TransformStamped& pose) { fuseScan(*m, pose); },
+        [this](const sensor_msgs::LaserScanConstPtr& m, const std::string& why, bool) { dropScan(m, why); });
     virtual_pub_ = nh.advertise<sensor_msgs::LaserScan>("virtual_scan", 5);
     fused_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("fused_grid", 2);
     kinect_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("kinect_grid", 2);
@@ -88,21 +90,12 @@ class GridFusionNodelet : public nodelet::Nodelet {
   void onScan(const sensor_msgs::LaserScanConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     ++scans_;
-    pending_->push(msg, msg->header.frame_id, msg->header.stamp,
-                   [this](const sensor_msgs::LaserScanConstPtr& m, const std::string& why, bool) { dropScan(m, why); });
-    processPending();
+    pending_->push(msg, msg->header.frame_id, msg->header.stamp);
   }
 
   void onTimer(const ros::TimerEvent&) {
     std::lock_guard<std::mutex> lock(mutex_);
-    processPending();
-  }
-
-  void processPending() {
-    pending_->process(
-        *tf_buffer_, world_frame_,
-        [this](const sensor_msgs::LaserScanConstPtr& m, const geometry_msgs::TransformStamped& pose) { fuseScan(*m, pose); },
-        [this](const sensor_msgs::LaserScanConstPtr& m, const std::string& why, bool) { dropScan(m, why); });
+    pending_->process();
   }
 
   void dropScan(const sensor_msgs::LaserScanConstPtr& msg, const std::string& why) {

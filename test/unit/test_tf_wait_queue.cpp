@@ -40,20 +40,19 @@ struct Log {
 
 TEST(TfWaitQueue, WaitsForTheTransformThenHandsOnInOrder) {
   tf2_ros::Buffer tf;
-  TfWaitQueue<int> q(10, 5.0);
   Log log;
+  TfWaitQueue<int> q(tf, "world", 10, 5.0, log.onReady(), log.onDropped());
   const ros::Time t = ros::Time::now();
-  q.push(1, "camera", t, log.onDropped());
-  q.push(2, "camera", t + ros::Duration(0.1), log.onDropped());
-  q.process(tf, "world", log.onReady(), log.onDropped());
+  q.push(1, "camera", t);
+  q.push(2, "camera", t + ros::Duration(0.1));
   EXPECT_TRUE(log.ready.empty());
   EXPECT_EQ(q.size(), 2u);
   tf.setTransform(transform("world", "camera", t), "test");
-  q.process(tf, "world", log.onReady(), log.onDropped());
+  q.process();
   EXPECT_EQ(log.ready, std::vector<int>({1}));  // 2 needs a transform at t + 0.1: extrapolation is refused
   EXPECT_DOUBLE_EQ(log.x, 1.5);
   tf.setTransform(transform("world", "camera", t + ros::Duration(0.2)), "test");
-  q.process(tf, "world", log.onReady(), log.onDropped());
+  q.process();
   EXPECT_EQ(log.ready, std::vector<int>({1, 2}));
   EXPECT_TRUE(log.dropped.empty());
   EXPECT_EQ(q.size(), 0u);
@@ -61,19 +60,19 @@ TEST(TfWaitQueue, WaitsForTheTransformThenHandsOnInOrder) {
 
 TEST(TfWaitQueue, DropsWhatStaysUnplaceablePastTheTimeout) {
   tf2_ros::Buffer tf;
-  TfWaitQueue<int> q(10, 0.5);
   Log log;
-  q.push(7, "nowhere", ros::Time::now() - ros::Duration(1.0), log.onDropped());  // already older than 0.5 s
-  q.push(8, "nowhere", ros::Time::now(), log.onDropped());
-  q.process(tf, "world", log.onReady(), log.onDropped());
+  TfWaitQueue<int> q(tf, "world", 10, 0.5, log.onReady(), log.onDropped());
+  q.push(7, "nowhere", ros::Time::now() - ros::Duration(1.0));  // already older than 0.5 s
+  q.push(8, "nowhere", ros::Time::now());
   EXPECT_EQ(log.dropped, std::vector<int>({7}));
   EXPECT_EQ(q.size(), 1u);  // 8 may still get its transform
 }
 
 TEST(TfWaitQueue, DropsTheOldestWhenFull) {
-  TfWaitQueue<int> q(2, 5.0);
+  tf2_ros::Buffer tf;
   Log log;
-  for (int i = 0; i < 4; ++i) q.push(i, "camera", ros::Time::now(), log.onDropped());
+  TfWaitQueue<int> q(tf, "world", 2, 5.0, log.onReady(), log.onDropped());
+  for (int i = 0; i < 4; ++i) q.push(i, "camera", ros::Time::now());
   EXPECT_EQ(log.overflow, std::vector<int>({0, 1}));
   EXPECT_EQ(q.size(), 2u);
 }

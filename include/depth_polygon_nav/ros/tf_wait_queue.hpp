@@ -10,6 +10,7 @@
 #include <deque>
 #include <functional>
 #include <string>
+#include <utility>
 
 namespace depth_polygon_nav::ros_conv {
 
@@ -20,36 +21,46 @@ class TfWaitQueue {
   /// `why` says what tf answered; `overflow` when the queue was full rather than the wait too long.
   using Dropped = std::function<void(const Item&, const std::string& why, bool overflow)>;
 
-  TfWaitQueue(size_t capacity, double timeout) : capacity_(capacity < 1 ? 1 : capacity), timeout_(timeout) {}
+  /// Items are placed in `target`; `ready` gets each one with its transform, `dropped` the ones given up.
+  TfWaitQueue(const tf2_ros::Buffer& tf, std::string target, size_t capacity, double timeout, Ready ready,
+              Dropped dropped)
+      : tf_(tf),
+        target_(std::move(target)),
+        capacity_(capacity < 1 ? 1 : capacity),
+        timeout_(timeout),
+        ready_(std::move(ready)),
+        dropped_(std::move(dropped)) {}
 
-  /// Queues an item whose `frame` is to be placed in the target frame at `stamp`; the oldest is dropped
-  /// when the queue is full.
-  void push(const Item& item, const std::string& frame, const ros::Time& stamp, const Dropped& dropped) {
+  /// Queues an item whose `frame` is to be placed at `stamp` (the oldest is dropped when the queue is
+  /// full), then processes the queue.
+  void push(const Item& item, const std::string& frame, const ros::Time& stamp) {
     pending_.push_back({item, frame, stamp});
     if (pending_.size() > capacity_) {
-      dropped(pending_.front().item, "too many messages wait for their transform", true);
+      dropped_(pending_.front().item, "too many messages wait for their transform", true);
       pending_.pop_front();
     }
+    process();
   }
 
   /// In arrival order: hands every item tf can place now to `ready`; drops one still unplaceable
   /// `timeout` seconds after its stamp. Stops at the first item that may still get its transform.
-  void process(const tf2_ros::Buffer& tf, const std::string& target, const Ready& ready, const Dropped& dropped) {
+  /// Call it periodically too, for transforms that arrive after the last message.
+  void process() {
     while (!pending_.empty()) {
       const Entry e = pending_.front();
       std::string error;
-      if (tf.canTransform(target, e.frame, e.stamp, &error)) {
+      if (tf_.canTransform(target_, e.frame, e.stamp, &error)) {
         pending_.pop_front();
         try {
-          ready(e.item, tf.lookupTransform(target, e.frame, e.stamp));
+          ready_(e.item, tf_.lookupTransform(target_, e.frame, e.stamp));
         } catch (const tf2::TransformException& ex) {  // the buffer was cleared in between (time jumped back)
-          dropped(e.item, ex.what(), false);
+          dropped_(e.item, ex.what(), false);
         }
         continue;
       }
       if ((ros::Time::now() - e.stamp).toSec() <= timeout_) return;  // tf may still come
       pending_.pop_front();
-      dropped(e.item, error, false);
+      dropped_(e.item, error, false);
     }
   }
 
@@ -61,9 +72,13 @@ class TfWaitQueue {
     std::string frame;
     ros::Time stamp;
   };
+  const tf2_ros::Buffer& tf_;
+  std::string target_;
   std::deque<Entry> pending_;
   size_t capacity_;
   double timeout_;
+  Ready ready_;
+  Dropped dropped_;
 };
 
 }  // namespace depth_polygon_nav::ros_conv
