@@ -36,6 +36,12 @@ class PlannerNodeletTest : public ::testing::Test {
     ASSERT_TRUE(client_.waitForExistence(ros::Duration(20.0)));
   }
 
+  // Callbacks (subscriptions, the tf timer) write members declared after them: end them first.
+  void TearDown() override {
+    for (ros::Subscriber* sub : {&segments_sub_, &path_sub_, &markers_sub_}) sub->shutdown();
+    tf_timer_.stop();
+  }
+
   void publishTf() {
     std::lock_guard<std::mutex> lock(mutex_);
     geometry_msgs::TransformStamped robot, map;

@@ -103,6 +103,12 @@ class Pipeline : public ::testing::Test {
     })) << "the nodelets did not come up";
   }
 
+  // The subscriptions' callbacks write the members below them; end the subscriptions before those members
+  // are destroyed, or a late message lands in freed memory (the spinner runs on other threads).
+  void TearDown() override {
+    for (ros::Subscriber* s : {&world_sub_, &awr_sub_, &polygons_sub_, &markers_sub_}) s->shutdown();
+  }
+
   void setRobot(double x, double y) {
     geometry_msgs::TransformStamped t;
     t.header.stamp = ros::Time::now();
