@@ -8,12 +8,14 @@ endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(DPN_WARNINGS -Wall -Wextra -Wpedantic)
 
 set(DPN_CATKIN_COMPONENTS
   roscpp rospy nodelet pluginlib std_msgs std_srvs geometry_msgs sensor_msgs nav_msgs visualization_msgs
   tf2 tf2_ros tf2_eigen tf2_msgs tf2_geometry_msgs image_transport cv_bridge message_filters rosbag
-  laser_geometry pcl_conversions image_geometry dynamic_reconfigure rosgraph_msgs)
+  laser_geometry pcl_conversions image_geometry dynamic_reconfigure rosgraph_msgs diagnostic_updater
+  diagnostic_msgs)
 find_package(catkin REQUIRED COMPONENTS ${DPN_CATKIN_COMPONENTS} message_generation)
 
 find_package(Eigen3 REQUIRED)
@@ -29,9 +31,18 @@ add_message_files(DIRECTORY msg)
 add_service_files(DIRECTORY srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs nav_msgs visualization_msgs)
 
+# Live parameters: every cfg/<Name>.cfg becomes <Name>Config.h (dynamic_reconfigure).
+file(GLOB DPN_CFG_FILES CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/cfg/*.cfg)
+set(DPN_GENCFG_TARGET)
+if(DPN_CFG_FILES)
+  generate_dynamic_reconfigure_options(${DPN_CFG_FILES})
+  set(DPN_GENCFG_TARGET ${PROJECT_NAME}_gencfg)
+endif()
+
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES depth_polygon_nav_core depth_polygon_nav_io depth_polygon_nav_ros depth_polygon_nav_nodelets
+  LIBRARIES depth_polygon_nav_core depth_polygon_nav_io depth_polygon_nav_sim depth_polygon_nav_ros
+    depth_polygon_nav_nodelets
   CATKIN_DEPENDS ${DPN_CATKIN_COMPONENTS} message_runtime)
 
 if(CMAKE_CXX_COMPILER_LAUNCHER STREQUAL "" OR NOT DEFINED CMAKE_CXX_COMPILER_LAUNCHER)
@@ -42,8 +53,15 @@ if(CMAKE_CXX_COMPILER_LAUNCHER STREQUAL "" OR NOT DEFINED CMAKE_CXX_COMPILER_LAU
 endif()
 
 # ---------------------------------------------------------------------------------------------------
-# Core: ROS-free algorithms. It gets no catkin include directories, so a ROS header here fails to build.
-file(GLOB_RECURSE DPN_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/*.cpp)
+# Core: ROS-free algorithms, one folder per stage (src/<stage>/ mirrors include/depth_polygon_nav/<stage>/).
+# No core, io or sim target sees catkin's include directories; Debian's ROS headers are in /usr/include
+# anyway, so test_ros_free_core is what keeps ROS out of them.
+set(DPN_CORE_STAGES common perception world clustering hull polygon planning avoidance grid)
+set(DPN_CORE_SOURCES)
+foreach(stage ${DPN_CORE_STAGES})
+  file(GLOB stage_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${stage}/*.cpp)
+  list(APPEND DPN_CORE_SOURCES ${stage_sources})
+endforeach()
 add_library(depth_polygon_nav_core ${DPN_CORE_SOURCES})
 target_include_directories(depth_polygon_nav_core PUBLIC
   ${PROJECT_SOURCE_DIR}/include ${EIGEN3_INCLUDE_DIR})
@@ -55,22 +73,38 @@ target_link_libraries(depth_polygon_nav_core PUBLIC
   ${OpenCV_LIBS} ${PCL_LIBRARIES} CGAL::CGAL ${OMPL_LIBRARIES})
 
 # I/O: files the tools read and write (JSON, YAML, images). Still ROS-free.
-file(GLOB_RECURSE DPN_IO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
+file(GLOB DPN_IO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
 add_library(depth_polygon_nav_io ${DPN_IO_SOURCES})
 target_compile_options(depth_polygon_nav_io PRIVATE ${DPN_WARNINGS})
 target_link_libraries(depth_polygon_nav_io PUBLIC depth_polygon_nav_core yaml-cpp nlohmann_json::nlohmann_json)
 
-# ROS layer: conversions, parameters, strategy loading. Everything below sees catkin.
-include_directories(include)
-include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
+# Simulation and evaluation only (simulator, random worlds, synthetic scenes, IoU scoring, scene YAML):
+# ROS-free, and linked by the tools, tests, benchmarks and the simulator node, never by the nodelets.
+file(GLOB DPN_SIM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.cpp)
+add_library(depth_polygon_nav_sim ${DPN_SIM_SOURCES})
+target_compile_options(depth_polygon_nav_sim PRIVATE ${DPN_WARNINGS})
+target_link_libraries(depth_polygon_nav_sim PUBLIC depth_polygon_nav_io)
 
-file(GLOB_RECURSE DPN_ROS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/ros/*.cpp)
+# Everything below sees catkin, through this target only.
+add_library(dpn_catkin INTERFACE)
+target_include_directories(dpn_catkin SYSTEM INTERFACE ${catkin_INCLUDE_DIRS}
+  ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+target_link_libraries(dpn_catkin INTERFACE ${catkin_LIBRARIES})
+
+# ROS layer: conversions, parameters, strategy loading, one ROS wrapper class per stage.
+file(GLOB DPN_ROS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/ros/*.cpp)
 add_library(depth_polygon_nav_ros ${DPN_ROS_SOURCES})
 target_compile_options(depth_polygon_nav_ros PRIVATE ${DPN_WARNINGS})
-target_link_libraries(depth_polygon_nav_ros PUBLIC depth_polygon_nav_io ${catkin_LIBRARIES})
-add_dependencies(depth_polygon_nav_ros ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(depth_polygon_nav_ros PUBLIC depth_polygon_nav_io dpn_catkin)
+add_dependencies(depth_polygon_nav_ros ${PROJECT_NAME}_generate_messages_cpp ${DPN_GENCFG_TARGET})
 
-file(GLOB_RECURSE DPN_NODELET_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/nodelets/*.cpp)
+# The simulator's messages and bags (dpn simulate, scene_simulator, tests).
+file(GLOB DPN_SIM_ROS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim_ros/*.cpp)
+add_library(depth_polygon_nav_sim_ros ${DPN_SIM_ROS_SOURCES})
+target_compile_options(depth_polygon_nav_sim_ros PRIVATE ${DPN_WARNINGS})
+target_link_libraries(depth_polygon_nav_sim_ros PUBLIC depth_polygon_nav_ros depth_polygon_nav_sim)
+
+file(GLOB DPN_NODELET_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/nodelets/*.cpp)
 add_library(depth_polygon_nav_nodelets ${DPN_NODELET_SOURCES})
 target_compile_options(depth_polygon_nav_nodelets PRIVATE ${DPN_WARNINGS})
 target_link_libraries(depth_polygon_nav_nodelets PUBLIC depth_polygon_nav_ros)
@@ -79,13 +113,13 @@ target_link_libraries(depth_polygon_nav_nodelets PUBLIC depth_polygon_nav_ros)
 file(GLOB DPN_PLUGIN_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plugins/*.cpp)
 add_library(depth_polygon_nav_plugins ${DPN_PLUGIN_SOURCES})
 target_compile_options(depth_polygon_nav_plugins PRIVATE ${DPN_WARNINGS})
-target_link_libraries(depth_polygon_nav_plugins PUBLIC depth_polygon_nav_core ${catkin_LIBRARIES})
+target_link_libraries(depth_polygon_nav_plugins PUBLIC depth_polygon_nav_core dpn_catkin)
 
 # dpn command-line tool: one file per subcommand, each registers itself.
 file(GLOB DPN_TOOL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tools/*.cpp)
 add_executable(dpn ${DPN_TOOL_SOURCES})
 target_compile_options(dpn PRIVATE ${DPN_WARNINGS})
-target_link_libraries(dpn depth_polygon_nav_ros)
+target_link_libraries(dpn depth_polygon_nav_sim_ros)
 
 # Plain executables (nodes that are not nodelets, e.g. the simulator): src/nodes/<name>.cpp.
 file(GLOB DPN_NODE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/nodes/*.cpp)
@@ -93,7 +127,7 @@ foreach(src ${DPN_NODE_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_compile_options(${name} PRIVATE ${DPN_WARNINGS})
-  target_link_libraries(${name} depth_polygon_nav_ros)
+  target_link_libraries(${name} depth_polygon_nav_sim_ros)
   list(APPEND DPN_NODE_TARGETS ${name})
 endforeach()
 
@@ -102,8 +136,8 @@ if(DPN_PY_SCRIPTS)
   catkin_install_python(PROGRAMS ${DPN_PY_SCRIPTS} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
-install(TARGETS depth_polygon_nav_core depth_polygon_nav_io depth_polygon_nav_ros depth_polygon_nav_nodelets
-  depth_polygon_nav_plugins dpn
+install(TARGETS depth_polygon_nav_core depth_polygon_nav_io depth_polygon_nav_sim depth_polygon_nav_ros
+  depth_polygon_nav_sim_ros depth_polygon_nav_nodelets depth_polygon_nav_plugins dpn ${DPN_NODE_TARGETS}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -120,7 +154,7 @@ if(benchmark_FOUND)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} EXCLUDE_FROM_ALL ${src})
     target_compile_options(${name} PRIVATE ${DPN_WARNINGS})
-    target_link_libraries(${name} depth_polygon_nav_ros benchmark::benchmark)
+    target_link_libraries(${name} depth_polygon_nav_sim_ros benchmark::benchmark)
     list(APPEND DPN_BENCH_TARGETS ${name})
   endforeach()
   if(DPN_BENCH_TARGETS)
@@ -138,7 +172,7 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_options(${name} PRIVATE ${DPN_WARNINGS})
     # A test file may define its own main (e.g. to init ROS); otherwise gtest_main provides one.
     file(STRINGS ${src} has_main REGEX "^int main\\(")
-    target_link_libraries(${name} depth_polygon_nav_ros)
+    target_link_libraries(${name} depth_polygon_nav_sim_ros)
     if(NOT has_main)
       target_link_libraries(${name} ${GTEST_MAIN_LIBRARIES})
     endif()
@@ -153,7 +187,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(src ${DPN_ROSTEST_NODES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    target_link_libraries(${name} depth_polygon_nav_ros ${GTEST_LIBRARIES})
+    target_link_libraries(${name} depth_polygon_nav_sim_ros ${GTEST_LIBRARIES})
     target_include_directories(${name} SYSTEM PRIVATE ${GTEST_INCLUDE_DIRS})
     list(APPEND DPN_ROSTEST_NODE_TARGETS ${name})
   endforeach()

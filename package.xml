@@ -34,6 +34,8 @@
   <depend>rosbag</depend>
   <depend>laser_geometry</depend>
   <depend>dynamic_reconfigure</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>diagnostic_msgs</depend>
   <depend>eigen</depend>
   <depend>libpcl-all-dev</depend>
   <depend>pcl_conversions</depend>
@@ -45,6 +47,7 @@
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>rviz</exec_depend>
+  <exec_depend>diagnostic_aggregator</exec_depend>
   <exec_depend>rostopic</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>

@@ -16,10 +16,12 @@
 #include <map>
 #include <memory>
 
-#include "depth_polygon_nav/core/dbscan.hpp"
-#include "depth_polygon_nav/core/hulls.hpp"
-#include "depth_polygon_nav/core/polygonizer.hpp"
-#include "depth_polygon_nav/core/synthetic_scene.hpp"
+#include "depth_polygon_nav/clustering/dbscan.hpp"
+#include "depth_polygon_nav/hull/alpha_shape.hpp"
+#include "depth_polygon_nav/hull/concave_hull.hpp"
+#include "depth_polygon_nav/hull/convex_hull.hpp"
+#include "depth_polygon_nav/polygon/polygonizer.hpp"
+#include "depth_polygon_nav/sim/synthetic_scene.hpp"
 
 using namespace depth_polygon_nav;
 
@@ -119,9 +121,9 @@ void polygonize(benchmark::State& state) {
   state.counters["smooth_ms"] = sum.smooth_ms / n;
   state.counters["vertices"] = static_cast<double>(vertices);
 }
-void Polygonize24kConvex__ours(benchmark::State& s) { polygonize<ConvexHullStrategy>(s); }
-void Polygonize24kConcave__ours(benchmark::State& s) { polygonize<ConcaveHullStrategy>(s); }
-void Polygonize24kAlpha__ours(benchmark::State& s) { polygonize<AlphaShapeStrategy>(s); }
+void Polygonize24kConvex__ours(benchmark::State& s) { polygonize<ConvexHull>(s); }
+void Polygonize24kConcave__ours(benchmark::State& s) { polygonize<ConcaveHull>(s); }
+void Polygonize24kAlpha__ours(benchmark::State& s) { polygonize<AlphaShape>(s); }
 
 }  // namespace
 

@@ -12,8 +12,8 @@
 
 #include <cmath>
 
-#include "depth_polygon_nav/core/depth_projection.hpp"
-#include "depth_polygon_nav/core/robot_geometry.hpp"
+#include "depth_polygon_nav/perception/depth_projection.hpp"
+#include "depth_polygon_nav/perception/robot_geometry.hpp"
 
 using namespace depth_polygon_nav;
 

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <random>
 
-#include "depth_polygon_nav/core/grid/grid_fusion.hpp"
+#include "depth_polygon_nav/grid/grid_fusion.hpp"
 #include "depth_polygon_nav/ros/grid_conversions.hpp"
 
 using namespace depth_polygon_nav;

@@ -10,10 +10,10 @@
 #include <memory>
 #include <random>
 
-#include "depth_polygon_nav/core/grid_astar_planner.hpp"
-#include "depth_polygon_nav/core/ompl_planner.hpp"
-#include "depth_polygon_nav/core/random_world.hpp"
-#include "depth_polygon_nav/core/tangent_visibility_planner.hpp"
+#include "depth_polygon_nav/planning/grid_astar_planner.hpp"
+#include "depth_polygon_nav/planning/ompl_planner.hpp"
+#include "depth_polygon_nav/sim/random_world.hpp"
+#include "depth_polygon_nav/planning/tangent_visibility_planner.hpp"
 
 using namespace depth_polygon_nav;
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "depth_polygon_nav/core/sim/simulator.hpp"
-#include "depth_polygon_nav/io/sim_yaml.hpp"
+#include "depth_polygon_nav/sim/simulator.hpp"
+#include "depth_polygon_nav/sim/sim_yaml.hpp"
 
 using namespace depth_polygon_nav;
 using namespace depth_polygon_nav::sim;

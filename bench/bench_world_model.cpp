@@ -14,7 +14,7 @@
 #include <cmath>
 #include <random>
 
-#include "depth_polygon_nav/core/world_model.hpp"
+#include "depth_polygon_nav/world/world_model.hpp"
 
 using namespace depth_polygon_nav;
 

@@ -7,11 +7,11 @@ path_spacing: 0.05       # m between poses of the published nav_msgs/Path
 robot_frame: base_footprint
 tf_timeout: 0.2          # s
 show_graph: false        # publish the examined tangent graph in planner_markers
-TangentVisibilityPlanner:
+tangent_visibility_planner:
   safeguard: true
-GridAStar:
+grid_a_star_planner:
   resolution: 0.05       # m
   margin: 1.0            # m around the problem
-OmplPlanner:
+ompl_planner:
   planner: RRTstar       # RRTstar, PRMstar, BITstar, InformedRRTstar, RRTConnect
   simplify: true

@@ -11,12 +11,12 @@ world_model:
   queue_size: 10         # clouds and footprints waiting for their partner of the same stamp
 
 polygonizer:
-  clustering: depth_polygon_nav/DBSCAN
+  clustering: depth_polygon_nav/DbscanClustering
   hull: depth_polygon_nav/ConcaveHull
   max_rate: 2.0          # Hz, at most this many runs per second, only when new points arrived
   min_cluster_size: 3    # smaller clusters get no polygon
   max_polygon_extent: 1.5  # m; a larger cluster (walls around the robot) is hulled per tile of this size
-  dbscan:
+  dbscan_clustering:
     eps: 0.0             # m; 0 estimates it per run by eq. 3.16
     min_points: 10       # N_min, as the thesis settled on
   concave_hull:

@@ -9,7 +9,7 @@
     <description>OMPL planner chosen by name (RRTstar, PRMstar, BITstar, InformedRRTstar, RRTConnect) with an
       exact segment motion validator; polyline output.</description>
   </class>
-  <class name="depth_polygon_nav/GridAStar" type="depth_polygon_nav::GridAStarPlanner"
+  <class name="depth_polygon_nav/GridAStarPlanner" type="depth_polygon_nav::GridAStarPlanner"
          base_class_type="depth_polygon_nav::PlannerStrategy">
     <description>8-connected A* on an occupancy grid rasterised from the polygons inflated by the robot
       radius.</description>

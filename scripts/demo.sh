@@ -38,7 +38,7 @@ print(f"   points after the sweep: every point  n_AWR = {n['AWR','0']:,}  n_FRA 
 print(f"                           1 cm grid    n_AWR = {n['AWR','0.01']:,}  n_FRA = {n['FRA','0.01']:,}")
 PY
 for hull in ConvexHull ConcaveHull; do
-  "$dpn" polygonize --points "$out/world_FRA_0.01.json" --clustering DBSCAN --hull $hull --max-extent 1.5 \
+  "$dpn" polygonize --points "$out/world_FRA_0.01.json" --clustering DbscanClustering --hull $hull --max-extent 1.5 \
     --out "$out/polygons_$hull.json" > /dev/null
   "$dpn" score --polygons "$out/polygons_$hull.json" --truth "$out/thesis_room_truth.json" --out "$out/score_$hull.json" > /dev/null
   echo "   $hull: $(field "$out/polygons_$hull.json" 'len(d["polygons"])') polygons, IoU with the true footprints $(field "$out/score_$hull.json" 'round(d["iou"], 3)')"

@@ -27,7 +27,7 @@
 #include <optional>
 
 #include "depth_polygon_nav/LineArcPath.h"
-#include "depth_polygon_nav/core/avoidance_supervisor.hpp"
+#include "depth_polygon_nav/avoidance/avoidance_supervisor.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
 #include "depth_polygon_nav/ros/planner_conversions.hpp"
 #include "depth_polygon_nav/ros/ros_parameter_source.hpp"

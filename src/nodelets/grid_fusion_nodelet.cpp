@@ -22,7 +22,7 @@
 #include <memory>
 #include <mutex>
 
-#include "depth_polygon_nav/core/grid/grid_fusion.hpp"
+#include "depth_polygon_nav/grid/grid_fusion.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
 #include "depth_polygon_nav/ros/grid_conversions.hpp"
 #include "depth_polygon_nav/ros/tf_wait_queue.hpp"

@@ -25,7 +25,7 @@
 #include "depth_polygon_nav/ros/planner_conversions.hpp"
 #include "depth_polygon_nav/ros/ros_parameter_source.hpp"
 #include "depth_polygon_nav/ros/strategy_loader.hpp"
-#include "depth_polygon_nav/strategies/planner_strategy.hpp"
+#include "depth_polygon_nav/planning/planner_strategy.hpp"
 
 namespace depth_polygon_nav {
 

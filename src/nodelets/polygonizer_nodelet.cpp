@@ -3,7 +3,7 @@
 //   in:  world_points (sensor_msgs/PointCloud2)
 //   out: polygons (depth_polygon_nav/ObstaclePolygonArray, the cloud's header), polygon_markers (MarkerArray)
 //   parameters (private): clustering, hull (pluginlib names), clustering_ns / hull_ns (the strategies'
-//   parameter namespaces, by default the class name in snake case: ~dbscan/eps, ~concave_hull/max_edge),
+//   parameter namespaces, by default the class name in snake case: ~dbscan_clustering/eps, ~concave_hull/max_edge),
 //   smoothing/{min_vertex_distance, collinear_tolerance, douglas_peucker_tolerance}, min_cluster_size,
 //   max_polygon_extent (m; larger clusters are hulled per tile of that size, 0 = never),
 //   max_rate (Hz: at most this many runs per second; a run happens only when a new cloud arrived).
@@ -17,7 +17,7 @@
 #include <mutex>
 
 #include "depth_polygon_nav/ObstaclePolygonArray.h"
-#include "depth_polygon_nav/core/polygonizer.hpp"
+#include "depth_polygon_nav/polygon/polygonizer.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
 #include "depth_polygon_nav/ros/polygon_markers.hpp"
 #include "depth_polygon_nav/ros/ros_parameter_source.hpp"
@@ -31,7 +31,7 @@ class PolygonizerNodelet : public nodelet::Nodelet {
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    const std::string clustering_type = pnh.param<std::string>("clustering", "depth_polygon_nav/DBSCAN");
+    const std::string clustering_type = pnh.param<std::string>("clustering", "depth_polygon_nav/DbscanClustering");
     const std::string hull_type = pnh.param<std::string>("hull", "depth_polygon_nav/ConcaveHull");
     const std::string clustering_ns = pnh.param("clustering_ns", strategyNamespace(clustering_type));
     const std::string hull_ns = pnh.param("hull_ns", strategyNamespace(hull_type));

@@ -22,7 +22,7 @@
 #include "depth_polygon_nav/ObstaclePolygonArray.h"
 #include "depth_polygon_nav/SaveWorld.h"
 #include "depth_polygon_nav/ViewFootprintStamped.h"
-#include "depth_polygon_nav/core/world_model.hpp"
+#include "depth_polygon_nav/world/world_model.hpp"
 #include "depth_polygon_nav/io/json_io.hpp"
 #include "depth_polygon_nav/io/world_file.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"

@@ -17,10 +17,10 @@
 #include <limits>
 
 #include "depth_polygon_nav/ObstaclePolygonArray.h"
-#include "depth_polygon_nav/core/sim/sensor_schedule.hpp"
-#include "depth_polygon_nav/io/sim_yaml.hpp"
+#include "depth_polygon_nav/sim/sensor_schedule.hpp"
+#include "depth_polygon_nav/sim/sim_yaml.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
-#include "depth_polygon_nav/ros/sim_messages.hpp"
+#include "depth_polygon_nav/sim_ros/sim_messages.hpp"
 
 using namespace depth_polygon_nav;
 

@@ -1,4 +1,5 @@
 #include "depth_polygon_nav/ros/conversions.hpp"
+#include "depth_polygon_nav/common/errors.hpp"
 
 #include <sensor_msgs/image_encodings.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
@@ -34,7 +35,7 @@ Points2 fromCloud(const sensor_msgs::PointCloud2& cloud) {
     has_x |= f.name == "x" && f.datatype == sensor_msgs::PointField::FLOAT32;
     has_y |= f.name == "y" && f.datatype == sensor_msgs::PointField::FLOAT32;
   }
-  if (!has_x || !has_y) throw std::invalid_argument("point cloud has no float32 x and y fields");
+  if (!has_x || !has_y) throw InputError("point cloud has no float32 x and y fields");
   Points2 out;
   out.reserve(static_cast<size_t>(cloud.width) * cloud.height);
   sensor_msgs::PointCloud2ConstIterator<float> x(cloud, "x"), y(cloud, "y");
@@ -130,9 +131,9 @@ ViewFootprintStamped toMsg(const ViewFootprint& footprint, const std_msgs::Heade
 ViewFootprint fromMsg(const ViewFootprintStamped& msg) {
   const size_t n = msg.bearings.size();
   if (msg.near.size() != n || msg.far.size() != n)
-    throw std::invalid_argument("view footprint arrays differ in length");
+    throw InputError("view footprint arrays differ in length");
   for (size_t i = 1; i < n; ++i)
-    if (!(msg.bearings[i] > msg.bearings[i - 1])) throw std::invalid_argument("view footprint bearings do not increase");
+    if (!(msg.bearings[i] > msg.bearings[i - 1])) throw InputError("view footprint bearings do not increase");
   ViewFootprint fp;
   fp.apex = Point2(msg.apex.x, msg.apex.y);
   fp.centre_bearing = msg.centre_bearing;

@@ -1,4 +1,5 @@
 #include "depth_polygon_nav/ros/head_transforms.hpp"
+#include "depth_polygon_nav/common/errors.hpp"
 
 #include <tf2_eigen/tf2_eigen.h>
 
@@ -37,7 +38,7 @@ std::optional<PanTilt> readPanTilt(const sensor_msgs::JointState& msg, const Hea
   }
   if (!found) return std::nullopt;
   if (!std::isfinite(last.pan) || !std::isfinite(last.tilt))
-    throw std::invalid_argument("joint state with a non-finite pan/tilt reading");
+    throw InputError("joint state with a non-finite pan/tilt reading");
   return last;
 }
 

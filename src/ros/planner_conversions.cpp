@@ -1,4 +1,5 @@
 #include "depth_polygon_nav/ros/planner_conversions.hpp"
+#include "depth_polygon_nav/common/errors.hpp"
 #include "depth_polygon_nav/ros/marker_helpers.hpp"
 
 #include <cmath>
@@ -49,7 +50,7 @@ Path fromMsg(const LineArcPath& msg) {
     else if (p.type == LineArcPiece::ARC)
       path.pieces.emplace_back(Arc{point(p.center), p.radius, point(p.from), point(p.to), p.ccw != 0});
     else
-      throw std::invalid_argument("path piece of unknown type " + std::to_string(p.type));
+      throw InputError("path piece of unknown type " + std::to_string(p.type));
   }
   return path;
 }

@@ -1,4 +1,5 @@
 #include "depth_polygon_nav/ros/robot_geometry_params.hpp"
+#include "depth_polygon_nav/common/errors.hpp"
 
 #include <stdexcept>
 #include <vector>
@@ -9,7 +10,7 @@ namespace {
 void readVector(const ros::NodeHandle& nh, const std::string& key, Eigen::Vector3d& out) {
   std::vector<double> v;
   if (!nh.getParam(key, v)) return;
-  if (v.size() != 3) throw std::invalid_argument("~" + key + " needs 3 numbers [x, y, z]");
+  if (v.size() != 3) throw ParameterError("~" + key + " needs 3 numbers [x, y, z]");
   out = Eigen::Vector3d(v[0], v[1], v[2]);
 }
 }  // namespace

@@ -1,4 +1,4 @@
-#include "depth_polygon_nav/tools/args.hpp"
+#include "args.hpp"
 
 #include <cmath>
 #include <cstdlib>

@@ -9,12 +9,12 @@
 #include <random>
 #include <sstream>
 
-#include "depth_polygon_nav/core/path_checker.hpp"
-#include "depth_polygon_nav/core/random_world.hpp"
+#include "depth_polygon_nav/planning/path_checker.hpp"
+#include "depth_polygon_nav/sim/random_world.hpp"
 #include "depth_polygon_nav/io/json_io.hpp"
 #include "depth_polygon_nav/io/path_json.hpp"
 #include "depth_polygon_nav/ros/strategy_loader.hpp"
-#include "depth_polygon_nav/tools/command.hpp"
+#include "command.hpp"
 
 namespace depth_polygon_nav::tools {
 namespace {
@@ -45,7 +45,7 @@ struct PlannerSpec {
 PlannerSpec specFor(const std::string& label, const std::string& resolution) {
   if (label == "ours") return {label, "depth_polygon_nav/TangentVisibilityPlanner", {}, true};
   if (label == "grid_astar")
-    return {label, "depth_polygon_nav/GridAStar", MapParameterSource({{"resolution", resolution}}), true};
+    return {label, "depth_polygon_nav/GridAStarPlanner", MapParameterSource({{"resolution", resolution}}), true};
   static const std::map<std::string, std::string> ompl{{"ompl_rrtstar", "RRTstar"},
                                                        {"ompl_prmstar", "PRMstar"},
                                                        {"ompl_bitstar", "BITstar"},

@@ -4,9 +4,9 @@
 
 #include "depth_polygon_nav/io/json_io.hpp"
 #include "depth_polygon_nav/ros/strategy_loader.hpp"
-#include "depth_polygon_nav/strategies/clustering_strategy.hpp"
-#include "depth_polygon_nav/tools/command.hpp"
-#include "depth_polygon_nav/tools/strategy_options.hpp"
+#include "depth_polygon_nav/clustering/clustering_strategy.hpp"
+#include "command.hpp"
+#include "strategy_options.hpp"
 
 namespace depth_polygon_nav::tools {
 namespace {
@@ -17,7 +17,7 @@ int runCluster(const Args& args) {
   args.allowOnly(known);
   const Points2 points = io::pointsFromJson(io::readJson(args.str("points")), args.str("points"));
   StrategyLoader<ClusteringStrategy> loader("depth_polygon_nav::ClusteringStrategy");
-  auto method = loader.create(args.str("method", "DBSCAN"), "clustering",
+  auto method = loader.create(args.str("method", "DbscanClustering"), "clustering",
                               strategyParameters(args, clusteringOptions()));
   const auto t0 = std::chrono::steady_clock::now();
   const ClusteringResult result = method->cluster(points);
@@ -26,7 +26,7 @@ int runCluster(const Args& args) {
                      {"eps", result.eps},
                      {"clusters", result.clusters},
                      {"time_ms", ms},
-                     {"method", StrategyLoader<ClusteringStrategy>::fullName(args.str("method", "DBSCAN"))}};
+                     {"method", StrategyLoader<ClusteringStrategy>::fullName(args.str("method", "DbscanClustering"))}};
   io::writeJson(args.str("out"), out);
   std::cout << result.clusters << " clusters, eps " << result.eps << " m, " << ms << " ms\n";
   return 0;
@@ -37,7 +37,7 @@ DPN_COMMAND("cluster", "cluster a points file with a clustering plugin (DBSCAN, 
                         "  --points FILE   points as `dpn project` writes them: {\"points\": [[x, y], ...]}\n"
                         "  --out FILE      {\"labels\": [...], \"eps\": E, \"clusters\": N, \"time_ms\": T};\n"
                         "                  one label per input point in input order, -1 = noise\n"
-                        "  --method NAME   plugin name, full (depth_polygon_nav/DBSCAN) or short (DBSCAN);\n"
+                        "  --method NAME   plugin name, full (depth_polygon_nav/DbscanClustering) or short (DBSCAN);\n"
                         "                  default DBSCAN\n") +
                 kClusteringOptionsHelp,
             runCluster);

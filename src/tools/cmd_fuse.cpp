@@ -7,7 +7,7 @@
 #include "depth_polygon_nav/io/grid_image.hpp"
 #include "depth_polygon_nav/io/json_io.hpp"
 #include "depth_polygon_nav/ros/fusion_bag.hpp"
-#include "depth_polygon_nav/tools/command.hpp"
+#include "command.hpp"
 
 namespace depth_polygon_nav::tools {
 namespace {

@@ -4,8 +4,8 @@
 #include "depth_polygon_nav/io/json_io.hpp"
 #include "depth_polygon_nav/io/path_json.hpp"
 #include "depth_polygon_nav/ros/strategy_loader.hpp"
-#include "depth_polygon_nav/strategies/planner_strategy.hpp"
-#include "depth_polygon_nav/tools/command.hpp"
+#include "depth_polygon_nav/planning/planner_strategy.hpp"
+#include "command.hpp"
 
 namespace depth_polygon_nav::tools {
 namespace {
@@ -17,7 +17,7 @@ const char* kUsage =
     "Plans a collision-free path for a disc robot of radius R among the polygons (as dpn polygonize writes\n"
     "them) and writes {\"status\", \"length\", \"segments\", \"min_clearance\", \"time_ms\"} to --out.\n"
     "  --planner NAME     depth_polygon_nav/TangentVisibilityPlanner (default), depth_polygon_nav/OmplPlanner,\n"
-    "                     depth_polygon_nav/GridAStar\n"
+    "                     depth_polygon_nav/GridAStarPlanner\n"
     "  --safety R2        safeguard radius of the tangent planner (thesis 4.4.4); default: off\n"
     "  --time-budget S    seconds (default 1)\n"
     "planner options: --ompl-planner RRTstar|PRMstar|BITstar|InformedRRTstar|RRTConnect, --resolution M (grid),\n"

@@ -2,11 +2,11 @@
 // name through pluginlib as the nodelet does.
 #include <iostream>
 
-#include "depth_polygon_nav/core/polygonizer.hpp"
+#include "depth_polygon_nav/polygon/polygonizer.hpp"
 #include "depth_polygon_nav/io/json_io.hpp"
 #include "depth_polygon_nav/ros/strategy_loader.hpp"
-#include "depth_polygon_nav/tools/command.hpp"
-#include "depth_polygon_nav/tools/strategy_options.hpp"
+#include "command.hpp"
+#include "strategy_options.hpp"
 
 namespace depth_polygon_nav::tools {
 namespace {
@@ -26,7 +26,7 @@ int runPolygonize(const Args& args) {
   StrategyLoader<HullStrategy> hull_loader("depth_polygon_nav::HullStrategy");
   const auto hull_and_smoothing = strategyParameters(args, hullAndSmoothingOptions());
   Polygonizer polygonizer(
-      clustering_loader.create(args.str("clustering", "DBSCAN"), "clustering",
+      clustering_loader.create(args.str("clustering", "DbscanClustering"), "clustering",
                                strategyParameters(args, clusteringOptions())),
       hull_loader.create(args.str("hull", "ConcaveHull"), "hull", hull_and_smoothing),
       SmoothingParams::fromParameters(hull_and_smoothing), static_cast<size_t>(min_points),

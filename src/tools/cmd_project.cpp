@@ -2,14 +2,14 @@
 #include <chrono>
 #include <iostream>
 
-#include "depth_polygon_nav/core/depth_projection.hpp"
-#include "depth_polygon_nav/core/pose.hpp"
-#include "depth_polygon_nav/core/robot_geometry.hpp"
+#include "depth_polygon_nav/perception/depth_projection.hpp"
+#include "depth_polygon_nav/common/pose.hpp"
+#include "depth_polygon_nav/perception/robot_geometry.hpp"
 #include "depth_polygon_nav/io/camera_io.hpp"
 #include "depth_polygon_nav/io/json_io.hpp"
 #include "depth_polygon_nav/io/world_file.hpp"
-#include "depth_polygon_nav/tools/command.hpp"
-#include "depth_polygon_nav/tools/projection_options.hpp"
+#include "command.hpp"
+#include "projection_options.hpp"
 
 namespace depth_polygon_nav::tools {
 namespace {

@@ -16,12 +16,12 @@
 #include <map>
 #include <memory>
 
-#include "depth_polygon_nav/core/depth_projection.hpp"
+#include "depth_polygon_nav/perception/depth_projection.hpp"
 #include "depth_polygon_nav/io/json_io.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
 #include "depth_polygon_nav/ros/head_transforms.hpp"
-#include "depth_polygon_nav/tools/command.hpp"
-#include "depth_polygon_nav/tools/projection_options.hpp"
+#include "command.hpp"
+#include "projection_options.hpp"
 
 namespace depth_polygon_nav::tools {
 namespace {

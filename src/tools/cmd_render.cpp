@@ -4,13 +4,13 @@
 #include <opencv2/imgcodecs.hpp>
 #include <random>
 
-#include "depth_polygon_nav/core/robot_geometry.hpp"
-#include "depth_polygon_nav/core/sim/depth_renderer.hpp"
-#include "depth_polygon_nav/core/sim/kinect_error_model.hpp"
+#include "depth_polygon_nav/perception/robot_geometry.hpp"
+#include "depth_polygon_nav/sim/depth_renderer.hpp"
+#include "depth_polygon_nav/sim/kinect_error_model.hpp"
 #include "depth_polygon_nav/io/camera_io.hpp"
 #include "depth_polygon_nav/io/json_io.hpp"
-#include "depth_polygon_nav/io/sim_yaml.hpp"
-#include "depth_polygon_nav/tools/command.hpp"
+#include "depth_polygon_nav/sim/sim_yaml.hpp"
+#include "command.hpp"
 
 namespace depth_polygon_nav::tools {
 namespace {

@@ -1,9 +1,9 @@
 // dpn score: intersection over union of our polygons against ground-truth polygons.
 #include <iostream>
 
-#include "depth_polygon_nav/core/polygon_iou.hpp"
+#include "depth_polygon_nav/sim/polygon_iou.hpp"
 #include "depth_polygon_nav/io/json_io.hpp"
-#include "depth_polygon_nav/tools/command.hpp"
+#include "command.hpp"
 
 namespace depth_polygon_nav::tools {
 namespace {

@@ -1,10 +1,10 @@
 // dpn simulate: a scripted run of the simulated robot written to a rosbag, optionally with ground truth.
 #include <iostream>
 
-#include "depth_polygon_nav/io/ground_truth_json.hpp"
-#include "depth_polygon_nav/io/sim_yaml.hpp"
-#include "depth_polygon_nav/ros/sim_bag.hpp"
-#include "depth_polygon_nav/tools/command.hpp"
+#include "depth_polygon_nav/sim/ground_truth_json.hpp"
+#include "depth_polygon_nav/sim/sim_yaml.hpp"
+#include "depth_polygon_nav/sim_ros/sim_bag.hpp"
+#include "command.hpp"
 
 namespace depth_polygon_nav::tools {
 namespace {

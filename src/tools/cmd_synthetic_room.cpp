@@ -2,9 +2,9 @@
 // polygonizer and its scoring without a sensor or simulator.
 #include <iostream>
 
-#include "depth_polygon_nav/core/synthetic_scene.hpp"
+#include "depth_polygon_nav/sim/synthetic_scene.hpp"
 #include "depth_polygon_nav/io/json_io.hpp"
-#include "depth_polygon_nav/tools/command.hpp"
+#include "command.hpp"
 
 namespace depth_polygon_nav::tools {
 namespace {

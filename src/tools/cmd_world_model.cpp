@@ -11,11 +11,11 @@
 #include <map>
 
 #include "depth_polygon_nav/ViewFootprintStamped.h"
-#include "depth_polygon_nav/core/world_model.hpp"
+#include "depth_polygon_nav/world/world_model.hpp"
 #include "depth_polygon_nav/io/json_io.hpp"
 #include "depth_polygon_nav/io/world_file.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
-#include "depth_polygon_nav/tools/command.hpp"
+#include "command.hpp"
 
 namespace depth_polygon_nav::tools {
 namespace {

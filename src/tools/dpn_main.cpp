@@ -2,7 +2,7 @@
 #include <exception>
 #include <iostream>
 
-#include "depth_polygon_nav/tools/command.hpp"
+#include "command.hpp"
 
 namespace depth_polygon_nav::tools {
 std::map<std::string, Command>& commandRegistry() {

@@ -1,4 +1,4 @@
-#include "depth_polygon_nav/tools/projection_options.hpp"
+#include "projection_options.hpp"
 
 namespace depth_polygon_nav::tools {
 

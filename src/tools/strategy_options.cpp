@@ -1,4 +1,4 @@
-#include "depth_polygon_nav/tools/strategy_options.hpp"
+#include "strategy_options.hpp"
 
 #include <algorithm>
 
@@ -31,10 +31,10 @@ MapParameterSource strategyParameters(const Args& args, const std::set<std::stri
 
 const char* const kClusteringOptionsHelp =
     "clustering options (each method reads its own):\n"
-    "  DBSCAN               --eps M (0 = eq. 3.16)  --min-pts N (default 10)  --min-eps M (default 0.001)\n"
-    "  KMeans               --k K (default 8)  --seed S (default 1)  --max-iterations N (default 100)\n"
+    "  DbscanClustering     --eps M (0 = eq. 3.16)  --min-pts N (default 10)  --min-eps M (default 0.001)\n"
+    "  KMeansClustering     --k K (default 8)  --seed S (default 1)  --max-iterations N (default 100)\n"
     "  EuclideanClustering  --tolerance M (default 0.05)  --min-cluster-size N  --max-cluster-size N\n"
-    "  AffinityPropagation  --max-points N (default 400)  --damping D (default 0.9)  --preference P\n"
+    "  AffinityPropagationClustering  --max-points N (default 400)  --damping D (default 0.9)  --preference P\n"
     "                       --max-iterations N (default 200)  --convergence-iterations N (default 15)\n";
 
 const char* const kHullOptionsHelp =

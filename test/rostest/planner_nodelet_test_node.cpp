@@ -9,7 +9,7 @@
 
 #include "depth_polygon_nav/ObstaclePolygonArray.h"
 #include "depth_polygon_nav/PlanPath.h"
-#include "depth_polygon_nav/core/path_checker.hpp"
+#include "depth_polygon_nav/planning/path_checker.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
 #include "depth_polygon_nav/ros/planner_conversions.hpp"
 
@@ -142,7 +142,7 @@ TEST_F(PlannerNodeletTest, PublishesACollisionFreePathAndAnswersTheService) {
   // Service: start from tf, another planner by name.
   PlanPath srv;
   srv.request.goal = pose("world", 5.0, 0.3);
-  srv.request.planner = "depth_polygon_nav/GridAStar";
+  srv.request.planner = "depth_polygon_nav/GridAStarPlanner";
   ASSERT_TRUE(client_.call(srv));
   EXPECT_EQ(srv.response.status, "ok") << srv.response.message;
   const auto rep = checker.check(ros_conv::fromMsg(srv.response.segments), Point2(0, 0), Point2(5.0, 0.3), 0.2);

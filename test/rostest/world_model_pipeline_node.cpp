@@ -25,7 +25,7 @@
 #include "depth_polygon_nav/ObstaclePolygonArray.h"
 #include "depth_polygon_nav/SaveWorld.h"
 #include "depth_polygon_nav/ViewFootprintStamped.h"
-#include "depth_polygon_nav/core/polygon_ops.hpp"
+#include "depth_polygon_nav/polygon/polygon_ops.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
 
 using namespace depth_polygon_nav;

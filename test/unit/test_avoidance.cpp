@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "depth_polygon_nav/core/avoidance_supervisor.hpp"
-#include "depth_polygon_nav/core/camera_model.hpp"
-#include "depth_polygon_nav/core/path_follower.hpp"
+#include "depth_polygon_nav/avoidance/avoidance_supervisor.hpp"
+#include "depth_polygon_nav/perception/camera_model.hpp"
+#include "depth_polygon_nav/avoidance/path_follower.hpp"
 
 using namespace depth_polygon_nav;
 

@@ -7,7 +7,7 @@
 
 #include "depth_polygon_nav/io/camera_io.hpp"
 #include "depth_polygon_nav/io/json_io.hpp"
-#include "depth_polygon_nav/tools/run_command.hpp"
+#include "run_command.hpp"
 
 using namespace depth_polygon_nav;
 namespace fs = std::filesystem;

@@ -7,9 +7,9 @@
 #include <set>
 #include <vector>
 
-#include "depth_polygon_nav/core/camera_model.hpp"
-#include "depth_polygon_nav/core/dbscan.hpp"
-#include "depth_polygon_nav/core/synthetic_scene.hpp"
+#include "depth_polygon_nav/perception/camera_model.hpp"
+#include "depth_polygon_nav/clustering/dbscan.hpp"
+#include "depth_polygon_nav/sim/synthetic_scene.hpp"
 
 using namespace depth_polygon_nav;
 

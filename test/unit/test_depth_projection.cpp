@@ -7,9 +7,9 @@
 #include <opencv2/calib3d.hpp>
 #include <random>
 
-#include "depth_polygon_nav/core/depth_projection.hpp"
-#include "depth_polygon_nav/core/pose.hpp"
-#include "depth_polygon_nav/core/robot_geometry.hpp"
+#include "depth_polygon_nav/perception/depth_projection.hpp"
+#include "depth_polygon_nav/common/pose.hpp"
+#include "depth_polygon_nav/perception/robot_geometry.hpp"
 #include "depth_polygon_nav/io/camera_io.hpp"
 
 using namespace depth_polygon_nav;
@@ -235,7 +235,7 @@ TEST(DepthProjection, BadInputIsRefusedWithAReason) {
   DepthProjectionParams inverted;
   inverted.h_min = 2;
   inverted.h_max = 1;
-  EXPECT_THROW(DepthProjector(cam, inverted), InputError);
+  EXPECT_THROW(DepthProjector(cam, inverted), ParameterError);
 
   const DepthProjector projector(cam);
   cv::Mat wrong_size(10, 10, CV_16UC1, cv::Scalar(1000));

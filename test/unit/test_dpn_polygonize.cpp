@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "depth_polygon_nav/core/polygon_ops.hpp"
+#include "depth_polygon_nav/polygon/polygon_ops.hpp"
 #include "depth_polygon_nav/io/json_io.hpp"
 
 using namespace depth_polygon_nav;
@@ -50,7 +50,7 @@ class Dpn : public ::testing::Test {
 }  // namespace
 
 TEST_F(Dpn, ClusterWritesOneLabelPerPoint) {
-  ASSERT_EQ(run("cluster --points " + file("room.json") + " --method DBSCAN --min-pts 10 --out " + file("l.json")), 0)
+  ASSERT_EQ(run("cluster --points " + file("room.json") + " --method DbscanClustering --min-pts 10 --out " + file("l.json")), 0)
       << err();
   const auto j = io::readJson(file("l.json"));
   ASSERT_EQ(j.at("labels").size(), 6000u);
@@ -61,7 +61,7 @@ TEST_F(Dpn, ClusterWritesOneLabelPerPoint) {
     ASSERT_GE(l.get<int>(), -1);
     ASSERT_LT(l.get<int>(), j.at("clusters").get<int>());
   }
-  ASSERT_EQ(run("cluster --points " + file("room.json") + " --method depth_polygon_nav/KMeans --k 5 --out " +
+  ASSERT_EQ(run("cluster --points " + file("room.json") + " --method depth_polygon_nav/KMeansClustering --k 5 --out " +
                 file("k.json")),
             0)
       << err();
@@ -100,7 +100,7 @@ TEST_F(Dpn, BadInputGetsOneClearLine) {
   EXPECT_NE(err().find("unknown strategy 'depth_polygon_nav/NoSuch'"), std::string::npos) << err();
   EXPECT_EQ(run("cluster --points " + file("room.json") + " --epss 3 --out " + file("x.json")), 2);
   EXPECT_NE(err().find("unknown option --epss"), std::string::npos) << err();
-  EXPECT_EQ(run("cluster --points " + file("room.json") + " --method AffinityPropagation --out " + file("x.json")), 1);
+  EXPECT_EQ(run("cluster --points " + file("room.json") + " --method AffinityPropagationClustering --out " + file("x.json")), 1);
   EXPECT_NE(err().find("max_points"), std::string::npos) << err();
   EXPECT_EQ(run("polygonize --points " + file("missing.json") + " --out " + file("x.json")), 1);
   EXPECT_NE(err().find("cannot open"), std::string::npos) << err();

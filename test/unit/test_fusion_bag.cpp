@@ -10,12 +10,12 @@
 #include <opencv2/imgcodecs.hpp>
 #include <set>
 
-#include "depth_polygon_nav/core/sim/ground_truth.hpp"
+#include "depth_polygon_nav/sim/ground_truth.hpp"
 #include "depth_polygon_nav/io/json_io.hpp"
-#include "depth_polygon_nav/io/sim_yaml.hpp"
+#include "depth_polygon_nav/sim/sim_yaml.hpp"
 #include "depth_polygon_nav/ros/fusion_bag.hpp"
-#include "depth_polygon_nav/ros/sim_bag.hpp"
-#include "depth_polygon_nav/tools/run_command.hpp"
+#include "depth_polygon_nav/sim_ros/sim_bag.hpp"
+#include "run_command.hpp"
 
 using namespace depth_polygon_nav;
 namespace fs = boost::filesystem;

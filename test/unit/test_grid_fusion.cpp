@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "depth_polygon_nav/core/camera_model.hpp"
-#include "depth_polygon_nav/core/grid/grid_fusion.hpp"
+#include "depth_polygon_nav/perception/camera_model.hpp"
+#include "depth_polygon_nav/grid/grid_fusion.hpp"
 
 using namespace depth_polygon_nav;
 

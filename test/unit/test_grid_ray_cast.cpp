@@ -5,8 +5,8 @@
 #include <cmath>
 #include <set>
 
-#include "depth_polygon_nav/core/grid/grid_ray_cast.hpp"
-#include "depth_polygon_nav/core/grid/rolling_grid.hpp"
+#include "depth_polygon_nav/grid/grid_ray_cast.hpp"
+#include "depth_polygon_nav/grid/rolling_grid.hpp"
 
 using namespace depth_polygon_nav;
 

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "depth_polygon_nav/core/robot_geometry.hpp"
+#include "depth_polygon_nav/perception/robot_geometry.hpp"
 #include "depth_polygon_nav/ros/head_transforms.hpp"
 
 using namespace depth_polygon_nav;

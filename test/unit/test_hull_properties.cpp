@@ -8,8 +8,10 @@
 #include <set>
 #include <utility>
 
-#include "depth_polygon_nav/core/hulls.hpp"
-#include "depth_polygon_nav/core/polygon_ops.hpp"
+#include "depth_polygon_nav/hull/alpha_shape.hpp"
+#include "depth_polygon_nav/hull/concave_hull.hpp"
+#include "depth_polygon_nav/hull/convex_hull.hpp"
+#include "depth_polygon_nav/polygon/polygon_ops.hpp"
 
 using namespace depth_polygon_nav;
 

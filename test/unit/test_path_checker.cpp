@@ -3,8 +3,8 @@
 
 #include <random>
 
-#include "depth_polygon_nav/core/distance.hpp"
-#include "depth_polygon_nav/core/path_checker.hpp"
+#include "depth_polygon_nav/planning/distance.hpp"
+#include "depth_polygon_nav/planning/path_checker.hpp"
 
 using namespace depth_polygon_nav;
 

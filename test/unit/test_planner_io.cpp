@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "depth_polygon_nav/core/path_checker.hpp"
+#include "depth_polygon_nav/planning/path_checker.hpp"
 #include "depth_polygon_nav/io/json_io.hpp"
 #include "depth_polygon_nav/io/path_json.hpp"
 #include "depth_polygon_nav/ros/planner_conversions.hpp"
@@ -45,7 +45,7 @@ TEST(PlannerConversions, LineArcMessageRoundTrip) {
   EXPECT_NEAR(back.length(), p.length(), 1e-12);
   LineArcPath bad = msg;
   bad.pieces[0].type = 7;
-  EXPECT_THROW(ros_conv::fromMsg(bad), std::invalid_argument);
+  EXPECT_THROW(ros_conv::fromMsg(bad), InputError);
 }
 
 TEST(PlannerConversions, NavPathIsSampledAndHeadsAlongThePath) {
@@ -124,7 +124,7 @@ TEST(DpnPlan, WritesACheckedPathAndStatuses) {
   EXPECT_EQ(run("plan --polygons data/planning/two_boxes.json --start 0,0 --goal 5,0.3 --radius 0.2 --colour red --out " + out), 2);
   // Another planner by name.
   EXPECT_EQ(run("plan --polygons data/planning/two_boxes.json --start -0.5,0 --goal 5,0.3 --radius 0.2 "
-                "--planner depth_polygon_nav/GridAStar --resolution 0.05 --out " + out), 0);
+                "--planner depth_polygon_nav/GridAStarPlanner --resolution 0.05 --out " + out), 0);
   EXPECT_EQ(run("plan --polygons data/planning/two_boxes.json --start -0.5,0 --goal 5,0.3 --radius 0.2 "
                 "--planner depth_polygon_nav/Nope --out " + out), 1);
 }

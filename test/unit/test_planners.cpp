@@ -7,10 +7,10 @@
 #include <queue>
 #include <random>
 
-#include "depth_polygon_nav/core/path_checker.hpp"
-#include "depth_polygon_nav/core/random_world.hpp"
+#include "depth_polygon_nav/planning/path_checker.hpp"
+#include "depth_polygon_nav/sim/random_world.hpp"
 #include "depth_polygon_nav/ros/strategy_loader.hpp"
-#include "depth_polygon_nav/strategies/planner_strategy.hpp"
+#include "depth_polygon_nav/planning/planner_strategy.hpp"
 
 using namespace depth_polygon_nav;
 
@@ -18,7 +18,7 @@ namespace {
 
 const char* kTangent = "depth_polygon_nav/TangentVisibilityPlanner";
 const char* kOmpl = "depth_polygon_nav/OmplPlanner";
-const char* kGrid = "depth_polygon_nav/GridAStar";
+const char* kGrid = "depth_polygon_nav/GridAStarPlanner";
 
 StrategyLoader<PlannerStrategy>& loader() {
   static StrategyLoader<PlannerStrategy> l("depth_polygon_nav::PlannerStrategy");

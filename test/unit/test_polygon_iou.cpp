@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "depth_polygon_nav/core/polygon_iou.hpp"
-#include "depth_polygon_nav/core/polygon_ops.hpp"
+#include "depth_polygon_nav/sim/polygon_iou.hpp"
+#include "depth_polygon_nav/polygon/polygon_ops.hpp"
 
 using namespace depth_polygon_nav;
 
@@ -31,7 +31,7 @@ TEST(PolygonIoU, IdenticalDisjointAndEmpty) {
   EXPECT_NEAR(scoreAreas({square(0, 0, 1)}, {square(3, 3, 1)}).iou, 0.0, 1e-12);
   EXPECT_EQ(scoreAreas({}, {}).iou, 1.0);
   EXPECT_EQ(scoreAreas({}, {square(0, 0, 1)}).iou, 0.0);
-  EXPECT_THROW(scoreAreas({}, {}, 0.0), std::invalid_argument);
+  EXPECT_THROW(scoreAreas({}, {}, 0.0), InputError);
 }
 
 TEST(PolygonIoU, OverlapsWithinASetCountOnceAndOrientationDoesNotMatter) {

@@ -9,12 +9,14 @@
 #include <memory>
 #include <Eigen/Geometry>
 
-#include "depth_polygon_nav/core/dbscan.hpp"
-#include "depth_polygon_nav/core/hulls.hpp"
-#include "depth_polygon_nav/core/polygon_iou.hpp"
-#include "depth_polygon_nav/core/polygon_ops.hpp"
-#include "depth_polygon_nav/core/polygonizer.hpp"
-#include "depth_polygon_nav/core/synthetic_scene.hpp"
+#include "depth_polygon_nav/clustering/dbscan.hpp"
+#include "depth_polygon_nav/hull/alpha_shape.hpp"
+#include "depth_polygon_nav/hull/concave_hull.hpp"
+#include "depth_polygon_nav/hull/convex_hull.hpp"
+#include "depth_polygon_nav/sim/polygon_iou.hpp"
+#include "depth_polygon_nav/polygon/polygon_ops.hpp"
+#include "depth_polygon_nav/polygon/polygonizer.hpp"
+#include "depth_polygon_nav/sim/synthetic_scene.hpp"
 
 using namespace depth_polygon_nav;
 using Settings = std::map<std::string, std::string>;
@@ -40,7 +42,7 @@ TEST(Polygonizer, FurnishedRoomGivesSimplePolygonsPerObstacle) {
   SyntheticSceneParams params;
   params.points_per_room = 24000;
   const SyntheticScene scene = makeSyntheticScene(params);
-  Polygonizer polygonizer(make<DbscanClustering>(), make<ConcaveHullStrategy>());
+  Polygonizer polygonizer(make<DbscanClustering>(), make<ConcaveHull>());
   const PolygonizerResult r = polygonizer.run(scene.points);
   ASSERT_EQ(r.clustering.labels.size(), scene.points.size());
   EXPECT_GT(r.clustering.eps, 0.0);
@@ -65,7 +67,7 @@ TEST(Polygonizer, NonFiniteAndSmallClusters) {
   pts.emplace_back(NAN, 0.0);
   pts.emplace_back(5.0, 5.0);  // alone: noise
   Polygonizer polygonizer(make<DbscanClustering>(MapParameterSource(Settings{{"eps", "0.05"}, {"min_points", "2"}})),
-                          make<ConvexHullStrategy>(), SmoothingParams{}, 3);
+                          make<ConvexHull>(), SmoothingParams{}, 3);
   const PolygonizerResult r = polygonizer.run(pts);
   ASSERT_EQ(r.clustering.labels.size(), pts.size());
   EXPECT_EQ(r.clustering.labels[60], -1);
@@ -75,19 +77,19 @@ TEST(Polygonizer, NonFiniteAndSmallClusters) {
   EXPECT_EQ(r.polygons[0].vertices.size(), 3u);
 
   Polygonizer picky(make<DbscanClustering>(MapParameterSource(Settings{{"eps", "0.05"}, {"min_points", "2"}})),
-                    make<ConvexHullStrategy>(), SmoothingParams{}, 100);
+                    make<ConvexHull>(), SmoothingParams{}, 100);
   EXPECT_TRUE(picky.run(pts).polygons.empty());
   EXPECT_TRUE(picky.run(Points2{}).polygons.empty());
 }
 
 TEST(Polygonizer, RejectsMissingStrategy) {
-  EXPECT_THROW(Polygonizer(nullptr, make<ConvexHullStrategy>()), std::invalid_argument);
+  EXPECT_THROW(Polygonizer(nullptr, make<ConvexHull>()), ParameterError);
 }
 
 TEST(ConcaveHull, FollowsTheLShapedDeskAndBeatsConvexOnIoU) {
   const SyntheticScene scene = furnitureOnly();
-  Polygonizer convex(make<DbscanClustering>(), make<ConvexHullStrategy>());
-  Polygonizer concave(make<DbscanClustering>(), make<ConcaveHullStrategy>(MapParameterSource(Settings{{"max_edge", "0.1"}})));
+  Polygonizer convex(make<DbscanClustering>(), make<ConvexHull>());
+  Polygonizer concave(make<DbscanClustering>(), make<ConcaveHull>(MapParameterSource(Settings{{"max_edge", "0.1"}})));
   const auto rc = convex.run(scene.points), rk = concave.run(scene.points);
   ASSERT_EQ(rc.polygons.size(), scene.furniture.size());
   const AreaScore sc = scoreAreas(rc.polygons, scene.furniture), sk = scoreAreas(rk.polygons, scene.furniture);
@@ -151,10 +153,10 @@ TEST(Polygonizer, TilingKeepsTheRoomInsideTheWallsFree) {
     for (const auto& poly : polys) n += (poly.vertices.size() >= 3 && containsPoint(poly.vertices, centre)) ? 1 : 0;
     return n;
   };
-  const Polygonizer whole(make<DbscanClustering>(), make<ConvexHullStrategy>());
+  const Polygonizer whole(make<DbscanClustering>(), make<ConvexHull>());
   EXPECT_GE(coveringCentre(whole.run(scene.points).polygons), 1u);
 
-  const Polygonizer tiled(make<DbscanClustering>(), make<ConvexHullStrategy>(), SmoothingParams(), 3, 1.0);
+  const Polygonizer tiled(make<DbscanClustering>(), make<ConvexHull>(), SmoothingParams(), 3, 1.0);
   const PolygonizerResult r = tiled.run(scene.points);
   EXPECT_EQ(coveringCentre(r.polygons), 0u);
   for (size_t i = 0; i < r.polygons.size(); ++i) EXPECT_EQ(r.polygons[i].id, static_cast<int>(i));
@@ -174,6 +176,6 @@ TEST(Polygonizer, TilingKeepsTheRoomInsideTheWallsFree) {
     outside += inside ? 0 : 1;
   }
   EXPECT_EQ(outside, 0u);
-  EXPECT_THROW(Polygonizer(make<DbscanClustering>(), make<ConvexHullStrategy>(), SmoothingParams(), 3, -1.0),
-               std::invalid_argument);
+  EXPECT_THROW(Polygonizer(make<DbscanClustering>(), make<ConvexHull>(), SmoothingParams(), 3, -1.0),
+               ParameterError);
 }

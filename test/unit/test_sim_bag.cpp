@@ -8,8 +8,8 @@
 #include <boost/filesystem.hpp>
 #include <cmath>
 
-#include "depth_polygon_nav/io/sim_yaml.hpp"
-#include "depth_polygon_nav/ros/sim_bag.hpp"
+#include "depth_polygon_nav/sim/sim_yaml.hpp"
+#include "depth_polygon_nav/sim_ros/sim_bag.hpp"
 
 using namespace depth_polygon_nav;
 using namespace depth_polygon_nav::sim;

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "depth_polygon_nav/core/sim/simulator.hpp"
-#include "depth_polygon_nav/io/ground_truth_json.hpp"
-#include "depth_polygon_nav/io/sim_yaml.hpp"
+#include "depth_polygon_nav/sim/simulator.hpp"
+#include "depth_polygon_nav/sim/ground_truth_json.hpp"
+#include "depth_polygon_nav/sim/sim_yaml.hpp"
 
 using namespace depth_polygon_nav;
 using namespace depth_polygon_nav::sim;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <set>
 
-#include "depth_polygon_nav/core/sim/kinect_error_model.hpp"
+#include "depth_polygon_nav/sim/kinect_error_model.hpp"
 
 using namespace depth_polygon_nav;
 using namespace depth_polygon_nav::sim;

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "depth_polygon_nav/core/sim/laser_scanner.hpp"
+#include "depth_polygon_nav/sim/laser_scanner.hpp"
 
 using namespace depth_polygon_nav;
 using namespace depth_polygon_nav::sim;

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "depth_polygon_nav/core/robot_geometry.hpp"
-#include "depth_polygon_nav/core/sim/projector_shadow.hpp"
-#include "depth_polygon_nav/core/sim/simulator.hpp"
+#include "depth_polygon_nav/perception/robot_geometry.hpp"
+#include "depth_polygon_nav/sim/projector_shadow.hpp"
+#include "depth_polygon_nav/sim/simulator.hpp"
 
 using namespace depth_polygon_nav;
 using namespace depth_polygon_nav::sim;

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "depth_polygon_nav/core/sim/depth_renderer.hpp"
-#include "depth_polygon_nav/core/robot_geometry.hpp"
+#include "depth_polygon_nav/sim/depth_renderer.hpp"
+#include "depth_polygon_nav/perception/robot_geometry.hpp"
 
 using namespace depth_polygon_nav;
 using namespace depth_polygon_nav::sim;

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include "depth_polygon_nav/core/polygon_ops.hpp"
-#include "depth_polygon_nav/core/smoothing.hpp"
+#include "depth_polygon_nav/polygon/polygon_ops.hpp"
+#include "depth_polygon_nav/polygon/smoothing.hpp"
 
 using namespace depth_polygon_nav;
 using Settings = std::map<std::string, std::string>;

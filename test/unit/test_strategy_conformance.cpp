@@ -10,21 +10,21 @@
 #include <string>
 #include <vector>
 
-#include "depth_polygon_nav/core/camera_model.hpp"
-#include "depth_polygon_nav/core/polygon_ops.hpp"
-#include "depth_polygon_nav/core/synthetic_scene.hpp"
+#include "depth_polygon_nav/perception/camera_model.hpp"
+#include "depth_polygon_nav/polygon/polygon_ops.hpp"
+#include "depth_polygon_nav/sim/synthetic_scene.hpp"
 #include "depth_polygon_nav/ros/strategy_loader.hpp"
-#include "depth_polygon_nav/strategies/clustering_strategy.hpp"
-#include "depth_polygon_nav/strategies/hull_strategy.hpp"
+#include "depth_polygon_nav/clustering/clustering_strategy.hpp"
+#include "depth_polygon_nav/hull/hull_strategy.hpp"
 
 using namespace depth_polygon_nav;
 using Settings = std::map<std::string, std::string>;
 
 namespace {
 
-const std::vector<std::string> kClustering{"depth_polygon_nav/DBSCAN", "depth_polygon_nav/KMeans",
+const std::vector<std::string> kClustering{"depth_polygon_nav/DbscanClustering", "depth_polygon_nav/KMeansClustering",
                                            "depth_polygon_nav/EuclideanClustering",
-                                           "depth_polygon_nav/AffinityPropagation"};
+                                           "depth_polygon_nav/AffinityPropagationClustering"};
 const std::vector<std::string> kHulls{"depth_polygon_nav/ConvexHull", "depth_polygon_nav/ConcaveHull",
                                       "depth_polygon_nav/AlphaShape"};
 
@@ -198,13 +198,13 @@ TEST(PluginDeclarations, EveryDeclaredPluginIsInTheSuites) {
 
 TEST(PluginDeclarations, ShortNamesAndUnknownNames) {
   StrategyLoader<ClusteringStrategy> loader("depth_polygon_nav::ClusteringStrategy");
-  EXPECT_TRUE(loader.create("DBSCAN", "c", NoParameters()));
+  EXPECT_TRUE(loader.create("DbscanClustering", "c", NoParameters()));
   EXPECT_THROW(loader.create("NoSuchMethod", "c", NoParameters()), StrategyLoadError);
 }
 
 TEST(AffinityPropagationLimit, RefusesLargeInputWithClearError) {
   StrategyLoader<ClusteringStrategy> loader("depth_polygon_nav::ClusteringStrategy");
-  auto ap = loader.create("AffinityPropagation", "ap", NoParameters());
+  auto ap = loader.create("AffinityPropagationClustering", "ap", NoParameters());
   const Points2 pts(401, Point2(0, 0));
   try {
     ap->cluster(pts);
@@ -212,7 +212,7 @@ TEST(AffinityPropagationLimit, RefusesLargeInputWithClearError) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("max_points"), std::string::npos) << e.what();
   }
-  auto small = loader.create("AffinityPropagation", "ap", MapParameterSource(Settings{{"max_points", "20"}}));
+  auto small = loader.create("AffinityPropagationClustering", "ap", MapParameterSource(Settings{{"max_points", "20"}}));
   EXPECT_NO_THROW(small->cluster(Points2(20, Point2(1, 1))));
   EXPECT_THROW(small->cluster(Points2(21, Point2(1, 1))), InputError);
 }

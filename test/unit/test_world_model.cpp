@@ -12,8 +12,8 @@
 #include <set>
 #include <utility>
 
-#include "depth_polygon_nav/core/parameters.hpp"
-#include "depth_polygon_nav/core/world_model.hpp"
+#include "depth_polygon_nav/common/parameters.hpp"
+#include "depth_polygon_nav/world/world_model.hpp"
 #include "depth_polygon_nav/io/json_io.hpp"
 #include "depth_polygon_nav/io/world_file.hpp"
 

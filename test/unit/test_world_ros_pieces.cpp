@@ -59,9 +59,11 @@ TEST(PolygonMarkers, EmptyResultIsOnlyDeleteAll) {
 }
 
 TEST(StrategyNamespace, ClassNamesInSnakeCase) {
-  EXPECT_EQ(strategyNamespace("depth_polygon_nav/DBSCAN"), "dbscan");
+  EXPECT_EQ(strategyNamespace("depth_polygon_nav/DbscanClustering"), "dbscan_clustering");
   EXPECT_EQ(strategyNamespace("depth_polygon_nav/ConcaveHull"), "concave_hull");
-  EXPECT_EQ(strategyNamespace("depth_polygon_nav/KMeans"), "k_means");
+  EXPECT_EQ(strategyNamespace("depth_polygon_nav/KMeansClustering"), "k_means_clustering");
+  EXPECT_EQ(strategyNamespace("depth_polygon_nav/GridAStarPlanner"), "grid_a_star_planner");
+  EXPECT_EQ(strategyNamespace("depth_polygon_nav/TangentVisibilityPlanner"), "tangent_visibility_planner");
   EXPECT_EQ(strategyNamespace("depth_polygon_nav/EuclideanClustering"), "euclidean_clustering");
   EXPECT_EQ(strategyNamespace("my_pkg/DBSCANClustering"), "dbscan_clustering");
   EXPECT_EQ(strategyNamespace("my_pkg/Hull3"), "hull3");

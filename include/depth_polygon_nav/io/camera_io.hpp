@@ -4,8 +4,8 @@
 #include <opencv2/core.hpp>
 #include <string>
 
-#include "depth_polygon_nav/core/camera_model.hpp"
-#include "depth_polygon_nav/core/depth_projection.hpp"
+#include "depth_polygon_nav/perception/camera_model.hpp"
+#include "depth_polygon_nav/perception/depth_projection.hpp"
 
 namespace depth_polygon_nav::io {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "depth_polygon_nav/core/grid/rolling_grid.hpp"
+#include "depth_polygon_nav/grid/rolling_grid.hpp"
 
 namespace depth_polygon_nav::io {
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "depth_polygon_nav/core/geometry.hpp"
+#include "depth_polygon_nav/common/geometry.hpp"
 
 namespace depth_polygon_nav::io {
 

@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "depth_polygon_nav/core/path.hpp"
-#include "depth_polygon_nav/strategies/planner_strategy.hpp"
+#include "depth_polygon_nav/planning/path.hpp"
+#include "depth_polygon_nav/planning/planner_strategy.hpp"
 
 namespace depth_polygon_nav::io {
 

@@ -11,8 +11,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "depth_polygon_nav/core/geometry.hpp"
-#include "depth_polygon_nav/core/world_model.hpp"
+#include "depth_polygon_nav/common/geometry.hpp"
+#include "depth_polygon_nav/world/world_model.hpp"
 
 namespace depth_polygon_nav::io {
 

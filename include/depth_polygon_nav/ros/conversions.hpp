@@ -9,17 +9,17 @@
 
 #include <Eigen/Geometry>
 
-#include "depth_polygon_nav/core/geometry.hpp"
+#include "depth_polygon_nav/common/geometry.hpp"
 #include "depth_polygon_nav/ObstaclePolygonArray.h"
 #include "depth_polygon_nav/ViewFootprintStamped.h"
-#include "depth_polygon_nav/core/camera_model.hpp"
-#include "depth_polygon_nav/core/depth_projection.hpp"
+#include "depth_polygon_nav/perception/camera_model.hpp"
+#include "depth_polygon_nav/perception/depth_projection.hpp"
 
 namespace depth_polygon_nav::ros_conv {
 
 /// 2D points as an unorganized x/y/z float cloud (z = `z`), in the header's frame.
 sensor_msgs::PointCloud2 toCloud(const Points2& points, const std_msgs::Header& header, float z = 0.0f);
-/// Reads x and y of a cloud with float x/y fields; NaN points are dropped. Throws std::invalid_argument
+/// Reads x and y of a cloud with float x/y fields; NaN points are dropped. Throws InputError
 /// when the cloud has no x or y field.
 Points2 fromCloud(const sensor_msgs::PointCloud2& cloud);
 
@@ -35,7 +35,7 @@ ObstaclePolygonArray toMsg(const Polygons& polygons, const std_msgs::Header& hea
 Polygons fromMsg(const ObstaclePolygonArray& msg);
 
 ViewFootprintStamped toMsg(const ViewFootprint& footprint, const std_msgs::Header& header);
-/// Throws std::invalid_argument when the arrays differ in length or the bearings do not increase.
+/// Throws InputError when the arrays differ in length or the bearings do not increase.
 ViewFootprint fromMsg(const ViewFootprintStamped& msg);
 
 

@@ -12,9 +12,9 @@
 #include <functional>
 #include <string>
 
-#include "depth_polygon_nav/core/depth_projection.hpp"
-#include "depth_polygon_nav/core/grid/grid_fusion.hpp"
-#include "depth_polygon_nav/core/robot_geometry.hpp"
+#include "depth_polygon_nav/perception/depth_projection.hpp"
+#include "depth_polygon_nav/grid/grid_fusion.hpp"
+#include "depth_polygon_nav/perception/robot_geometry.hpp"
 
 namespace depth_polygon_nav::ros_conv {
 

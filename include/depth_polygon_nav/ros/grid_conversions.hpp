@@ -8,8 +8,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "depth_polygon_nav/core/grid/planar_scan.hpp"
-#include "depth_polygon_nav/core/grid/rolling_grid.hpp"
+#include "depth_polygon_nav/grid/planar_scan.hpp"
+#include "depth_polygon_nav/grid/rolling_grid.hpp"
 
 namespace depth_polygon_nav::ros_conv {
 

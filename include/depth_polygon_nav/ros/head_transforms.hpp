@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "depth_polygon_nav/core/robot_geometry.hpp"
+#include "depth_polygon_nav/perception/robot_geometry.hpp"
 
 namespace depth_polygon_nav::ros_conv {
 
@@ -32,7 +32,7 @@ struct PanTilt {
 
 /// The pan/tilt readings of a joint state; a joint the message does not carry keeps its `last` value.
 /// nullopt when the message carries neither joint (another mechanism's joints on the same topic).
-/// Throws std::invalid_argument for a non-finite reading.
+/// Throws InputError for a non-finite reading.
 std::optional<PanTilt> readPanTilt(const sensor_msgs::JointState& msg, const HeadFrames& frames, PanTilt last);
 
 /// ptu_base -> ptu_link for the readings, stamped `stamp`.

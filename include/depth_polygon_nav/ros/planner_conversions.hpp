@@ -6,13 +6,13 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "depth_polygon_nav/LineArcPath.h"
-#include "depth_polygon_nav/core/path.hpp"
-#include "depth_polygon_nav/strategies/planner_strategy.hpp"
+#include "depth_polygon_nav/planning/path.hpp"
+#include "depth_polygon_nav/planning/planner_strategy.hpp"
 
 namespace depth_polygon_nav::ros_conv {
 
 LineArcPath toMsg(const Path& path, const std_msgs::Header& header, double length, double clearance);
-/// Throws std::invalid_argument for an unknown piece type.
+/// Throws InputError for an unknown piece type.
 Path fromMsg(const LineArcPath& msg);
 /// Poses every `spacing` metres along the path (arcs sampled), heading along the path; empty path -> no poses.
 nav_msgs::Path toNavPath(const Path& path, const std_msgs::Header& header, double spacing);

@@ -8,7 +8,7 @@
 #include <std_msgs/Header.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include "depth_polygon_nav/core/polygonizer.hpp"
+#include "depth_polygon_nav/polygon/polygonizer.hpp"
 
 namespace depth_polygon_nav::ros_conv {
 

@@ -4,7 +4,7 @@
 
 #include <ros/node_handle.h>
 
-#include "depth_polygon_nav/core/robot_geometry.hpp"
+#include "depth_polygon_nav/perception/robot_geometry.hpp"
 
 namespace depth_polygon_nav::ros_params {
 

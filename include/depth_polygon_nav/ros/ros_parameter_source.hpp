@@ -3,7 +3,7 @@
 
 #include <ros/node_handle.h>
 
-#include "depth_polygon_nav/core/parameters.hpp"
+#include "depth_polygon_nav/common/parameters.hpp"
 
 namespace depth_polygon_nav {
 

@@ -1,4 +1,4 @@
-// Builds strategies by their pluginlib name ("depth_polygon_nav/DBSCAN"). The dpn tool and the nodelets
+// Builds strategies by their pluginlib name ("depth_polygon_nav/DbscanClustering"). The dpn tool and the nodelets
 // both go through this, so what the tool measures is what the robot runs. The loader must outlive every
 // strategy it created (pluginlib unloads the library with it), so keep it as a member next to them.
 #pragma once
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "depth_polygon_nav/core/parameters.hpp"
+#include "depth_polygon_nav/common/parameters.hpp"
 
 namespace depth_polygon_nav {
 
@@ -25,7 +25,7 @@ class StrategyLoader {
   /// base_class is the fully qualified C++ name, e.g. "depth_polygon_nav::ClusteringStrategy".
   explicit StrategyLoader(const std::string& base_class) : loader_("depth_polygon_nav", base_class) {}
 
-  /// A short name without a package ("DBSCAN") means one of ours ("depth_polygon_nav/DBSCAN").
+  /// A short name without a package ("DBSCAN") means one of ours ("depth_polygon_nav/DbscanClustering").
   static std::string fullName(const std::string& type) {
     return type.find('/') == std::string::npos ? "depth_polygon_nav/" + type : type;
   }

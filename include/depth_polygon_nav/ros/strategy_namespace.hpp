@@ -1,5 +1,5 @@
 // The default parameter namespace of a strategy instance: its class name in snake case, so
-// "depth_polygon_nav/DBSCAN" reads ~dbscan/... and "depth_polygon_nav/ConcaveHull" reads ~concave_hull/...
+// "depth_polygon_nav/DbscanClustering" reads ~dbscan_clustering/... and "depth_polygon_nav/ConcaveHull" reads ~concave_hull/...
 #pragma once
 
 #include <cctype>

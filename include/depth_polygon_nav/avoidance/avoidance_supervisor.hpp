@@ -1,0 +1,83 @@
+// The obstacle avoidance loop of thesis 4.4.5 (table 4.2) as a ROS-free state machine: follow the planned
+// path while the Kinect keeps looking; when an obstacle point comes within the robot's radius (+ margin) of
+// the path ahead, stop and wait for a plan on the rebuilt model; keep the previous path and drive it on when
+// the blocking points are gone long enough (a person who walked past) and no new path came.
+//
+//   idle ──path──> following ──goal reached──> done
+//                   │    ^
+//        blocked ahead   │ the path (a new one, or else the old one) clear for clear_time
+//                   v    │
+//                blocked ──stopped──> replanning ──replan_timeout──> failed
+//
+// A new non-empty path replaces the old one in every state; while blocked or replanning it, like the old
+// one, must stay clear for clear_time before the robot drives it (what stands right in front of the sensor
+// is not seen, so a path that only looks clear is not trusted at once). An empty path (the planner found
+// none) is not a new path: the supervisor keeps the one it has.
+#pragma once
+
+#include <string>
+
+#include "depth_polygon_nav/common/parameters.hpp"
+#include "depth_polygon_nav/avoidance/path_follower.hpp"
+
+namespace depth_polygon_nav {
+
+enum class AvoidanceState { idle, following, blocked, replanning, done, failed };
+std::string toString(AvoidanceState s);
+
+struct SupervisorParams {
+  FollowerParams follower;
+  double robot_radius = 0.25;   ///< m, the robot as a disc
+  double margin = 0.0;          ///< m added to robot_radius for the blocking test (thesis: none)
+  double check_distance = 1.5;  ///< m of path ahead of the robot that is checked
+  double clear_time = 1.0;      ///< s the old path must stay clear before it is resumed
+  double replan_timeout = 10.0; ///< s waiting for a plan before giving up (failed)
+  double stopped_speed = 0.02;  ///< m/s (and rad/s) below which the robot counts as stopped
+  /// Throws InputError for negative or non-finite values (the follower's too).
+  void validate() const;
+};
+
+/// Settings by name (the fields' names; the follower's too, e.g. "lookahead"), defaults for missing ones;
+/// validated (throws InputError).
+SupervisorParams supervisorParamsFrom(const ParameterSource& source);
+
+struct SupervisorOutput {
+  VelocityCommand command;
+  AvoidanceState state = AvoidanceState::idle;
+  bool request_replan = false;  ///< true once, when the robot has stopped in front of a blockage
+};
+
+class AvoidanceSupervisor {
+ public:
+  explicit AvoidanceSupervisor(const SupervisorParams& params = {});
+
+  /// A path from the planner (in the pose's frame). Empty: the planner found none (see the header comment).
+  void setPath(const Path& path);
+  /// The latest obstacle points the sensor sees (world frame); replaces the previous set.
+  void setObstacles(const Points2& points) { obstacles_ = points; }
+  /// Forgets the path: idle, zero command.
+  void cancel();
+
+  /// One control step at time `now` (s, monotonic) with the robot at `pose`.
+  SupervisorOutput update(const PlanarPose& pose, double now);
+
+  AvoidanceState state() const { return state_; }
+  const PathFollower& follower() const { return follower_; }
+  /// True when an obstacle point lies within robot_radius + margin of the path between the robot's progress
+  /// and check_distance further on.
+  bool pathBlocked() const;
+
+ private:
+  void enter(AvoidanceState s, double now);
+
+  SupervisorParams params_;
+  PathFollower follower_;
+  Points2 obstacles_;
+  AvoidanceState state_ = AvoidanceState::idle;
+  bool new_path_ = false;
+  double state_since_ = 0.0;
+  double clear_since_ = -1.0;  ///< time the path was first seen clear again; < 0 while blocked
+  double last_time_ = -1.0;
+};
+
+}  // namespace depth_polygon_nav

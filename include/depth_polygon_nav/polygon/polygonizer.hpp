@@ -1,0 +1,57 @@
+// The environment-model pipeline of thesis 3.1.4-3.1.6 without ROS: points -> clusters -> one hull per
+// cluster -> smoothed polygons, with the time each stage took. The dpn tool and the Polygonizer nodelet both
+// run this class, so the offline numbers are the online ones.
+#pragma once
+
+#include <memory>
+
+#include "depth_polygon_nav/common/geometry.hpp"
+#include "depth_polygon_nav/polygon/smoothing.hpp"
+#include "depth_polygon_nav/clustering/clustering_strategy.hpp"
+#include "depth_polygon_nav/hull/hull_strategy.hpp"
+
+namespace depth_polygon_nav {
+
+struct PolygonizerTiming {
+  double cluster_ms = 0.0;
+  double hull_ms = 0.0;
+  double smooth_ms = 0.0;
+};
+
+struct PolygonizerResult {
+  /// Labels for every input point in input order; non-finite input points are labelled -1 (noise).
+  ClusteringResult clustering;
+  /// One polygon per cluster that has at least min_cluster_size points (or per tile of a cluster larger than
+  /// max_extent); Polygon::id numbers them from 0. Counter-clockwise; 1 or 2 vertices when the points are
+  /// all equal or collinear.
+  Polygons polygons;
+  PolygonizerTiming time_ms;
+};
+
+class Polygonizer {
+ public:
+  /// min_cluster_size: clusters with fewer points get no polygon (their points stay labelled).
+  /// max_extent (m, 0 = off): a cluster whose bounding box is larger is hulled per square tile of that size.
+  /// The walls around the robot often form one cluster, and one hull of it would cover the free room inside.
+  Polygonizer(std::shared_ptr<const ClusteringStrategy> clustering, std::shared_ptr<const HullStrategy> hull,
+              SmoothingParams smoothing = {}, size_t min_cluster_size = 3, double max_extent = 0.0);
+
+  /// Thread-compatible: run() is const and keeps no state between calls.
+  PolygonizerResult run(const Points2& points) const;
+
+  const SmoothingParams& smoothing() const { return smoothing_; }
+  size_t minClusterSize() const { return min_cluster_size_; }
+  double maxExtent() const { return max_extent_; }
+
+ private:
+  /// The cluster itself, or its points per tile when it is larger than max_extent.
+  std::vector<Points2> tiles(const Points2& cluster) const;
+
+  std::shared_ptr<const ClusteringStrategy> clustering_;
+  std::shared_ptr<const HullStrategy> hull_;
+  SmoothingParams smoothing_;
+  size_t min_cluster_size_;
+  double max_extent_;
+};
+
+}  // namespace depth_polygon_nav

@@ -1,0 +1,162 @@
+#include "depth_polygon_nav/avoidance/avoidance_supervisor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "depth_polygon_nav/common/errors.hpp"
+#include "depth_polygon_nav/polygon/polygon_ops.hpp"   // pointSegmentDistance
+
+namespace depth_polygon_nav {
+
+std::string toString(AvoidanceState s) {
+  switch (s) {
+    case AvoidanceState::idle: return "idle";
+    case AvoidanceState::following: return "following";
+    case AvoidanceState::blocked: return "blocked";
+    case AvoidanceState::replanning: return "replanning";
+    case AvoidanceState::done: return "done";
+    case AvoidanceState::failed: return "failed";
+  }
+  return "unknown";
+}
+
+void SupervisorParams::validate() const {
+  follower.validate();
+  for (const auto& [value, name] : {std::pair{robot_radius, "robot_radius"}, {margin, "margin"},
+                                    {check_distance, "check_distance"}, {clear_time, "clear_time"},
+                                    {replan_timeout, "replan_timeout"}, {stopped_speed, "stopped_speed"}}) {
+    if (!(value >= 0.0) || !std::isfinite(value))
+      throw InputError(std::string("avoidance supervisor: ") + name + " must be >= 0, got " + std::to_string(value));
+  }
+}
+
+SupervisorParams supervisorParamsFrom(const ParameterSource& src) {
+  SupervisorParams p;
+  FollowerParams& f = p.follower;
+  for (auto [field, name] : {std::pair{&f.lookahead, "lookahead"}, {&f.max_linear, "max_linear"},
+                             {&f.max_angular, "max_angular"}, {&f.max_linear_accel, "max_linear_accel"},
+                             {&f.max_angular_accel, "max_angular_accel"}, {&f.goal_tolerance, "goal_tolerance"},
+                             {&f.rotate_in_place_angle, "rotate_in_place_angle"},
+                             {&f.sample_spacing, "sample_spacing"}, {&f.search_window, "search_window"},
+                             {&p.robot_radius, "robot_radius"}, {&p.margin, "margin"},
+                             {&p.check_distance, "check_distance"}, {&p.clear_time, "clear_time"},
+                             {&p.replan_timeout, "replan_timeout"}, {&p.stopped_speed, "stopped_speed"}})
+    *field = src.get(name, *field);
+  p.validate();
+  return p;
+}
+
+AvoidanceSupervisor::AvoidanceSupervisor(const SupervisorParams& params)
+    : params_(params), follower_(params.follower) {
+  params_.validate();
+}
+
+void AvoidanceSupervisor::setPath(const Path& path) {
+  if (path.empty()) return;  // no path found: keep the previous one (checked before it is driven)
+  follower_.setPath(path);
+  new_path_ = true;
+}
+
+void AvoidanceSupervisor::cancel() {
+  follower_.clearPath();
+  follower_.resetCommand();
+  new_path_ = false;
+  state_ = AvoidanceState::idle;
+}
+
+bool AvoidanceSupervisor::pathBlocked() const {
+  if (!follower_.hasPath() || obstacles_.empty()) return false;
+  const double s0 = follower_.progress();
+  const Points2 ahead = follower_.track().slice(s0, s0 + params_.check_distance);
+  const double r = params_.robot_radius + params_.margin;
+  // Bounding box of the checked stretch grown by r: most points fail this cheap test.
+  Point2 lo = ahead.front(), hi = ahead.front();
+  for (const auto& p : ahead) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  lo.array() -= r;
+  hi.array() += r;
+  for (const auto& q : obstacles_) {
+    if (!isFinite(q) || (q.array() < lo.array()).any() || (q.array() > hi.array()).any()) continue;
+    for (size_t i = 0; i + 1 < ahead.size(); ++i)  // slice() gives at least two points
+      if (pointSegmentDistance(q, ahead[i], ahead[i + 1]) < r) return true;
+  }
+  return false;
+}
+
+void AvoidanceSupervisor::enter(AvoidanceState s, double now) {
+  state_ = s;
+  state_since_ = now;
+}
+
+SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now) {
+  const double dt = last_time_ < 0.0 ? 0.0 : std::max(0.0, now - last_time_);
+  last_time_ = now;
+  SupervisorOutput out;
+
+  // After a stop every path, new or old, has to stay clear for clear_time before the robot drives it:
+  // a person right in front of the sensor is not seen (the Kinect's minimum range), so a path that merely
+  // looks clear at once is not trusted.
+  if (new_path_) {
+    new_path_ = false;
+    if (state_ != AvoidanceState::blocked && state_ != AvoidanceState::replanning) enter(AvoidanceState::following, now);
+  }
+
+  switch (state_) {
+    case AvoidanceState::idle:
+    case AvoidanceState::done:
+    case AvoidanceState::failed:
+      out.command = follower_.brake(dt);  // the goal is reached moving slowly: stop within the limits
+      break;
+
+    case AvoidanceState::following: {
+      // Locate the robot on the path first so the check starts where the robot is.
+      const VelocityCommand cmd = follower_.update(pose, dt);
+      if (follower_.goalReached()) {
+        enter(AvoidanceState::done, now);
+        out.command = cmd;
+        break;
+      }
+      if (pathBlocked()) {
+        enter(AvoidanceState::blocked, now);
+        clear_since_ = -1.0;
+        out.command = follower_.brake(dt);
+        break;
+      }
+      out.command = cmd;
+      break;
+    }
+
+    case AvoidanceState::blocked:
+    case AvoidanceState::replanning: {
+      out.command = follower_.brake(dt);
+      const bool stopped = std::abs(out.command.linear) <= params_.stopped_speed &&
+                           std::abs(out.command.angular) <= params_.stopped_speed;
+      if (state_ == AvoidanceState::blocked && stopped) {
+        out.command = VelocityCommand{};
+        follower_.resetCommand();
+        enter(AvoidanceState::replanning, now);
+        out.request_replan = true;
+      }
+      // A blockage that went away (a person walked past) or a new path around it: drive after clear_time.
+      if (pathBlocked()) {
+        clear_since_ = -1.0;
+      } else {
+        if (clear_since_ < 0.0) clear_since_ = now;
+        if (now - clear_since_ >= params_.clear_time) {
+          enter(AvoidanceState::following, now);
+          break;
+        }
+      }
+      if (state_ == AvoidanceState::replanning && now - state_since_ > params_.replan_timeout)
+        enter(AvoidanceState::failed, now);
+      break;
+    }
+  }
+  out.state = state_;
+  return out;
+}
+
+}  // namespace depth_polygon_nav

@@ -1,0 +1,282 @@
+#include "depth_polygon_nav/clustering/dbscan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "depth_polygon_nav/common/errors.hpp"
+
+namespace depth_polygon_nav {
+
+double estimateDbscanEps(const Points2& points, int min_points) {
+  double min_x = std::numeric_limits<double>::infinity(), max_x = -min_x, min_y = min_x, max_y = -min_x;
+  size_t m = 0;
+  for (const auto& p : points) {
+    if (!isFinite(p)) continue;
+    ++m;
+    min_x = std::min(min_x, p.x());
+    max_x = std::max(max_x, p.x());
+    min_y = std::min(min_y, p.y());
+    max_y = std::max(max_y, p.y());
+  }
+  if (m < 2) return 0.0;
+  const double k = std::max(min_points, 1);
+  const double lambda = (max_x - min_x) * (max_y - min_y);
+  if (lambda > 0.0) return std::sqrt(lambda * k * std::tgamma(2.0) / (static_cast<double>(m) * M_PI));
+  const double length = std::max(max_x - min_x, max_y - min_y);
+  return length * k * std::tgamma(1.5) / (static_cast<double>(m) * std::sqrt(M_PI));
+}
+
+namespace {
+
+// Points bucketed into square cells of side < eps / sqrt(2): any two points of one cell are closer than eps,
+// and every point within eps of a cell lies in the 5 x 5 block of cells around it.
+class CellGrid {
+ public:
+  CellGrid(const Points2& points, double eps) {
+    const double side = eps / std::sqrt(2.0) * (1.0 - 1e-9);
+    double min_x = std::numeric_limits<double>::infinity(), min_y = min_x, max_x = -min_x, max_y = -min_x;
+    for (const auto& p : points) {
+      if (!isFinite(p)) continue;
+      min_x = std::min(min_x, p.x());
+      min_y = std::min(min_y, p.y());
+      max_x = std::max(max_x, p.x());
+      max_y = std::max(max_y, p.y());
+    }
+    const double w = std::floor((max_x - min_x) / side) + 1.0, h = std::floor((max_y - min_y) / side) + 1.0;
+    if (!(w < 2e9 && h < 2e9))
+      throw InputError("DBSCAN: eps " + std::to_string(eps) + " m is too small for a point extent of " +
+                       std::to_string(std::max(max_x - min_x, max_y - min_y)) + " m");
+    width_ = static_cast<int64_t>(w);
+    height_ = static_cast<int64_t>(h);
+
+    std::vector<uint64_t> key_of;
+    key_of.reserve(points.size());
+    std::vector<uint32_t> finite;
+    finite.reserve(points.size());
+    for (size_t i = 0; i < points.size(); ++i) {
+      if (!isFinite(points[i])) continue;
+      const auto ix = static_cast<int64_t>((points[i].x() - min_x) / side);
+      const auto iy = static_cast<int64_t>((points[i].y() - min_y) / side);
+      key_of.push_back(static_cast<uint64_t>(std::min(iy, height_ - 1) * width_ + std::min(ix, width_ - 1)));
+      finite.push_back(static_cast<uint32_t>(i));
+    }
+    const uint64_t cells = static_cast<uint64_t>(width_) * static_cast<uint64_t>(height_);
+    dense_ = cells <= 4 * finite.size() + 4096;
+    order_.resize(finite.size());
+    if (dense_) {
+      // Counting sort by cell: O(n + cells).
+      std::vector<uint32_t> start(cells + 1, 0);
+      for (uint64_t k : key_of) ++start[k + 1];
+      for (uint64_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+      dense_id_.assign(cells, -1);
+      for (uint64_t c = 0; c < cells; ++c) {
+        if (start[c + 1] == start[c]) continue;
+        dense_id_[c] = static_cast<int32_t>(begin_.size());
+        keys_.push_back(c);
+        begin_.push_back(start[c]);
+      }
+      std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+      for (size_t k = 0; k < finite.size(); ++k) order_[fill[key_of[k]]++] = finite[k];
+    } else {
+      std::vector<uint32_t> idx(finite.size());
+      std::iota(idx.begin(), idx.end(), 0u);
+      std::sort(idx.begin(), idx.end(), [&](uint32_t a, uint32_t b) { return key_of[a] < key_of[b]; });
+      for (size_t k = 0; k < idx.size(); ++k) {
+        order_[k] = finite[idx[k]];
+        if (k == 0 || key_of[idx[k]] != key_of[idx[k - 1]]) {
+          keys_.push_back(key_of[idx[k]]);
+          begin_.push_back(static_cast<uint32_t>(k));
+        }
+      }
+    }
+    begin_.push_back(static_cast<uint32_t>(order_.size()));
+    xs_.resize(order_.size());
+    ys_.resize(order_.size());
+    for (size_t k = 0; k < order_.size(); ++k) {
+      xs_[k] = points[order_[k]].x();
+      ys_[k] = points[order_[k]].y();
+    }
+  }
+
+  size_t cellCount() const { return keys_.size(); }
+  uint32_t begin(size_t c) const { return begin_[c]; }
+  uint32_t end(size_t c) const { return begin_[c + 1]; }
+  uint32_t original(uint32_t slot) const { return order_[slot]; }
+  double x(uint32_t slot) const { return xs_[slot]; }
+  double y(uint32_t slot) const { return ys_[slot]; }
+
+  /// Swaps two slots (used to move core points to the front of their cell).
+  void swapSlots(uint32_t a, uint32_t b) {
+    std::swap(order_[a], order_[b]);
+    std::swap(xs_[a], xs_[b]);
+    std::swap(ys_[a], ys_[b]);
+  }
+
+  /// Calls f(neighbour cell id) for every non-empty cell in the 5 x 5 block around c, c itself excluded.
+  template <class F>
+  void forNeighbours(size_t c, F&& f) const {
+    const auto ix = static_cast<int64_t>(keys_[c] % static_cast<uint64_t>(width_));
+    const auto iy = static_cast<int64_t>(keys_[c] / static_cast<uint64_t>(width_));
+    for (int64_t y = std::max<int64_t>(iy - 2, 0); y <= std::min(iy + 2, height_ - 1); ++y) {
+      for (int64_t x = std::max<int64_t>(ix - 2, 0); x <= std::min(ix + 2, width_ - 1); ++x) {
+        if (x == ix && y == iy) continue;
+        const int64_t id = lookup(static_cast<uint64_t>(y * width_ + x));
+        if (id >= 0) f(static_cast<size_t>(id));
+      }
+    }
+  }
+
+ private:
+  int64_t lookup(uint64_t key) const {
+    if (dense_) return dense_id_[key];
+    auto it = std::lower_bound(keys_.begin(), keys_.end(), key);
+    return (it != keys_.end() && *it == key) ? it - keys_.begin() : -1;
+  }
+
+  int64_t width_ = 1, height_ = 1;
+  bool dense_ = true;
+  std::vector<int32_t> dense_id_;  // cell key -> cell id (dense mode)
+  std::vector<uint64_t> keys_;     // cell id -> key, ascending
+  std::vector<uint32_t> begin_;    // cell id -> first slot; one extra entry at the end
+  std::vector<uint32_t> order_;    // slot -> input index
+  std::vector<double> xs_, ys_;    // slot -> coordinates (cell-contiguous for cache locality)
+};
+
+class DisjointSets {
+ public:
+  explicit DisjointSets(size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0u); }
+  uint32_t find(uint32_t a) {
+    while (parent_[a] != a) a = parent_[a] = parent_[parent_[a]];
+    return a;
+  }
+  void unite(uint32_t a, uint32_t b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+
+ private:
+  std::vector<uint32_t> parent_;
+};
+
+}  // namespace
+
+ClusteringResult dbscan(const Points2& points, double eps, int min_points) {
+  ClusteringResult result;
+  result.eps = eps;
+  result.labels.assign(points.size(), -1);
+  if (!(eps > 0.0) || !std::isfinite(eps))
+    throw InputError("DBSCAN: eps must be a finite value > 0, got " + std::to_string(eps));
+  if (min_points < 0) throw InputError("DBSCAN: min_points must be >= 0, got " + std::to_string(min_points));
+  if (std::none_of(points.begin(), points.end(), [](const Point2& p) { return isFinite(p); })) return result;
+
+  CellGrid grid(points, eps);
+  const double eps2 = eps * eps;
+  const size_t cells = grid.cellCount();
+  const auto need = static_cast<uint32_t>(min_points);  // core: more than `need` points in N_eps(p)
+  std::vector<uint32_t> core_end(cells);              // slots [begin, core_end) of a cell are core points
+
+  // 1. Core points. A cell holding more than N_min points is all core (its points are mutual neighbours).
+  for (size_t c = 0; c < cells; ++c) {
+    const uint32_t b = grid.begin(c), e = grid.end(c), own = e - b;
+    uint32_t next_core = b;
+    for (uint32_t s = b; s < e; ++s) {
+      bool core = own > need;
+      uint32_t count = own;
+      if (!core) {
+        const double px = grid.x(s), py = grid.y(s);
+        grid.forNeighbours(c, [&](size_t n) {
+          for (uint32_t t = grid.begin(n), te = grid.end(n); t < te && count <= need; ++t) {
+            const double dx = grid.x(t) - px, dy = grid.y(t) - py;
+            if (dx * dx + dy * dy < eps2) ++count;
+          }
+        });
+        core = count > need;
+      }
+      if (core) grid.swapSlots(s, next_core++);
+    }
+    core_end[c] = next_core;
+  }
+
+  // 2. Clusters of core cells: two cells join when some pair of their core points is closer than eps.
+  DisjointSets sets(cells);
+  for (size_t c = 0; c < cells; ++c) {
+    if (core_end[c] == grid.begin(c)) continue;
+    grid.forNeighbours(c, [&](size_t n) {
+      if (n < c || core_end[n] == grid.begin(n) || sets.find(c) == sets.find(n)) return;
+      for (uint32_t s = grid.begin(c); s < core_end[c]; ++s) {
+        for (uint32_t t = grid.begin(n); t < core_end[n]; ++t) {
+          const double dx = grid.x(t) - grid.x(s), dy = grid.y(t) - grid.y(s);
+          if (dx * dx + dy * dy < eps2) {
+            sets.unite(static_cast<uint32_t>(c), static_cast<uint32_t>(n));
+            return;
+          }
+        }
+      }
+    });
+  }
+
+  // 3. Labels: clusters numbered by their first core point in input order.
+  std::vector<uint32_t> first_input(cells, std::numeric_limits<uint32_t>::max());
+  for (size_t c = 0; c < cells; ++c)
+    for (uint32_t s = grid.begin(c); s < core_end[c]; ++s) {
+      uint32_t& f = first_input[sets.find(static_cast<uint32_t>(c))];
+      f = std::min(f, grid.original(s));
+    }
+  std::vector<uint32_t> roots;
+  for (size_t c = 0; c < cells; ++c)
+    if (first_input[c] != std::numeric_limits<uint32_t>::max()) roots.push_back(static_cast<uint32_t>(c));
+  std::sort(roots.begin(), roots.end(), [&](uint32_t a, uint32_t b) { return first_input[a] < first_input[b]; });
+  std::vector<int> cluster_of_root(cells, -1);
+  for (size_t k = 0; k < roots.size(); ++k) cluster_of_root[roots[k]] = static_cast<int>(k);
+  result.clusters = static_cast<int>(roots.size());
+  std::vector<int> cell_label(cells, -1);
+  for (size_t c = 0; c < cells; ++c)
+    if (core_end[c] != grid.begin(c)) cell_label[c] = cluster_of_root[sets.find(static_cast<uint32_t>(c))];
+
+  // 4. Core points take their cell's cluster; border points the cluster of their nearest core point.
+  for (size_t c = 0; c < cells; ++c) {
+    for (uint32_t s = grid.begin(c); s < core_end[c]; ++s) result.labels[grid.original(s)] = cell_label[c];
+    for (uint32_t s = core_end[c]; s < grid.end(c); ++s) {
+      double best = eps2;
+      int label = -1;
+      auto consider = [&](size_t n) {
+        for (uint32_t t = grid.begin(n); t < core_end[n]; ++t) {
+          const double dx = grid.x(t) - grid.x(s), dy = grid.y(t) - grid.y(s);
+          const double d2 = dx * dx + dy * dy;
+          if (d2 < best) {
+            best = d2;
+            label = cell_label[n];
+          }
+        }
+      };
+      consider(c);
+      grid.forNeighbours(c, consider);
+      result.labels[grid.original(s)] = label;
+    }
+  }
+  return result;
+}
+
+void DbscanClustering::onInitialize(const ParameterSource& params) {
+  eps_ = params.get("eps", 0.0);
+  min_points_ = params.get("min_points", 10);
+  min_eps_ = params.get("min_eps", 0.001);
+  if (!std::isfinite(eps_) || eps_ < 0.0)
+    throw ParameterError("parameter 'eps' must be >= 0 (0 = estimate), got " + std::to_string(eps_));
+  if (min_points_ < 0) throw ParameterError("parameter 'min_points' must be >= 0, got " + std::to_string(min_points_));
+  if (!std::isfinite(min_eps_) || min_eps_ <= 0.0)
+    throw ParameterError("parameter 'min_eps' must be > 0, got " + std::to_string(min_eps_));
+}
+
+ClusteringResult DbscanClustering::cluster(const Points2& points) const {
+  const double eps = eps_ > 0.0 ? eps_ : std::max(estimateDbscanEps(points, min_points_), min_eps_);
+  return dbscan(points, eps, min_points_);
+}
+
+}  // namespace depth_polygon_nav

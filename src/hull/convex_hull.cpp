@@ -1,0 +1,70 @@
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/convex_hull_2.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "depth_polygon_nav/hull/convex_hull.hpp"
+
+namespace depth_polygon_nav {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+Points2 distinctFinitePoints(const Points2& points) {
+  std::vector<size_t> idx;
+  for (size_t i = 0; i < points.size(); ++i)
+    if (isFinite(points[i])) idx.push_back(i);
+  std::stable_sort(idx.begin(), idx.end(), [&](size_t a, size_t b) {
+    return points[a].x() < points[b].x() || (points[a].x() == points[b].x() && points[a].y() < points[b].y());
+  });
+  std::vector<bool> keep(points.size(), false);
+  for (size_t k = 0; k < idx.size(); ++k)
+    if (k == 0 || points[idx[k]] != points[idx[k - 1]]) keep[idx[k]] = true;
+  Points2 out;
+  for (size_t i = 0; i < points.size(); ++i)
+    if (keep[i]) out.push_back(points[i]);
+  return out;
+}
+
+Points2 convexHull(const Points2& points) {
+  std::vector<Kernel::Point_2> in, out;
+  in.reserve(points.size());
+  for (const auto& p : points)
+    if (isFinite(p)) in.emplace_back(p.x(), p.y());
+  CGAL::convex_hull_2(in.begin(), in.end(), std::back_inserter(out));  // counter-clockwise
+  Points2 ring;
+  for (const auto& p : out) ring.emplace_back(p.x(), p.y());
+  return ring;
+}
+
+Points2 convexHullWithBoundaryPoints(const Points2& points) {
+  const Points2 hull = convexHull(points);
+  if (hull.size() < 3) return hull;
+  Points2 ring;
+  std::vector<std::pair<double, Point2>> on_edge;
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Point2& a = hull[i];
+    const Point2& b = hull[(i + 1) % hull.size()];
+    const Kernel::Point_2 ka(a.x(), a.y()), kb(b.x(), b.y());
+    on_edge.clear();
+    for (const auto& p : points) {
+      if (!isFinite(p)) continue;
+      const Kernel::Point_2 kp(p.x(), p.y());
+      if (CGAL::collinear(ka, kp, kb) && CGAL::collinear_are_strictly_ordered_along_line(ka, kp, kb))
+        on_edge.emplace_back((p - a).squaredNorm(), p);
+    }
+    std::sort(on_edge.begin(), on_edge.end(), [](const auto& l, const auto& r) { return l.first < r.first; });
+    ring.push_back(a);
+    for (const auto& [d, p] : on_edge)
+      if (p != ring.back()) ring.push_back(p);
+  }
+  return ring;
+}
+
+Polygon ConvexHull::hull(const Points2& points) const {
+  Polygon poly;
+  poly.vertices = convexHull(points);
+  return poly;
+}
+
+}  // namespace depth_polygon_nav

@@ -1,0 +1,181 @@
+#include "depth_polygon_nav/planning/grid_astar_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include "depth_polygon_nav/planning/planner_common.hpp"
+
+namespace depth_polygon_nav {
+
+void GridAStarPlanner::onInitialize(const ParameterSource& params) {
+  resolution_ = params.get("resolution", resolution_);
+  margin_ = params.get("margin", margin_);
+  max_cells_ = params.get("max_cells", max_cells_);
+  if (!(resolution_ > 0.0)) throw ParameterError("resolution must be > 0");
+  if (!(margin_ >= 0.0)) throw ParameterError("margin must be >= 0");
+  if (!(max_cells_ >= 1.0)) throw ParameterError("max_cells must be >= 1");
+}
+
+namespace {
+
+struct Grid {
+  Point2 origin;
+  double h;
+  int nx, ny;
+  std::vector<uint8_t> occupied;
+  Point2 center(int i, int j) const { return origin + h * Point2(i + 0.5, j + 0.5); }
+  int index(int i, int j) const { return j * nx + i; }
+};
+
+void rasterize(Grid& g, const ObstacleField& field, double inflate) {
+  for (const auto& e : field.edges()) {
+    const Point2 lo = e.a.cwiseMin(e.b) - Point2::Constant(inflate), hi = e.a.cwiseMax(e.b) + Point2::Constant(inflate);
+    const int i0 = std::max(0, static_cast<int>(std::floor((lo.x() - g.origin.x()) / g.h)));
+    const int i1 = std::min(g.nx - 1, static_cast<int>(std::floor((hi.x() - g.origin.x()) / g.h)));
+    const int j0 = std::max(0, static_cast<int>(std::floor((lo.y() - g.origin.y()) / g.h)));
+    const int j1 = std::min(g.ny - 1, static_cast<int>(std::floor((hi.y() - g.origin.y()) / g.h)));
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i)
+        if (pointSegmentDistance(g.center(i, j), e.a, e.b) < inflate) g.occupied[g.index(i, j)] = 1;
+  }
+  // Interiors: even-odd scanlines through the cell centres.
+  std::vector<double> xs;
+  for (const auto& poly : field.polygons()) {
+    if (poly.degenerate) continue;
+    const auto& v = poly.vertices;
+    const int j0 = std::max(0, static_cast<int>(std::floor((poly.box.min.y() - g.origin.y()) / g.h)));
+    const int j1 = std::min(g.ny - 1, static_cast<int>(std::floor((poly.box.max.y() - g.origin.y()) / g.h)));
+    for (int j = j0; j <= j1; ++j) {
+      const double y = g.origin.y() + g.h * (j + 0.5);
+      xs.clear();
+      for (size_t k = 0, n = v.size(); k < n; ++k) {
+        const Point2& a = v[k];
+        const Point2& b = v[(k + 1) % n];
+        if ((a.y() > y) != (b.y() > y)) xs.push_back(a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
+      }
+      std::sort(xs.begin(), xs.end());
+      for (size_t k = 0; k + 1 < xs.size(); k += 2) {
+        const int i0 = std::max(0, static_cast<int>(std::ceil((xs[k] - g.origin.x()) / g.h - 0.5)));
+        const int i1 = std::min(g.nx - 1, static_cast<int>(std::floor((xs[k + 1] - g.origin.x()) / g.h - 0.5)));
+        for (int i = i0; i <= i1; ++i) g.occupied[g.index(i, j)] = 1;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+PlanResult GridAStarPlanner::plan(const PlanRequest& req) const {
+  return planning::runPlanner(req, [&](const ObstacleField& field, planning::Clock::time_point t0, PlanResult& result) {
+    search(req, field, t0, result);
+  });
+}
+
+void GridAStarPlanner::search(const PlanRequest& req, const ObstacleField& field, std::chrono::steady_clock::time_point t0,
+                              PlanResult& result) const {
+  Grid g;
+  g.h = resolution_;
+  const Point2 pad = Point2::Constant(margin_ + req.radius + 2.0 * g.h);
+  g.origin = field.bounds().min - pad;
+  const Point2 size = field.bounds().max + pad - g.origin;
+  const double cells = std::ceil(size.x() / g.h) * std::ceil(size.y() / g.h);
+  if (cells > max_cells_) {
+    result = planning::makeResult(PlanStatus::invalid_input,
+                                  "grid of " + std::to_string(static_cast<long long>(cells)) + " cells exceeds max_cells");
+    return;
+  }
+  g.nx = static_cast<int>(std::ceil(size.x() / g.h));
+  g.ny = static_cast<int>(std::ceil(size.y() / g.h));
+  g.occupied.assign(static_cast<size_t>(g.nx) * g.ny, 0);
+  rasterize(g, field, req.radius + g.h * std::sqrt(0.5));
+
+  result.stats["cells"] = cells;
+  if (field.segmentFree(req.start, req.goal, req.radius)) {
+    // Straight line is the shortest path; the grid cannot do better.
+    result.status = PlanStatus::ok;
+    result.path.addSegment(req.start, req.goal);
+    return;
+  }
+  // Start and goal join the grid through nearby free cells they see directly.
+  auto connectors = [&](const Point2& p) {
+    std::vector<std::pair<int, double>> out;
+    const int ci = static_cast<int>(std::floor((p.x() - g.origin.x()) / g.h));
+    const int cj = static_cast<int>(std::floor((p.y() - g.origin.y()) / g.h));
+    for (int j = cj - 2; j <= cj + 2; ++j)
+      for (int i = ci - 2; i <= ci + 2; ++i) {
+        if (i < 0 || j < 0 || i >= g.nx || j >= g.ny || g.occupied[g.index(i, j)]) continue;
+        const Point2 c = g.center(i, j);
+        if (field.segmentFree(p, c, req.radius)) out.push_back({g.index(i, j), (c - p).norm()});
+      }
+    return out;
+  };
+  const auto sources = connectors(req.start);
+  const auto targets = connectors(req.goal);
+  std::vector<double> goal_extra(g.occupied.size(), -1.0);
+  for (const auto& [c, d] : targets) goal_extra[c] = d;
+
+  std::vector<float> cost(g.occupied.size(), std::numeric_limits<float>::infinity());
+  std::vector<int> parent(g.occupied.size(), -1);
+  std::vector<uint8_t> closed(g.occupied.size(), 0);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  auto h = [&](int c) { return (g.center(c % g.nx, c / g.nx) - req.goal).norm(); };
+  for (const auto& [c, d] : sources) {
+    cost[c] = static_cast<float>(d);
+    open.push({d + h(c), c});
+  }
+  const int di[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  int found = -1;
+  size_t pops = 0;
+  result.status = PlanStatus::no_path;
+  while (!open.empty()) {
+    if ((++pops & 4095) == 0 && planning::secondsSince(t0) > req.time_budget) {
+      result.status = PlanStatus::timeout;
+      break;
+    }
+    const auto [f, c] = open.top();
+    open.pop();
+    if (closed[c]) continue;
+    closed[c] = 1;
+    if (goal_extra[c] >= 0.0) {
+      found = c;
+      result.status = PlanStatus::ok;
+      break;
+    }
+    const int i = c % g.nx, j = c / g.nx;
+    for (int k = 0; k < 8; ++k) {
+      const int ni = i + di[k], nj = j + dj[k];
+      if (ni < 0 || nj < 0 || ni >= g.nx || nj >= g.ny) continue;
+      const int n = g.index(ni, nj);
+      if (g.occupied[n] || closed[n]) continue;
+      const double step = (k < 4 ? 1.0 : std::sqrt(2.0)) * g.h;
+      const double ng = cost[c] + step;
+      if (ng < cost[n]) {
+        cost[n] = static_cast<float>(ng);
+        parent[n] = c;
+        const int nn = n;
+        open.push({ng + (goal_extra[nn] >= 0.0 ? goal_extra[nn] : h(nn)), nn});
+      }
+    }
+  }
+  result.stats["cells_expanded"] = static_cast<double>(pops);
+  if (found >= 0) {
+    Points2 pts{req.goal};
+    for (int c = found; c >= 0; c = parent[c]) pts.push_back(g.center(c % g.nx, c / g.nx));
+    pts.push_back(req.start);
+    std::reverse(pts.begin(), pts.end());
+    // Merge runs of equal moves into one segment; the length is unchanged.
+    Points2 corners{pts.front()};
+    for (size_t k = 1; k + 1 < pts.size(); ++k)
+      if (std::abs(cross(corners.back(), pts[k], pts[k + 1])) > 1e-12 * g.h * g.h) corners.push_back(pts[k]);
+    corners.push_back(pts.back());
+    for (size_t k = 0; k + 1 < corners.size(); ++k) result.path.addSegment(corners[k], corners[k + 1]);
+  } else if (result.status == PlanStatus::no_path) {
+    result.message = "no free grid path between start and goal";
+  } else {
+    result.message = "time budget exhausted";
+  }
+}
+
+}  // namespace depth_polygon_nav

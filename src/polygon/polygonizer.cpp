@@ -1,0 +1,97 @@
+#include "depth_polygon_nav/polygon/polygonizer.hpp"
+#include "depth_polygon_nav/common/errors.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <chrono>
+#include <stdexcept>
+
+namespace depth_polygon_nav {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+}  // namespace
+
+Polygonizer::Polygonizer(std::shared_ptr<const ClusteringStrategy> clustering,
+                         std::shared_ptr<const HullStrategy> hull, SmoothingParams smoothing,
+                         size_t min_cluster_size, double max_extent)
+    : clustering_(std::move(clustering)),
+      hull_(std::move(hull)),
+      smoothing_(smoothing),
+      min_cluster_size_(min_cluster_size),
+      max_extent_(max_extent) {
+  if (!clustering_ || !hull_) throw ParameterError("Polygonizer needs a clustering and a hull strategy");
+  if (!(std::isfinite(max_extent_) && max_extent_ >= 0.0))
+    throw ParameterError("max_extent must be >= 0 (0 = no tiling), got " + std::to_string(max_extent_));
+  smoothing_.validate();
+}
+
+std::vector<Points2> Polygonizer::tiles(const Points2& cluster) const {
+  Eigen::AlignedBox2d box;
+  for (const auto& p : cluster) box.extend(p);
+  if (max_extent_ <= 0.0 || box.sizes().maxCoeff() <= max_extent_) return {cluster};
+  // Square tiles anchored at the box corner; neighbouring tiles' hulls meet within one point spacing,
+  // so the pieces still block what the whole cluster blocked, without closing off the space it encloses.
+  std::map<std::pair<long, long>, Points2> by_tile;
+  for (const auto& p : cluster) {
+    const Point2 rel = (p - box.min()) / max_extent_;
+    by_tile[{static_cast<long>(std::floor(rel.x())), static_cast<long>(std::floor(rel.y()))}].push_back(p);
+  }
+  std::vector<Points2> out;
+  out.reserve(by_tile.size());
+  for (auto& [key, pts] : by_tile) out.push_back(std::move(pts));
+  return out;
+}
+
+PolygonizerResult Polygonizer::run(const Points2& points) const {
+  PolygonizerResult result;
+  // Non-finite points (a bad depth pixel that slipped through) are noise, not an error.
+  Points2 finite;
+  std::vector<size_t> finite_index;
+  finite.reserve(points.size());
+  finite_index.reserve(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (isFinite(points[i])) {
+      finite.push_back(points[i]);
+      finite_index.push_back(i);
+    }
+  }
+
+  auto t0 = Clock::now();
+  ClusteringResult clusters = clustering_->cluster(finite);
+  result.time_ms.cluster_ms = msSince(t0);
+
+  result.clustering.clusters = clusters.clusters;
+  result.clustering.eps = clusters.eps;
+  result.clustering.labels.assign(points.size(), -1);
+  std::vector<Points2> members(static_cast<size_t>(std::max(clusters.clusters, 0)));
+  for (size_t k = 0; k < finite.size(); ++k) {
+    const int label = clusters.labels.at(k);
+    result.clustering.labels[finite_index[k]] = label;
+    if (label >= 0) members.at(static_cast<size_t>(label)).push_back(finite[k]);
+  }
+
+  t0 = Clock::now();
+  for (size_t c = 0; c < members.size(); ++c) {
+    if (members[c].size() < min_cluster_size_ || members[c].empty()) continue;
+    for (const Points2& part : tiles(members[c])) {
+      Polygon poly = hull_->hull(part);
+      poly.id = static_cast<int>(result.polygons.size());
+      result.polygons.push_back(std::move(poly));
+    }
+  }
+  result.time_ms.hull_ms = msSince(t0);
+
+  t0 = Clock::now();
+  for (auto& poly : result.polygons) poly.vertices = smoothPolygon(poly.vertices, smoothing_);
+  result.time_ms.smooth_ms = msSince(t0);
+  return result;
+}
+
+}  // namespace depth_polygon_nav
