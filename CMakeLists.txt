@@ -87,8 +87,7 @@ target_link_libraries(depth_polygon_nav_sim PUBLIC depth_polygon_nav_io)
 
 # Everything below sees catkin, through this target only.
 add_library(dpn_catkin INTERFACE)
-target_include_directories(dpn_catkin SYSTEM INTERFACE ${catkin_INCLUDE_DIRS}
-  ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+target_include_directories(dpn_catkin SYSTEM INTERFACE ${catkin_INCLUDE_DIRS})
 target_link_libraries(dpn_catkin INTERFACE ${catkin_LIBRARIES})
 
 # ROS layer: conversions, parameters, strategy loading, one ROS wrapper class per stage.
@@ -132,9 +131,7 @@ foreach(src ${DPN_NODE_SOURCES})
 endforeach()
 
 file(GLOB DPN_PY_SCRIPTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/*.py)
-if(DPN_PY_SCRIPTS)
-  catkin_install_python(PROGRAMS ${DPN_PY_SCRIPTS} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-endif()
+catkin_install_python(PROGRAMS "${DPN_PY_SCRIPTS}" DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS depth_polygon_nav_core depth_polygon_nav_io depth_polygon_nav_sim depth_polygon_nav_ros
   depth_polygon_nav_sim_ros depth_polygon_nav_nodelets depth_polygon_nav_plugins dpn ${DPN_NODE_TARGETS}

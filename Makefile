@@ -2,6 +2,7 @@
 #   make demo    run the main job on the bundled data (writes demo_out/)
 #   make test    build and run every gtest and rostest; ends in "N passed, N failed"
 #   make build   build the package
+#   make lint    catkin_lint (part of make test)
 #   make bench   build and run the benchmarks (writes bench_out/)
 SHELL := /bin/bash
 ROOT  := $(CURDIR)
@@ -18,7 +19,7 @@ SOURCE := source $(WS)/devel/setup.bash
 # rostest runs its own master on a fixed port: one run at a time per machine.
 ROSTEST_LOCK := /tmp/depth_polygon_nav-rostest.lock
 
-.PHONY: all setup workspace build test bench demo clean
+.PHONY: all setup workspace build lint test bench demo clean
 
 all: build
 
@@ -35,7 +36,13 @@ workspace: setup
 build: workspace
 	cd $(WS) && catkin_make -j$(JOBS) $(CATKIN_ARGS)
 
-test: build
+# catkin_lint, warnings fatal. Ignored on purpose: the scripts/ tools are run from the checkout, not
+# installed (uninstalled_script); the core's public headers include PCL, OpenCV and OMPL, whose include
+# directories Debian's packages give as paths, not imported targets (external_interface_path).
+lint: setup
+	catkin_lint --strict --skip-path .build --ignore uninstalled_script --ignore external_interface_path $(ROOT)
+
+test: lint build
 	cd $(WS) && catkin_make -j$(JOBS) $(CATKIN_ARGS) tests
 	rm -rf $(WS)/build/test_results/depth_polygon_nav
 	cd $(WS) && flock $(ROSTEST_LOCK) catkin_make -j1 $(CATKIN_ARGS) run_tests > $(WS)/run_tests.log 2>&1 \

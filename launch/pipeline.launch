@@ -9,6 +9,7 @@
   <arg name="planner" default="true"/>
   <arg name="avoidance" default="false" doc="drive the plan: Avoidance nodelet on cmd_vel (thesis 4.4.5)"/>
   <arg name="fusion" default="true" doc="grid fusion of Kinect and laser, virtual scan (thesis 5.2)"/>
+  <arg name="diagnostics" default="true" doc="aggregate the nodelets' /diagnostics by stage on /diagnostics_agg"/>
 
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
     <param name="num_worker_threads" value="4"/>
@@ -36,4 +37,7 @@
     <arg name="manager" value="$(arg manager)"/>
     <arg name="start_manager" value="false"/>
   </include>
+  <node if="$(arg diagnostics)" pkg="diagnostic_aggregator" type="aggregator_node" name="diagnostic_aggregator">
+    <rosparam command="load" file="$(find depth_polygon_nav)/config/diagnostics.yaml"/>
+  </node>
 </launch>

@@ -7,11 +7,13 @@
   <arg name="delay" default="2.0" doc="seconds for the nodelets to subscribe before playback starts"/>
   <arg name="mode" default="FRA"/>
   <arg name="planner" default="true"/>
+  <arg name="avoidance" default="false"/>
 
   <param name="use_sim_time" value="true"/>
   <include file="$(find depth_polygon_nav)/launch/pipeline.launch">
     <arg name="mode" value="$(arg mode)"/>
     <arg name="planner" value="$(arg planner)"/>
+    <arg name="avoidance" value="$(arg avoidance)"/>
   </include>
   <node pkg="rosbag" type="play" name="player" output="screen"
         args="--clock --delay=$(arg delay) --rate=$(arg rate) $(arg bag)"/>

@@ -12,6 +12,7 @@ import rostest
 import tf2_ros
 from geometry_msgs.msg import TransformStamped
 from sensor_msgs import point_cloud2
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from sensor_msgs.msg import CameraInfo, Image, PointCloud2
 
 from depth_polygon_nav.msg import ViewFootprintStamped
@@ -59,6 +60,10 @@ class DepthToPointsTest(unittest.TestCase):
         cls.footprints = []
         cls.cloud_sub = rospy.Subscriber("obstacle_points", PointCloud2, cls.on_cloud)
         cls.footprint_sub = rospy.Subscriber("view_footprint", ViewFootprintStamped, cls.on_footprint)
+        cls.statuses = {}
+        cls.diag_sub = rospy.Subscriber("/diagnostics", DiagnosticArray, cls.on_diagnostics)
+        cls.bad_clouds = []
+        cls.bad_sub = rospy.Subscriber("bad/obstacle_points", PointCloud2, lambda m: cls.bad_clouds.append(m))
         cls.image_pub = rospy.Publisher("camera/depth/image_raw", Image, queue_size=10)
         cls.info_pub = rospy.Publisher("camera/depth/camera_info", CameraInfo, queue_size=10)
         # world -> optical: camera body at (0.5, 0, 1) looking along world x.
@@ -84,6 +89,25 @@ class DepthToPointsTest(unittest.TestCase):
     def on_cloud(cls, msg):
         with cls.lock:
             cls.clouds.append(msg)
+
+    @classmethod
+    def on_diagnostics(cls, msg):
+        with cls.lock:
+            for s in msg.status:
+                cls.statuses[s.name.split(":")[0].strip("/")] = s
+
+    def status(self, name, timeout=10.0):
+        deadline = rospy.Time.now() + rospy.Duration(timeout)
+        while rospy.Time.now() < deadline:
+            with self.lock:
+                if name in self.statuses:
+                    return self.statuses[name]
+            rospy.sleep(0.1)
+        return None
+
+    @staticmethod
+    def value(status, key):
+        return next((kv.value for kv in status.values if kv.key == key), None)
 
     @classmethod
     def on_footprint(cls, msg):
@@ -158,6 +182,19 @@ class DepthToPointsTest(unittest.TestCase):
             pts = np.array(list(point_cloud2.read_points(self.clouds[-1], field_names=("x", "y"))))
         np.testing.assert_allclose(pts[:, 0], 2.0, atol=1e-4)
 
+    def test_2b_diagnostics_count_bad_frames(self):
+        # Three bad frames in test_2: counted as bad input, named in the report.
+        deadline = rospy.Time.now() + rospy.Duration(5)
+        while rospy.Time.now() < deadline:
+            s = self.status("depth_to_points")
+            if s is not None and int(self.value(s, "dropped for bad input") or 0) >= 3:
+                break
+            rospy.sleep(0.2)
+        self.assertIsNotNone(s, "no /diagnostics status from depth_to_points")
+        self.assertGreaterEqual(int(self.value(s, "dropped for bad input")), 3)
+        self.assertGreater(int(self.value(s, "processed")), 0)
+        self.assertIsNotNone(self.value(s, "last processing time (ms)"))
+
     def test_3_missing_transform_drops_frame(self):
         with self.lock:
             before = len(self.clouds)
@@ -168,6 +205,22 @@ class DepthToPointsTest(unittest.TestCase):
         rospy.sleep(1.0)
         with self.lock:
             self.assertEqual(len(self.clouds), before)
+
+    def test_3b_missing_transform_is_counted(self):
+        deadline = rospy.Time.now() + rospy.Duration(5)
+        while rospy.Time.now() < deadline:
+            s = self.status("depth_to_points")
+            if int(self.value(s, "dropped for tf") or 0) >= 1:
+                break
+            rospy.sleep(0.2)
+        self.assertGreaterEqual(int(self.value(s, "dropped for tf")), 1)
+
+    def test_5_bad_parameter_at_load_is_an_error(self):
+        s = self.status("depth_to_points_bad")
+        self.assertIsNotNone(s, "no /diagnostics status from depth_to_points_bad")
+        self.assertEqual(s.level, DiagnosticStatus.ERROR)
+        self.assertIn("h_min", s.message)
+        self.assertEqual(self.bad_clouds, [], "a stage with a bad parameter published points")
 
     def test_4_all_invalid_image_gives_empty_cloud(self):
         with self.lock:

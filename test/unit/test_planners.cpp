@@ -20,10 +20,9 @@ const char* kTangent = "depth_polygon_nav/TangentVisibilityPlanner";
 const char* kOmpl = "depth_polygon_nav/OmplPlanner";
 const char* kGrid = "depth_polygon_nav/GridAStarPlanner";
 
-StrategyLoader<PlannerStrategy>& loader() {
-  static StrategyLoader<PlannerStrategy> l("depth_polygon_nav::PlannerStrategy");
-  return l;
-}
+// Owned by main(): a function-local static would be destroyed after class_loader's own statics at exit.
+StrategyLoader<PlannerStrategy>* g_loader = nullptr;
+StrategyLoader<PlannerStrategy>& loader() { return *g_loader; }
 
 std::shared_ptr<PlannerStrategy> load(const std::string& type, std::map<std::string, std::string> params = {}) {
   return loader().create(type, "planner", MapParameterSource(std::move(params)));
@@ -562,5 +561,7 @@ TEST(TangentSafeguard, NarrowGapUsesTheLargestClearanceThatFits) {
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
+  StrategyLoader<PlannerStrategy> loader("depth_polygon_nav::PlannerStrategy");
+  g_loader = &loader;
   return RUN_ALL_TESTS();
 }

@@ -2,6 +2,7 @@
 // intersection over union of the regions the two sets cover. Overlapping polygons within a set count once.
 #pragma once
 
+#include "depth_polygon_nav/common/errors.hpp"
 #include "depth_polygon_nav/common/geometry.hpp"
 
 namespace depth_polygon_nav {
