@@ -18,6 +18,33 @@ double msSince(Clock::time_point t0) {
 }
 }  // namespace
 
+void PolygonizerParams::validate() const {
+  if (min_cluster_size < 1) throw ParameterError("min_cluster_size: must be >= 1, got 0");
+  if (!(std::isfinite(max_polygon_extent) && max_polygon_extent >= 0.0))
+    throw ParameterError("max_polygon_extent: must be >= 0 m (0 = no tiling), got " +
+                         std::to_string(max_polygon_extent));
+  smoothing.validate();
+}
+
+PolygonizerParams PolygonizerParams::from(const ParameterSource& source) {
+  PolygonizerParams p;
+  const int min_cluster_size = source.get("min_cluster_size", static_cast<int>(p.min_cluster_size));
+  if (min_cluster_size < 1)
+    throw ParameterError("min_cluster_size: must be >= 1, got " + std::to_string(min_cluster_size));
+  p.min_cluster_size = static_cast<size_t>(min_cluster_size);
+  p.max_polygon_extent = source.get("max_polygon_extent", p.max_polygon_extent);
+  p.smoothing = SmoothingParams::from(source);
+  p.validate();
+  return p;
+}
+
+Polygonizer::Polygonizer(std::shared_ptr<const ClusteringStrategy> clustering,
+                         std::shared_ptr<const HullStrategy> hull, const PolygonizerParams& params)
+    : Polygonizer(std::move(clustering), std::move(hull), params.smoothing, params.min_cluster_size,
+                  params.max_polygon_extent) {
+  params.validate();
+}
+
 Polygonizer::Polygonizer(std::shared_ptr<const ClusteringStrategy> clustering,
                          std::shared_ptr<const HullStrategy> hull, SmoothingParams smoothing,
                          size_t min_cluster_size, double max_extent)

@@ -20,7 +20,7 @@ void SmoothingParams::validate() const {
   check("douglas_peucker_tolerance", douglas_peucker_tolerance);
 }
 
-SmoothingParams SmoothingParams::fromParameters(const ParameterSource& params) {
+SmoothingParams SmoothingParams::from(const ParameterSource& params) {
   SmoothingParams s;
   s.min_vertex_distance = params.get("min_vertex_distance", s.min_vertex_distance);
   s.collinear_tolerance = params.get("collinear_tolerance", s.collinear_tolerance);

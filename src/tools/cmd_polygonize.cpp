@@ -20,6 +20,13 @@ int runPolygonize(const Args& args) {
   const Points2 points = io::pointsFromJson(input, args.str("points"));
   const int min_points = args.integer("min-polygon-points", 3);
   if (min_points < 1) throw UsageError("--min-polygon-points must be >= 1");
+  // The nodelet's names for the pipeline's own settings, over the hull and smoothing options.
+  MapParameterSource pipeline;
+  pipeline.set("min_cluster_size", std::to_string(min_points));
+  if (args.has("max-extent")) {
+    args.num("max-extent", 0.0);  // a usage error when it is not a number
+    pipeline.set("max_polygon_extent", args.str("max-extent"));
+  }
 
   // Loaders first: they must outlive the strategies they create.
   StrategyLoader<ClusteringStrategy> clustering_loader("depth_polygon_nav::ClusteringStrategy");
@@ -29,8 +36,7 @@ int runPolygonize(const Args& args) {
       clustering_loader.create(args.str("clustering", "DbscanClustering"), "clustering",
                                strategyParameters(args, clusteringOptions())),
       hull_loader.create(args.str("hull", "ConcaveHull"), "hull", hull_and_smoothing),
-      SmoothingParams::fromParameters(hull_and_smoothing), static_cast<size_t>(min_points),
-      args.num("max-extent", 0.0));
+      PolygonizerParams::from(LayeredParameterSource(pipeline, hull_and_smoothing)));
   const PolygonizerResult result = polygonizer.run(points);
 
   nlohmann::json out{{"frame", input.is_object() ? input.value("frame", "world") : "world"},

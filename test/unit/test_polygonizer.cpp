@@ -82,6 +82,30 @@ TEST(Polygonizer, NonFiniteAndSmallClusters) {
   EXPECT_TRUE(picky.run(Points2{}).polygons.empty());
 }
 
+TEST(PolygonizerParams, FromOneSourceAndRefusedByName) {
+  const PolygonizerParams p = PolygonizerParams::from(MapParameterSource(
+      Settings{{"min_cluster_size", "7"}, {"max_polygon_extent", "1.5"}, {"douglas_peucker_tolerance", "0.02"}}));
+  EXPECT_EQ(p.min_cluster_size, 7u);
+  EXPECT_DOUBLE_EQ(p.max_polygon_extent, 1.5);
+  EXPECT_DOUBLE_EQ(p.smoothing.douglas_peucker_tolerance, 0.02);
+  EXPECT_DOUBLE_EQ(p.smoothing.min_vertex_distance, SmoothingParams().min_vertex_distance);
+  const Polygonizer polygonizer(make<DbscanClustering>(), make<ConcaveHull>(), p);
+  EXPECT_EQ(polygonizer.minClusterSize(), 7u);
+  EXPECT_DOUBLE_EQ(polygonizer.maxExtent(), 1.5);
+
+  auto refusedNaming = [](const Settings& s, const std::string& name) {
+    try {
+      PolygonizerParams::from(MapParameterSource(s));
+    } catch (const ParameterError& e) {
+      return std::string(e.what()).find(name) != std::string::npos;
+    }
+    return false;
+  };
+  EXPECT_TRUE(refusedNaming({{"min_cluster_size", "0"}}, "min_cluster_size"));
+  EXPECT_TRUE(refusedNaming({{"max_polygon_extent", "-1"}}, "max_polygon_extent"));
+  EXPECT_TRUE(refusedNaming({{"collinear_tolerance", "-0.1"}}, "collinear_tolerance"));
+}
+
 TEST(Polygonizer, RejectsMissingStrategy) {
   EXPECT_THROW(Polygonizer(nullptr, make<ConvexHull>()), ParameterError);
 }

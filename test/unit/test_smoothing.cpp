@@ -114,9 +114,9 @@ TEST(Smoothing, RefusesRemovalThatWouldCrossAnEdge) {
 
 TEST(Smoothing, ParametersValidated) {
   MapParameterSource bad(Settings{{"collinear_tolerance", "-1"}});
-  EXPECT_THROW(SmoothingParams::fromParameters(bad), ParameterError);
+  EXPECT_THROW(SmoothingParams::from(bad), ParameterError);
   MapParameterSource good(Settings{{"douglas_peucker_tolerance", "0.02"}});
-  EXPECT_DOUBLE_EQ(SmoothingParams::fromParameters(good).douglas_peucker_tolerance, 0.02);
+  EXPECT_DOUBLE_EQ(SmoothingParams::from(good).douglas_peucker_tolerance, 0.02);
 }
 
 int main(int argc, char** argv) {

@@ -12,6 +12,18 @@
 
 namespace depth_polygon_nav {
 
+/// The settings of the pipeline around its two strategies; the nodelet and `dpn polygonize` read them alike.
+struct PolygonizerParams {
+  size_t min_cluster_size = 3;      ///< clusters with fewer points get no polygon
+  double max_polygon_extent = 0.0;  ///< m; a larger cluster is hulled per square tile of this size; 0 = never
+  SmoothingParams smoothing;
+  /// Throws ParameterError naming the bad field.
+  void validate() const;
+  /// Keys "min_cluster_size", "max_polygon_extent" and the smoothing keys ("min_vertex_distance",
+  /// "collinear_tolerance", "douglas_peucker_tolerance") of one source; missing ones keep the defaults. Validated.
+  static PolygonizerParams from(const ParameterSource& source);
+};
+
 struct PolygonizerTiming {
   double cluster_ms = 0.0;
   double hull_ms = 0.0;
@@ -35,6 +47,9 @@ class Polygonizer {
   /// The walls around the robot often form one cluster, and one hull of it would cover the free room inside.
   Polygonizer(std::shared_ptr<const ClusteringStrategy> clustering, std::shared_ptr<const HullStrategy> hull,
               SmoothingParams smoothing = {}, size_t min_cluster_size = 3, double max_extent = 0.0);
+  /// Validates `params` (ParameterError).
+  Polygonizer(std::shared_ptr<const ClusteringStrategy> clustering, std::shared_ptr<const HullStrategy> hull,
+              const PolygonizerParams& params);
 
   /// Thread-compatible: run() is const and keeps no state between calls.
   PolygonizerResult run(const Points2& points) const;

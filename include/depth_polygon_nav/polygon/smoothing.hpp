@@ -18,7 +18,7 @@ struct SmoothingParams {
   /// Throws ParameterError naming the field for a negative or non-finite value.
   void validate() const;
   /// Reads "min_vertex_distance", "collinear_tolerance", "douglas_peucker_tolerance" (defaults above), validated.
-  static SmoothingParams fromParameters(const ParameterSource& params);
+  static SmoothingParams from(const ParameterSource& params);
 };
 
 /// Smooths one polygon (any orientation; the orientation is kept). The result is simple when the input is
