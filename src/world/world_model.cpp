@@ -217,6 +217,20 @@ size_t WorldModel::replace(const Points2& points) {
   return points_.size();
 }
 
+void WorldModel::setParams(const WorldModelParams& params) {
+  params.validate();
+  if (params.resolution != params_.resolution) {
+    WorldModel rebinned(params);
+    LastCell last;
+    for (const Point2& p : points_) rebinned.insert(p, last);
+    points_.swap(rebinned.points_);
+    keys_.swap(rebinned.keys_);
+    cells_.swap(rebinned.cells_);
+    ++revision_;
+  }
+  params_ = params;
+}
+
 void WorldModel::clear() {
   points_.clear();
   keys_.clear();

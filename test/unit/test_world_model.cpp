@@ -82,6 +82,43 @@ TEST(WorldModel, FraRemovesWhatIsInViewAndKeepsHiddenPoints) {
   EXPECT_FALSE(stores(m, kObstacle));
 }
 
+TEST(WorldModel, NewSettingsKeepThePointsAndANewResolutionRebinsThem) {
+  WorldModelParams p;
+  p.mode = WorldUpdateMode::kAWR;
+  p.resolution = 0.01;
+  WorldModel model(p);
+  Points2 row;  // 100 points 1 cm apart: one per 1 cm cell, two per 2 cm cell
+  for (int i = 0; i < 100; ++i) row.emplace_back(0.005 + 0.01 * i, 0.5);
+  model.update(row, ViewFootprint{}, Point2(0, 0));
+  ASSERT_EQ(model.size(), 100u);
+
+  p.mode = WorldUpdateMode::kFRA;
+  p.window_radius = 0.1;  // applies at the next update, not now
+  p.max_points = 10;
+  uint64_t revision = model.revision();
+  model.setParams(p);
+  EXPECT_EQ(model.size(), 100u);
+  EXPECT_EQ(model.revision(), revision);
+  EXPECT_EQ(model.params().mode, WorldUpdateMode::kFRA);
+
+  p.window_radius = 0.0;
+  p.max_points = 1000;
+  p.resolution = 0.02;
+  model.setParams(p);
+  EXPECT_EQ(model.size(), 50u);
+  EXPECT_GT(model.revision(), revision);
+  revision = model.revision();
+  p.resolution = 0.0;  // dedup off: the 50 stay
+  model.setParams(p);
+  EXPECT_EQ(model.size(), 50u);
+
+  WorldModelParams bad = p;
+  bad.resolution = -1.0;
+  EXPECT_THROW(model.setParams(bad), ParameterError);
+  EXPECT_EQ(model.params().resolution, 0.0);
+  EXPECT_EQ(model.size(), 50u);
+}
+
 TEST(WorldModel, AwrKeepsEveryPoint) {
   WorldModel m(params(WorldUpdateMode::kAWR));
   m.update(storedScene(), ViewFootprint{}, Point2::Zero());

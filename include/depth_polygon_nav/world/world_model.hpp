@@ -66,6 +66,10 @@ class WorldModel {
   /// Strong guarantee: on an exception the model is unchanged. Returns the number stored.
   size_t replace(const Points2& points);
   void clear();
+  /// New settings (validated: ParameterError, model unchanged). The stored points stay; only a new
+  /// resolution re-bins them onto the new grid (points sharing a new cell merge, the first one wins). The
+  /// window and max_points apply from the next update().
+  void setParams(const WorldModelParams& params);
 
   /// The stored points, in no particular order.
   const Points2& points() const { return points_; }
