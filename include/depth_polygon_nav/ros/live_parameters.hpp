@@ -5,7 +5,9 @@
 //  - a change that fails (ParameterError, or any exception of `apply`) is refused: the server keeps and
 //    republishes the old values, and the error is logged naming the parameter;
 //  - at load, a failure is a parameter error on /diagnostics (the stage does not run) until a good value
-//    comes in through dynamic_reconfigure.
+//    comes in through dynamic_reconfigure. The load-time values are read before the server clamps them into
+//    the cfg ranges, so a value outside its range is such an error too, not silently changed. (Live values
+//    outside a range are clamped by dynamic_reconfigure before they reach `apply`.)
 // The cfg defaults only matter for names the parameter server does not have: before the server starts,
 // every cfg name that is missing there is seeded with the value the stage would use (`seed`), so a yaml
 // file or launch parameter is never overridden by a cfg default.
@@ -66,6 +68,8 @@ class LiveParameters {
   /// Starts the server on `pnh` and applies the load-time values through `apply` at once.
   LiveParameters(const ros::NodeHandle& pnh, StageDiagnostics& diagnostics, Apply apply)
       : pnh_(pnh), diagnostics_(diagnostics), apply_(std::move(apply)) {
+    load_ = Config::__getDefault__();
+    load_.__fromServer__(pnh_);  // unclamped
     server_ = std::make_unique<dynamic_reconfigure::Server<Config>>(mutex_, pnh_);
     server_->setCallback([this](Config& config, uint32_t) { onChange(config); });
   }
@@ -80,6 +84,11 @@ class LiveParameters {
 
  private:
   void onChange(Config& config) {
+    // The first call carries the load-time values, clamped by the server: apply the unclamped ones instead.
+    if (!loaded_) {
+      loaded_ = true;
+      config = load_;
+    }
     dynamic_reconfigure::Config msg;
     config.__toMessage__(msg);
     const ConfigParameterSource live(msg);
@@ -105,8 +114,8 @@ class LiveParameters {
   Apply apply_;
   boost::recursive_mutex mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<Config>> server_;
-  Config last_;
-  bool applied_ = false;
+  Config last_, load_;
+  bool applied_ = false, loaded_ = false;
 };
 
 }  // namespace depth_polygon_nav
