@@ -1,4 +1,6 @@
 # Defaults of the world model and polygonizer nodelets (launch/world_model.launch loads this file).
+# The live ones (cfg/WorldModel.cfg, cfg/Polygonizer.cfg) start from these and can be changed with
+# dynamic_reconfigure while watching rviz; a refused change keeps the old values.
 world_model:
   mode: FRA              # FRA: remove what the frame sees, then add; AWR: add only (thesis 3.1.6)
   resolution: 0.01       # m, dedup grid; one point per cell; 0 keeps every point
@@ -6,22 +8,23 @@ world_model:
   max_points: 200000     # beyond it the points farthest from the robot are dropped
   world_frame: world
   robot_frame: base_footprint
-  tf_timeout: 0.05       # s to wait for world -> robot at a cloud's stamp
+  tf_timeout: 0.05       # s a cloud waits (queued) for world -> robot at its stamp; then the last known position
   publish_rate: 0.0      # Hz; 0 publishes world_points after every update that changed it
   queue_size: 10         # clouds and footprints waiting for their partner of the same stamp
 
 polygonizer:
   clustering: depth_polygon_nav/DbscanClustering
   hull: depth_polygon_nav/ConcaveHull
-  max_rate: 2.0          # Hz, at most this many runs per second, only when new points arrived
+  max_rate: 2.0          # Hz, at most this many runs per second, only when new points arrived or settings changed
   min_cluster_size: 3    # smaller clusters get no polygon
   max_polygon_extent: 1.5  # m; a larger cluster (walls around the robot) is hulled per tile of this size
+  # Strategy settings under ~<class_name_in_snake_case>/; eps, min_points and max_edge are live as ~eps, ...
   dbscan_clustering:
     eps: 0.0             # m; 0 estimates it per run by eq. 3.16
     min_points: 10       # N_min, as the thesis settled on
   concave_hull:
     max_edge: 0.1        # m; hull edges longer than this are bent inwards through a data point
-  smoothing:
+  smoothing:             # live as ~min_vertex_distance, ... (seeded from here)
     min_vertex_distance: 0.01
     collinear_tolerance: 0.005
     douglas_peucker_tolerance: 0.0
