@@ -1,10 +1,13 @@
 // Drives a real nodelet manager running WorldModel (FRA and AWR instances) and Polygonizer
 // (world_model_pipeline.test): publishes obstacle clouds with view footprints, calls ~save/~load/~clear,
-// moves the robot through tf, and checks world_points, polygons and polygon_markers.
+// moves the robot through tf, and checks world_points, polygons and polygon_markers; changes parameters live
+// through ~set_parameters (dynamic_reconfigure), and reads /diagnostics.
 //
 // Scene (world frame, robot at the origin looking along +x), boxes of 16 x 16 points 2 cm apart:
 //   A ahead at 1.0-1.3 m, C hidden behind A at 2.5-2.8 m, B to the left at 2.0-2.3 m, D to the right.
 //   frame 1 sees A, B, C. frame 2 sees A again and D; B is gone, C stays hidden behind A.
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <dynamic_reconfigure/Reconfigure.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -16,6 +19,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <set>
 #include <unistd.h>
@@ -99,7 +103,7 @@ class Pipeline : public ::testing::Test {
     setRobot(0.0, 0.0);
     ASSERT_TRUE(waitFor([&] {
       return cloud_pub_.getNumSubscribers() > 0 && footprint_pub_.getNumSubscribers() > 0 &&
-             awr_pub_.getNumSubscribers() > 0 && world_count_ > 0;
+             awr_pub_.getNumSubscribers() > 0 && world_count_ > 0 && markers_sub_.getNumPublishers() > 0;
     })) << "the nodelets did not come up";
   }
 
@@ -167,6 +171,22 @@ class Pipeline : public ::testing::Test {
     return true;
   }
 
+  /// Sets one double of a node's dynamic_reconfigure server; returns the value the server holds afterwards.
+  double reconfigure(const std::string& node, const std::string& name, double value) {
+    dynamic_reconfigure::Reconfigure srv;
+    dynamic_reconfigure::DoubleParameter p;
+    p.name = name;
+    p.value = value;
+    srv.request.config.doubles.push_back(p);
+    const std::string service = node + "/set_parameters";
+    EXPECT_TRUE(ros::service::waitForService(service, ros::Duration(5.0))) << service;
+    EXPECT_TRUE(ros::service::call(service, srv)) << service;
+    for (const auto& d : srv.response.config.doubles)
+      if (d.name == name) return d.value;
+    ADD_FAILURE() << service << " did not answer with " << name;
+    return std::nan("");
+  }
+
   template <class Srv>
   Srv call(const std::string& name, const std::string& path) {
     Srv srv;
@@ -194,9 +214,11 @@ TEST_F(Pipeline, FraForgetsWhatMovedKeepsWhatIsHiddenAndPolygonizes) {
   EXPECT_EQ(world().size(), 3 * kBoxPoints);
   ASSERT_TRUE(waitFor([&] { return polygonsMatch(t1, {kA, kB, kC}, {kD}); }))
       << "expected 3 polygons around A, B, C at frame 1, got " << polygons_.polygons.size();
+  // Markers are computed only for a connected subscriber (SetUp waited for it), after the polygons.
+  ASSERT_TRUE(waitFor([&] { return !markers_.markers.empty() && markers_.markers.back().header.stamp == t1; }))
+      << "no polygon_markers for frame 1";
   {
     std::lock_guard<std::mutex> l(mutex_);
-    ASSERT_FALSE(markers_.markers.empty());
     EXPECT_EQ(markers_.markers.front().action, visualization_msgs::Marker::DELETEALL);
     size_t strips = 0, clusters = 0;
     for (const auto& m : markers_.markers) {
@@ -305,6 +327,121 @@ TEST_F(Pipeline, WindowFollowsTheRobotFromTf) {
   EXPECT_EQ(countIn(awr, near_box), 0u) << "near_box is 11 m from the robot now";
   EXPECT_EQ(countIn(awr, far_box), kBoxPoints);
   EXPECT_EQ(awr.size(), kBoxPoints);
+}
+
+TEST_F(Pipeline, LiveParametersChangeThePolygonsAndAnInvalidChangeIsRefused) {
+  std_srvs::Trigger clear;
+  ASSERT_TRUE(ros::service::call("/world_model/clear", clear));
+  const ros::Time t = publishFrame(join({kA, kB, kC}), frontView());
+  ASSERT_TRUE(waitFor([&] { return polygonsMatch(t, {kA, kB, kC}, {kD}); })) << "no polygons around A, B, C";
+
+  // max_edge must be > 0 (ConcaveHull): refused, the old value stays and the polygonizer keeps running.
+  EXPECT_DOUBLE_EQ(reconfigure("/polygonizer", "max_edge", 0.0), 0.2);
+  double kept = 0.0;
+  ASSERT_TRUE(ros::param::get("/polygonizer/max_edge", kept));
+  EXPECT_DOUBLE_EQ(kept, 0.2);
+
+  // Tiles of 10 cm split every 30 cm box: more polygons than boxes, from the same world points.
+  EXPECT_DOUBLE_EQ(reconfigure("/polygonizer", "max_polygon_extent", 0.1), 0.1);
+  EXPECT_TRUE(waitFor([&] { return polygons_.polygons.size() >= 3 * 4; }))
+      << "max_polygon_extent 0.1 gave " << polygons_.polygons.size() << " polygons";
+  // eps smaller than the 2 cm point spacing: every point is noise, so no polygon at all.
+  EXPECT_DOUBLE_EQ(reconfigure("/polygonizer", "eps", 0.01), 0.01);
+  EXPECT_TRUE(waitFor([&] { return polygons_.polygons.empty(); }))
+      << "eps 0.01 left " << polygons_.polygons.size() << " polygons";
+
+  EXPECT_DOUBLE_EQ(reconfigure("/polygonizer", "eps", 0.05), 0.05);
+  EXPECT_DOUBLE_EQ(reconfigure("/polygonizer", "max_polygon_extent", 1.5), 1.5);
+  EXPECT_TRUE(waitFor([&] { return polygonsMatch(t, {kA, kB, kC}, {kD}); })) << "the old settings did not come back";
+}
+
+TEST_F(Pipeline, ANewResolutionRebinsTheStoredPointsInsteadOfDroppingThem) {
+  std_srvs::Trigger clear;
+  ASSERT_TRUE(ros::service::call("/world_model/clear", clear));
+  const ros::Time t = publishFrame(join({kA, kB}), frontView());
+  ASSERT_TRUE(waitFor([&] { return worldAt(t) && world_.width * world_.height == 2 * kBoxPoints; }));
+  // 4 cm cells hold 2 x 2 of the 2 cm grid: a quarter of the points stay, spread over both boxes.
+  EXPECT_DOUBLE_EQ(reconfigure("/world_model", "resolution", 0.04), 0.04);
+  EXPECT_TRUE(waitFor([&] { return world_.width * world_.height == 2 * kBoxPoints / 4; }))
+      << "world has " << world_.width * world_.height << " points after re-binning";
+  const Points2 rebinned = world();
+  EXPECT_EQ(countIn(rebinned, kA), kBoxPoints / 4);
+  EXPECT_EQ(countIn(rebinned, kB), kBoxPoints / 4);
+  // A window or mode change keeps every stored point.
+  EXPECT_DOUBLE_EQ(reconfigure("/world_model", "window_radius", 1.0), 1.0);
+  EXPECT_DOUBLE_EQ(reconfigure("/world_model", "resolution", 0.01), 0.01);
+  EXPECT_DOUBLE_EQ(reconfigure("/world_model", "window_radius", 0.0), 0.0);
+  ros::WallDuration(0.3).sleep();
+  EXPECT_EQ(world().size(), 2 * kBoxPoints / 4);
+}
+
+TEST_F(Pipeline, ABadParameterAtLoadIsAnErrorOnDiagnosticsAndTheOthersRun) {
+  std::map<std::string, diagnostic_msgs::DiagnosticStatus> latest;  // by hardware id
+  ros::Subscriber sub = nh_.subscribe<diagnostic_msgs::DiagnosticArray>("/diagnostics", 50, [&](const auto& m) {
+    std::lock_guard<std::mutex> l(mutex_);
+    for (const auto& s : m->status) latest[s.hardware_id] = s;
+  });
+  auto level = [&](const std::string& id) { return latest.count(id) ? static_cast<int>(latest[id].level) : -1; };
+  ASSERT_TRUE(waitFor([&] { return level("/world_model_bad") >= 0 && level("/world_model") >= 0; }))
+      << "no diagnostics from /world_model_bad and /world_model";
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    EXPECT_EQ(level("/world_model_bad"), diagnostic_msgs::DiagnosticStatus::ERROR);
+    EXPECT_NE(latest["/world_model_bad"].message.find("resolution"), std::string::npos)
+        << latest["/world_model_bad"].message;
+    EXPECT_NE(level("/world_model"), diagnostic_msgs::DiagnosticStatus::ERROR) << latest["/world_model"].message;
+  }
+  // It did not start: nothing subscribes its input. The good instance still integrates.
+  EXPECT_EQ(ros::topic::waitForMessage<sensor_msgs::PointCloud2>("bad/world_points", ros::Duration(0.5)), nullptr);
+  const ros::Time t = publishFrame(kD.points(), ViewFootprint{});
+  EXPECT_TRUE(waitFor([&] { return worldAt(t); }));
+
+  // A good value through dynamic_reconfigure starts it.
+  EXPECT_DOUBLE_EQ(reconfigure("/world_model_bad", "resolution", 0.02), 0.02);
+  EXPECT_TRUE(waitFor([&] { return level("/world_model_bad") != diagnostic_msgs::DiagnosticStatus::ERROR; }))
+      << latest["/world_model_bad"].message;
+  EXPECT_NE(ros::topic::waitForMessage<sensor_msgs::PointCloud2>("bad/world_points", ros::Duration(5.0)), nullptr);
+  sub.shutdown();
+}
+
+TEST_F(Pipeline, MarkersAreComputedOnlyWhileSomeoneSubscribes) {
+  ros::Publisher in = nh_.advertise<sensor_msgs::PointCloud2>("lazy/world_points", 1);
+  ObstaclePolygonArray polygons;
+  size_t markers = 0;
+  ros::Subscriber polygons_sub = nh_.subscribe<ObstaclePolygonArray>("lazy/polygons", 5, [&](const auto& m) {
+    std::lock_guard<std::mutex> l(mutex_);
+    polygons = *m;
+  });
+  ASSERT_TRUE(waitFor([&] { return in.getNumSubscribers() > 0; }));
+  auto send = [&](std::initializer_list<Box> boxes) {
+    std_msgs::Header h;
+    h.stamp = ros::Time::now();
+    h.frame_id = "world";
+    in.publish(ros_conv::toCloud(join(boxes), h));
+    return h.stamp;
+  };
+  const ros::Time t1 = send({kA, kB});
+  ASSERT_TRUE(waitFor([&] { return polygons.header.stamp == t1 && polygons.polygons.size() == 2; }));
+
+  // The publisher latches: had markers been computed for t1, a new subscriber would get them at once.
+  visualization_msgs::MarkerArray last;
+  ros::Subscriber markers_sub =
+      nh_.subscribe<visualization_msgs::MarkerArray>("lazy/polygon_markers", 5, [&](const auto& m) {
+        std::lock_guard<std::mutex> l(mutex_);
+        last = *m;
+        ++markers;
+      });
+  EXPECT_FALSE(waitFor([&] { return markers > 0; }, 1.0)) << "markers were published without a subscriber";
+
+  const ros::Time t2 = send({kA, kB, kC});
+  EXPECT_TRUE(waitFor([&] { return markers > 0; })) << "no markers for a subscriber";
+  {
+    std::lock_guard<std::mutex> l(mutex_);
+    ASSERT_FALSE(last.markers.empty());
+    EXPECT_EQ(last.markers.back().header.stamp, t2);
+  }
+  markers_sub.shutdown();
+  polygons_sub.shutdown();
 }
 
 }  // namespace
