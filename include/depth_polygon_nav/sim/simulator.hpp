@@ -19,6 +19,15 @@
 
 namespace depth_polygon_nav::sim {
 
+/// How the wheel odometry of the simulated base errs (REP-105: odom drifts, map -> odom corrects it). Per
+/// metre driven the odometry reports (1 + scale_error) metres and turns yaw_drift rad more than the robot
+/// did. Both 0: odom and map coincide.
+struct OdometryDrift {
+  double scale_error = 0.0;
+  double yaw_drift = 0.0;  ///< rad per metre driven
+  void validate() const;
+};
+
 struct SimulatorConfig {
   CameraModel camera = CameraModel::kinect();
   RobotGeometry geometry;
@@ -30,6 +39,7 @@ struct SimulatorConfig {
   double projector_baseline = 0.075;
   RobotParams robot;
   PanTiltParams ptu;
+  OdometryDrift odometry;
   uint64_t seed = 1;
   double max_step = 0.01;  ///< s, longest integration step
   /// A step that would move the robot into an obstacle is undone and the robot stops (a bumper), instead
@@ -54,7 +64,13 @@ class Simulator {
   const Scene& scene() const { return scene_; }
   const SimulatorConfig& config() const { return config_; }
 
+  /// The true pose: the scene's frame (REP-105 map) to base_footprint.
   Eigen::Isometry3d worldToFootprint() const;
+  /// What the drifting odometry says: odom -> base_footprint (odom coincides with map at the start).
+  Eigen::Isometry3d odomToFootprint() const;
+  /// The localization's correction: map -> odom = map -> footprint * (odom -> footprint)^-1.
+  Eigen::Isometry3d mapToOdom() const;
+  const Pose2& odometryPose() const { return odom_pose_; }
   Eigen::Isometry3d baseLinkToLaser() const;
   /// world_T_optical = world_T_footprint * RobotGeometry::opticalInFootprint(pan, reported tilt).
   Eigen::Isometry3d worldToOptical() const;
@@ -78,6 +94,7 @@ class Simulator {
   LaserScanner laser_;
   std::mt19937 depth_rng_, laser_rng_;
   IdealDepth scratch_, projector_view_;
+  Pose2 odom_pose_;
   double time_ = 0.0;
 };
 
