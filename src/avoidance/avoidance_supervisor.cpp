@@ -27,19 +27,15 @@ void SupervisorParams::validate() const {
                                     {check_distance, "check_distance"}, {clear_time, "clear_time"},
                                     {replan_timeout, "replan_timeout"}, {stopped_speed, "stopped_speed"}}) {
     if (!(value >= 0.0) || !std::isfinite(value))
-      throw InputError(std::string("avoidance supervisor: ") + name + " must be >= 0, got " + std::to_string(value));
+      throw ParameterError(std::string("avoidance supervisor: ") + name + " must be >= 0, got " +
+                           std::to_string(value));
   }
 }
 
-SupervisorParams supervisorParamsFrom(const ParameterSource& src) {
+SupervisorParams SupervisorParams::from(const ParameterSource& src) {
   SupervisorParams p;
-  FollowerParams& f = p.follower;
-  for (auto [field, name] : {std::pair{&f.lookahead, "lookahead"}, {&f.max_linear, "max_linear"},
-                             {&f.max_angular, "max_angular"}, {&f.max_linear_accel, "max_linear_accel"},
-                             {&f.max_angular_accel, "max_angular_accel"}, {&f.goal_tolerance, "goal_tolerance"},
-                             {&f.rotate_in_place_angle, "rotate_in_place_angle"},
-                             {&f.sample_spacing, "sample_spacing"}, {&f.search_window, "search_window"},
-                             {&p.robot_radius, "robot_radius"}, {&p.margin, "margin"},
+  p.follower = FollowerParams::from(src);
+  for (auto [field, name] : {std::pair{&p.robot_radius, "robot_radius"}, {&p.margin, "margin"},
                              {&p.check_distance, "check_distance"}, {&p.clear_time, "clear_time"},
                              {&p.replan_timeout, "replan_timeout"}, {&p.stopped_speed, "stopped_speed"}})
     *field = src.get(name, *field);
@@ -56,6 +52,12 @@ void AvoidanceSupervisor::setPath(const Path& path) {
   if (path.empty()) return;  // no path found: keep the previous one (checked before it is driven)
   follower_.setPath(path);
   new_path_ = true;
+}
+
+void AvoidanceSupervisor::setParams(const SupervisorParams& params) {
+  params.validate();
+  follower_.setParams(params.follower);
+  params_ = params;
 }
 
 void AvoidanceSupervisor::cancel() {

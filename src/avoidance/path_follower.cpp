@@ -12,7 +12,8 @@ namespace {
 
 void requirePositive(double v, const char* name) {
   if (!(v > 0.0) || !std::isfinite(v))
-    throw InputError(std::string("path follower: ") + name + " must be a positive number, got " + std::to_string(v));
+    throw ParameterError(std::string("path follower: ") + name + " must be a positive number, got " +
+                         std::to_string(v));
 }
 
 double wrapPi(double a) { return std::atan2(std::sin(a), std::cos(a)); }
@@ -20,6 +21,18 @@ double wrapPi(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 double clampAbs(double v, double limit) { return std::clamp(v, -limit, limit); }
 
 }  // namespace
+
+FollowerParams FollowerParams::from(const ParameterSource& source) {
+  FollowerParams f;
+  for (auto [field, name] : {std::pair{&f.lookahead, "lookahead"}, {&f.max_linear, "max_linear"},
+                             {&f.max_angular, "max_angular"}, {&f.max_linear_accel, "max_linear_accel"},
+                             {&f.max_angular_accel, "max_angular_accel"}, {&f.goal_tolerance, "goal_tolerance"},
+                             {&f.rotate_in_place_angle, "rotate_in_place_angle"},
+                             {&f.sample_spacing, "sample_spacing"}, {&f.search_window, "search_window"}})
+    *field = source.get(name, *field);
+  f.validate();
+  return f;
+}
 
 void FollowerParams::validate() const {
   requirePositive(lookahead, "lookahead");
@@ -101,6 +114,14 @@ void PathFollower::setPath(const Path& path) {
 }
 
 void PathFollower::clearPath() { setPath(Path{}); }
+
+void PathFollower::setParams(const FollowerParams& params) {
+  params.validate();
+  const bool resample = params.sample_spacing != params_.sample_spacing;
+  params_ = params;
+  // Progress is an arc length, so it stays valid on the path sampled anew.
+  if (resample && hasPath()) track_ = SampledPath(path_, params_.sample_spacing);
+}
 
 VelocityCommand PathFollower::limited(const VelocityCommand& wanted, double dt) {
   dt = std::max(0.0, dt);

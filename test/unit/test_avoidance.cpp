@@ -125,7 +125,7 @@ TEST(PathFollower, NoPathOrBadPoseGivesZero) {
   EXPECT_EQ(c.linear, 0.0);
   FollowerParams bad;
   bad.lookahead = -1;
-  EXPECT_THROW(PathFollower{bad}, InputError);
+  EXPECT_THROW(PathFollower{bad}, ParameterError);
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -283,16 +283,49 @@ TEST(AvoidanceSupervisor, IdleWithoutPath) {
   EXPECT_EQ(toString(AvoidanceState::replanning), "replanning");
   SupervisorParams bad;
   bad.check_distance = -1.0;
-  EXPECT_THROW(AvoidanceSupervisor{bad}, InputError);
+  EXPECT_THROW(AvoidanceSupervisor{bad}, ParameterError);
 }
 
 TEST(AvoidanceSupervisor, ParametersByName) {
   MapParameterSource src({{"lookahead", "0.6"}, {"clear_time", "2.5"}, {"robot_radius", "0.3"}});
-  const SupervisorParams p = supervisorParamsFrom(src);
+  const SupervisorParams p = SupervisorParams::from(src);
   EXPECT_EQ(p.follower.lookahead, 0.6);
   EXPECT_EQ(p.clear_time, 2.5);
   EXPECT_EQ(p.robot_radius, 0.3);
   EXPECT_EQ(p.check_distance, SupervisorParams{}.check_distance);
   src.set("max_linear", "0");
-  EXPECT_THROW(supervisorParamsFrom(src), InputError);
+  try {
+    SupervisorParams::from(src);
+    FAIL() << "max_linear = 0 accepted";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("max_linear"), std::string::npos) << e.what();
+  }
+  src.set("max_linear", "0.4");
+  src.set("clear_time", "-1");
+  try {
+    SupervisorParams::from(src);
+    FAIL() << "clear_time = -1 accepted";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("clear_time"), std::string::npos) << e.what();
+  }
+  const MapParameterSource turn(std::map<std::string, std::string>{{"max_angular", "0.7"}});
+  EXPECT_EQ(FollowerParams::from(turn).max_angular, 0.7);
+}
+
+TEST(AvoidanceSupervisor, NewLimitsApplyOnTheNextStepAndBadOnesAreRefused) {
+  Loop loop;
+  loop.sup.setPath(line({0, 0}, {5, 0}));
+  loop.step(40);
+  EXPECT_NEAR(loop.out.command.linear, SupervisorParams{}.follower.max_linear, 1e-9);
+  SupervisorParams slow;
+  slow.follower.max_linear = 0.1;
+  loop.sup.setParams(slow);
+  loop.step(40);
+  EXPECT_EQ(loop.out.state, AvoidanceState::following);
+  EXPECT_NEAR(loop.out.command.linear, 0.1, 1e-9);
+  SupervisorParams bad = slow;
+  bad.follower.max_linear_accel = 0.0;
+  EXPECT_THROW(loop.sup.setParams(bad), ParameterError);
+  EXPECT_EQ(loop.sup.params().follower.max_linear_accel, slow.follower.max_linear_accel);
+  EXPECT_EQ(loop.sup.follower().params().max_linear_accel, slow.follower.max_linear_accel);
 }

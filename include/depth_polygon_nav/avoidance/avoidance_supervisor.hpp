@@ -33,13 +33,12 @@ struct SupervisorParams {
   double clear_time = 1.0;      ///< s the old path must stay clear before it is resumed
   double replan_timeout = 10.0; ///< s waiting for a plan before giving up (failed)
   double stopped_speed = 0.02;  ///< m/s (and rad/s) below which the robot counts as stopped
-  /// Throws InputError for negative or non-finite values (the follower's too).
+  /// Throws ParameterError naming the field for negative or non-finite values (the follower's too).
   void validate() const;
+  /// Settings by name (the fields' names; the follower's too, e.g. "lookahead"), defaults for missing ones;
+  /// validated (throws ParameterError).
+  static SupervisorParams from(const ParameterSource& source);
 };
-
-/// Settings by name (the fields' names; the follower's too, e.g. "lookahead"), defaults for missing ones;
-/// validated (throws InputError).
-SupervisorParams supervisorParamsFrom(const ParameterSource& source);
 
 struct SupervisorOutput {
   VelocityCommand command;
@@ -55,6 +54,10 @@ class AvoidanceSupervisor {
   void setPath(const Path& path);
   /// The latest obstacle points the sensor sees (world frame); replaces the previous set.
   void setObstacles(const Points2& points) { obstacles_ = points; }
+  /// New settings from the next update on; the path, the state and its timers are kept (live tuning).
+  /// Throws ParameterError and keeps the old ones when `params` is invalid.
+  void setParams(const SupervisorParams& params);
+  const SupervisorParams& params() const { return params_; }
   /// Forgets the path: idle, zero command.
   void cancel();
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "depth_polygon_nav/common/geometry.hpp"
+#include "depth_polygon_nav/common/parameters.hpp"
 #include "depth_polygon_nav/planning/path.hpp"
 
 namespace depth_polygon_nav {
@@ -33,8 +34,10 @@ struct FollowerParams {
   double rotate_in_place_angle = 1.0;   ///< rad; a steering target further off the heading turns on the spot
   double sample_spacing = 0.02;         ///< m between the path points the follower tracks
   double search_window = 1.0;           ///< m of path ahead of the last progress searched for the nearest point
-  /// Throws InputError (camera_model.hpp) for a non-positive or non-finite value.
+  /// Throws ParameterError naming the field for a non-positive or non-finite value.
   void validate() const;
+  /// Settings by the fields' names ("lookahead", "max_linear", ...), defaults for missing ones; validated.
+  static FollowerParams from(const ParameterSource& source);
 };
 
 /// The path as points with their arc length from the start (chords of arcs at `spacing`).
@@ -64,6 +67,9 @@ class PathFollower {
   /// Follows `path` from its point nearest to the robot; the last command is kept so speeds stay smooth.
   void setPath(const Path& path);
   void clearPath();
+  /// New limits for the next update, keeping the path, the progress and the last command (live tuning).
+  /// Throws ParameterError and keeps the old ones when `params` is invalid.
+  void setParams(const FollowerParams& params);
   bool hasPath() const { return !track_.empty(); }
   const Path& path() const { return path_; }
   const SampledPath& track() const { return track_; }
