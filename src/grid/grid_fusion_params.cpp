@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -14,23 +15,27 @@ GridWindow GridFusionParams::window() const {
 }
 
 void GridFusionParams::validate() const {
-  if (!(resolution > 0.0) || !std::isfinite(resolution)) throw InputError("resolution must be positive");
-  if (!(size_x >= resolution) || !(size_y >= resolution) || !std::isfinite(size_x) || !std::isfinite(size_y))
-    throw InputError("size_x and size_y must be finite and at least one cell");
-  if (size_x / resolution * size_y / resolution > 1e8) throw InputError("grid of more than 1e8 cells");
+  if (!(resolution > 0.0) || !std::isfinite(resolution))
+    throw ParameterError("resolution must be positive, got " + std::to_string(resolution));
+  if (!(size_x >= resolution) || !std::isfinite(size_x))
+    throw ParameterError("size_x must be finite and at least one cell, got " + std::to_string(size_x));
+  if (!(size_y >= resolution) || !std::isfinite(size_y))
+    throw ParameterError("size_y must be finite and at least one cell, got " + std::to_string(size_y));
+  if (size_x / resolution * size_y / resolution > 1e8)
+    throw ParameterError("size_x, size_y, resolution: grid of more than 1e8 cells");
   if (!(recentre_distance >= 0.0) || 2 * recentre_distance > std::min(size_x, size_y))
-    throw InputError("recentre_distance must be in [0, half the window size]");
+    throw ParameterError("recentre_distance must be in [0, half the window size], got " +
+                         std::to_string(recentre_distance));
   if (!(laser_max_range >= 0.0) || !std::isfinite(laser_max_range))
-    throw InputError("laser_max_range must be >= 0 (0: the scan's range_max)");
-  try {
-    kinect.validate();
-  } catch (const InputError& e) {
-    throw InputError(std::string("kinect: ") + e.what());
-  }
-  try {
-    laser.validate();
-  } catch (const InputError& e) {
-    throw InputError(std::string("laser: ") + e.what());
+    throw ParameterError("laser_max_range must be >= 0 (0: the scan's range_max), got " +
+                         std::to_string(laser_max_range));
+  // The sensor models name their fields; the prefix makes that the parameter's name ("laser/p_hit").
+  for (const auto& [model, prefix] : {std::pair{&kinect, "kinect/"}, {&laser, "laser/"}}) {
+    try {
+      model->validate();
+    } catch (const InputError& e) {
+      throw ParameterError(prefix + std::string(e.what()));
+    }
   }
 }
 
@@ -57,6 +62,7 @@ GridFusionParams GridFusionParams::from(const ParameterSource& source) {
   p.unknown_is_obstacle = source.get("unknown_is_obstacle", p.unknown_is_obstacle);
   p.kinect = logOddsFrom(source, "kinect/");
   p.laser = logOddsFrom(source, "laser/");
+  p.validate();
   return p;
 }
 
@@ -67,7 +73,29 @@ VirtualScanParams VirtualScanParams::from(const ParameterSource& source) {
   p.angle_increment = source.get("virtual_scan/angle_increment", kUnset);
   p.range_min = source.get("virtual_scan/range_min", kUnset);
   p.range_max = source.get("virtual_scan/range_max", kUnset);
+  p.validate();
   return p;
+}
+
+void VirtualScanParams::validate() const {
+  // NaN is "unset"; anything else must be a usable number. Consistency with the laser's own values is
+  // checked per scan (geometryFor), as those are only known then.
+  for (const auto& [value, name] : {std::pair{angle_min, "virtual_scan/angle_min"},
+                                    {angle_max, "virtual_scan/angle_max"},
+                                    {angle_increment, "virtual_scan/angle_increment"},
+                                    {range_min, "virtual_scan/range_min"}, {range_max, "virtual_scan/range_max"}}) {
+    if (std::isinf(value)) throw ParameterError(std::string(name) + " must be finite or unset");
+  }
+  if (!std::isnan(angle_increment) && !(angle_increment > 0.0))
+    throw ParameterError("virtual_scan/angle_increment must be > 0, got " + std::to_string(angle_increment));
+  if (!std::isnan(range_min) && !(range_min >= 0.0))
+    throw ParameterError("virtual_scan/range_min must be >= 0, got " + std::to_string(range_min));
+  if (!std::isnan(range_max) && !(range_max > 0.0))
+    throw ParameterError("virtual_scan/range_max must be > 0, got " + std::to_string(range_max));
+  if (!std::isnan(range_min) && !std::isnan(range_max) && !(range_min < range_max))
+    throw ParameterError("virtual_scan/range_min must be below virtual_scan/range_max");
+  if (!std::isnan(angle_min) && !std::isnan(angle_max) && !(angle_min <= angle_max))
+    throw ParameterError("virtual_scan/angle_max must not be below virtual_scan/angle_min");
 }
 
 PlanarScan VirtualScanParams::geometryFor(const PlanarScan& laser) const {

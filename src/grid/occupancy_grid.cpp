@@ -15,10 +15,18 @@ void LogOddsParams::validate() const {
                                                 {"p_free", p_free}};
   for (const auto& [name, p] : all)
     if (!(p > 0.0 && p < 1.0)) throw InputError(std::string(name) + " = " + std::to_string(p) + " is not in (0, 1)");
-  if (!(p_min < p_miss && p_miss < 0.5 && 0.5 < p_hit && p_hit < p_max))
-    throw InputError("log-odds probabilities must satisfy p_min < p_miss < 0.5 < p_hit < p_max");
-  if (!(p_min <= p_free && p_free <= p_occupied && p_occupied <= p_max))
-    throw InputError("log-odds thresholds must satisfy p_min <= p_free <= p_occupied <= p_max");
+  // Each relation of p_min < p_miss < 0.5 < p_hit < p_max, p_min <= p_free <= p_occupied <= p_max, named
+  // after the value it is checked on.
+  auto require = [](bool ok, const char* name, double p, const std::string& rule) {
+    if (!ok) throw InputError(std::string(name) + " = " + std::to_string(p) + " must be " + rule);
+  };
+  require(p_miss < 0.5, "p_miss", p_miss, "below 0.5");
+  require(p_hit > 0.5, "p_hit", p_hit, "above 0.5");
+  require(p_min < p_miss, "p_min", p_min, "below p_miss (" + std::to_string(p_miss) + ")");
+  require(p_max > p_hit, "p_max", p_max, "above p_hit (" + std::to_string(p_hit) + ")");
+  require(p_free >= p_min, "p_free", p_free, "at least p_min (" + std::to_string(p_min) + ")");
+  require(p_free <= p_occupied, "p_free", p_free, "at most p_occupied (" + std::to_string(p_occupied) + ")");
+  require(p_occupied <= p_max, "p_occupied", p_occupied, "at most p_max (" + std::to_string(p_max) + ")");
 }
 
 OccupancyGrid2D::OccupancyGrid2D(const GridWindow& window, const LogOddsParams& params)

@@ -65,21 +65,26 @@ CellState fusedAt(const GridFusion& f, const Point2& p) {
 TEST(GridFusionParams, RejectsBadValuesByName) {
   GridFusionParams p;
   p.resolution = 0;
-  EXPECT_THROW(GridFusion{p}, InputError);
+  EXPECT_THROW(GridFusion{p}, ParameterError);
   p = {};
   p.recentre_distance = 6.0;
-  EXPECT_THROW(GridFusion{p}, InputError);
+  EXPECT_THROW(GridFusion{p}, ParameterError);
   p = {};
   p.laser.p_hit = 0.3;
   try {
     GridFusion f(p);
     FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("laser"), std::string::npos);
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("laser/p_hit"), std::string::npos) << e.what();
   }
   p = {};
   p.kinect.p_free = 0.7;
-  EXPECT_THROW(GridFusion{p}, InputError);
+  try {
+    GridFusion f(p);
+    FAIL();
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("kinect/p_free"), std::string::npos) << e.what();
+  }
 }
 
 TEST(GridFusionParams, ReadFromParameterKeys) {
@@ -121,6 +126,24 @@ TEST(VirtualScanParams, TheLaserGeometryUnlessSetOtherwise) {
   v = {};
   v.range_max = 0.01;  // below range_min
   EXPECT_THROW(v.geometryFor(laser), InputError);
+}
+
+TEST(VirtualScanParams, RefusesBadValuesByName) {
+  auto refused = [](std::map<std::string, std::string> values, const std::string& name) {
+    try {
+      VirtualScanParams::from(MapParameterSource(std::move(values)));
+    } catch (const ParameterError& e) {
+      return std::string(e.what()).find(name) != std::string::npos;
+    }
+    return false;
+  };
+  EXPECT_TRUE(refused({{"virtual_scan/angle_increment", "0"}}, "virtual_scan/angle_increment"));
+  EXPECT_TRUE(refused({{"virtual_scan/range_max", "-1"}}, "virtual_scan/range_max"));
+  EXPECT_TRUE(refused({{"virtual_scan/range_min", "3"}, {"virtual_scan/range_max", "2"}}, "virtual_scan/range_min"));
+  EXPECT_TRUE(refused({{"virtual_scan/angle_min", "1"}, {"virtual_scan/angle_max", "0"}}, "virtual_scan/angle_max"));
+  using Values = std::map<std::string, std::string>;
+  EXPECT_NO_THROW(VirtualScanParams::from(MapParameterSource(Values{{"virtual_scan/range_max", "4"}})));
+  EXPECT_THROW(GridFusionParams::from(MapParameterSource(Values{{"size_y", "0"}})), ParameterError);
 }
 
 TEST(LaserGrid, FreeAlongTheBeamOccupiedAtTheHitUnknownBehind) {

@@ -33,8 +33,8 @@ struct GridFusionParams {
   bool unknown_is_obstacle = false;
 
   GridWindow window() const;  ///< the window size in cells (origin 0)
-  void validate() const;      ///< throws InputError naming the value
-  /// Keys as the fields; the sensor models under "kinect/" and "laser/" (e.g. "laser/p_hit"). Not validated.
+  void validate() const;      ///< throws ParameterError naming the value
+  /// Keys as the fields; the sensor models under "kinect/" and "laser/" (e.g. "laser/p_hit"). Validated.
   static GridFusionParams from(const ParameterSource& source);
 };
 
@@ -45,8 +45,10 @@ struct VirtualScanParams {
   double range_min = kUnset, range_max = kUnset;                             ///< m
   static constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
 
-  /// Keys "virtual_scan/angle_min" etc.; absent keys stay unset.
+  /// Keys "virtual_scan/angle_min" etc.; absent keys stay unset. Validated.
   static VirtualScanParams from(const ParameterSource& source);
+  /// Throws ParameterError naming the value: infinite, increment <= 0, negative or crossed ranges/angles.
+  void validate() const;
   /// The geometry for `laser` with its ranges sized to the beam count (filled with +inf). Throws InputError
   /// when the result is not a valid scan geometry.
   PlanarScan geometryFor(const PlanarScan& laser) const;
@@ -68,7 +70,7 @@ struct LaserUpdateCounts {
 
 class GridFusion {
  public:
-  /// Throws InputError for invalid parameters.
+  /// Throws ParameterError for invalid parameters.
   explicit GridFusion(const GridFusionParams& params = {});
 
   /// getKinectObs: cells of the footprint are seen free, cells holding a point are seen occupied (a cell
