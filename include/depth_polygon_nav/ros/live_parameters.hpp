@@ -5,7 +5,8 @@
 //  - a change that fails (ParameterError, or any exception of `apply`) is refused: the server keeps and
 //    republishes the old values, and the error is logged naming the parameter;
 //  - at load, a failure is a parameter error on /diagnostics (the stage does not run) until a good value
-//    comes in through dynamic_reconfigure.
+//    comes in through dynamic_reconfigure; so is a load-time value outside the cfg's range, which the
+//    server would otherwise clamp silently.
 // The cfg defaults only matter for names the parameter server does not have: before the server starts,
 // every cfg name that is missing there is seeded with the value the stage would use (`seed`), so a yaml
 // file or launch parameter is never overridden by a cfg default.
@@ -66,6 +67,7 @@ class LiveParameters {
   /// Starts the server on `pnh` and applies the load-time values through `apply` at once.
   LiveParameters(const ros::NodeHandle& pnh, StageDiagnostics& diagnostics, Apply apply)
       : pnh_(pnh), diagnostics_(diagnostics), apply_(std::move(apply)) {
+    load_error_ = outOfRange(pnh_);  // before the server writes its clamped values back
     server_ = std::make_unique<dynamic_reconfigure::Server<Config>>(mutex_, pnh_);
     server_->setCallback([this](Config& config, uint32_t) { onChange(config); });
   }
@@ -79,7 +81,33 @@ class LiveParameters {
   bool applied() const { return applied_; }
 
  private:
+  /// The first load-time value the server would clamp to the cfg's range, as an error naming it; "" if none.
+  static std::string outOfRange(const ros::NodeHandle& pnh) {
+    Config raw = Config::__getDefault__();
+    raw.__fromServer__(pnh);
+    Config clamped = raw;
+    clamped.__clamp__();
+    dynamic_reconfigure::Config given, kept;
+    raw.__toMessage__(given);
+    clamped.__toMessage__(kept);
+    auto first = [](const auto& a, const auto& b) -> std::string {
+      for (size_t i = 0; i < a.size() && i < b.size(); ++i)
+        if (a[i].value != b[i].value)
+          return a[i].name + " = " + std::to_string(a[i].value) + " is outside its range (the nearest allowed is " +
+                 std::to_string(b[i].value) + ")";
+      return "";
+    };
+    const std::string d = first(given.doubles, kept.doubles);
+    return d.empty() ? first(given.ints, kept.ints) : d;
+  }
+
   void onChange(Config& config) {
+    if (!load_error_.empty()) {  // the first call, with a clamped load-time value: refuse it
+      ROS_ERROR_STREAM(pnh_.getNamespace() << ": bad parameter (" << load_error_ << "); not running until it is fixed");
+      diagnostics_.setConfigError(load_error_);
+      load_error_.clear();
+      return;
+    }
     dynamic_reconfigure::Config msg;
     config.__toMessage__(msg);
     const ConfigParameterSource live(msg);
@@ -107,6 +135,7 @@ class LiveParameters {
   std::unique_ptr<dynamic_reconfigure::Server<Config>> server_;
   Config last_;
   bool applied_ = false;
+  std::string load_error_;
 };
 
 }  // namespace depth_polygon_nav
