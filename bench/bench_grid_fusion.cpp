@@ -63,7 +63,7 @@ const KinectFrame& kinectFrame() {
   return f;
 }
 
-const PlanarPose kLaser{Point2(0.12, 0.0), 0.0};
+const ScanPose kLaser{Point2(0.12, 0.0), 0.0};
 
 void FusedUpdateAndVirtualScan10m(benchmark::State& state) {
   GridFusion fusion;

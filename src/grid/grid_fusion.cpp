@@ -88,7 +88,7 @@ KinectUpdateCounts GridFusion::addKinect(const Points2& points, const ViewFootpr
   return counts;
 }
 
-LaserUpdateCounts GridFusion::addScan(const PlanarScan& scan, const PlanarPose& laser) {
+LaserUpdateCounts GridFusion::addScan(const PlanarScan& scan, const ScanPose& laser) {
   scan.validate();
   LaserUpdateCounts counts;
   counts.beams = scan.ranges.size();
@@ -162,7 +162,7 @@ const std::vector<int8_t>& GridFusion::fuse() {
   return fused_;
 }
 
-void GridFusion::virtualScan(const PlanarPose& sensor, PlanarScan& scan) const {
+void GridFusion::virtualScan(const ScanPose& sensor, PlanarScan& scan) const {
   scan.validate();
   const GridWindow& w = fused_window_;
   const bool unknown_blocks = params_.unknown_is_obstacle;

@@ -152,7 +152,7 @@ FusionBagSummary fuseBag(const std::string& path, const FusionBagOptions& option
       }
       FusedScan fused;
       fused.stamp = msg->header.stamp.toSec();
-      fused.laser = toPlanarPose(toEigen(pose.transform));
+      fused.laser = toScanPose(toEigen(pose.transform));
       fused.real = fromMsg(*msg);
       fused.virtual_scan = options.virtual_scan.geometryFor(fused.real);
       timed([&] {

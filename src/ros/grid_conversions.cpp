@@ -28,8 +28,8 @@ sensor_msgs::LaserScan toMsg(const PlanarScan& scan, const std_msgs::Header& hea
   return m;
 }
 
-PlanarPose toPlanarPose(const Eigen::Isometry3d& world_T_sensor) {
-  PlanarPose p;
+ScanPose toScanPose(const Eigen::Isometry3d& world_T_sensor) {
+  ScanPose p;
   p.origin = world_T_sensor.translation().head<2>();
   const Eigen::Vector3d x = world_T_sensor.linear().col(0);
   p.yaw = std::atan2(x.y(), x.x());

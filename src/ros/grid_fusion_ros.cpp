@@ -182,7 +182,7 @@ void GridFusionRos::fuseScan(const sensor_msgs::LaserScan& msg, const geometry_m
   const auto t0 = std::chrono::steady_clock::now();
   try {
     const PlanarScan scan = ros_conv::fromMsg(msg);
-    const PlanarPose laser = ros_conv::toPlanarPose(ros_conv::toEigen(pose.transform));
+    const ScanPose laser = ros_conv::toScanPose(ros_conv::toEigen(pose.transform));
     fusion_->addScan(scan, laser);
     fusion_->fuse();
     PlanarScan virtual_scan = virtual_params_.geometryFor(scan);

@@ -15,7 +15,7 @@ namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 /// A laser at `pose` facing a wall x = wall_x (world), 181 beams over +-60 degrees.
-PlanarScan wallScan(const PlanarPose& pose, double wall_x, double range_max = 8.0) {
+PlanarScan wallScan(const ScanPose& pose, double wall_x, double range_max = 8.0) {
   PlanarScan s;
   s.angle_min = -M_PI / 3;
   s.angle_increment = M_PI / 3 / 90;
@@ -148,7 +148,7 @@ TEST(VirtualScanParams, RefusesBadValuesByName) {
 
 TEST(LaserGrid, FreeAlongTheBeamOccupiedAtTheHitUnknownBehind) {
   GridFusion f;
-  const PlanarPose pose{Point2(0.3, -0.2), 0.0};
+  const ScanPose pose{Point2(0.3, -0.2), 0.0};
   const auto counts = f.addScan(wallScan(pose, 2.02), pose);
   EXPECT_EQ(counts.beams, 181u);
   EXPECT_EQ(counts.hits, 181u);
@@ -167,7 +167,7 @@ TEST(LaserGrid, NoReturnsClearOnlyAndBadReadingsAreSkipped) {
   GridFusionParams p;
   p.laser_max_range = 3.0;
   GridFusion f(p);
-  const PlanarPose pose{Point2(0, 0), M_PI / 2};  // looking along +y
+  const ScanPose pose{Point2(0, 0), M_PI / 2};  // looking along +y
   PlanarScan s;
   s.angle_min = -0.01;
   s.angle_increment = 0.01;
@@ -198,7 +198,7 @@ TEST(LaserGrid, AnUpsideDownLaserMirrorsItsAngles) {
   s.range_min = 0.1;
   s.range_max = 8.0;
   s.ranges = {1.0f};
-  f.addScan(s, PlanarPose{Point2(0, 0), 0.0, true});
+  f.addScan(s, ScanPose{Point2(0, 0), 0.0, true});
   EXPECT_EQ(stateAt(f.laserGrid(), Point2(std::cos(-0.5) * 1.01, std::sin(-0.5) * 1.01)), kCellOccupied);
 }
 
@@ -232,7 +232,7 @@ TEST(KinectGrid, PointsOccupyFootprintClearsAndForgetsWhatIsGone) {
 
 TEST(Fusion, KinectObstacleWinsOtherwiseTheLaserCell) {
   GridFusion f;
-  const PlanarPose pose{Point2(0, 0), 0.0};
+  const ScanPose pose{Point2(0, 0), 0.0};
   f.addScan(wallScan(pose, 3.02), pose);                              // laser: free to x = 3, wall at 3
   f.addKinect(filledRect(1.5, 1.8, -0.3, 0.3), wedge(Point2(0, 0), 0.5, 0.5, 4.0));  // Kinect: the table
   f.fuse();
@@ -249,7 +249,7 @@ TEST(Fusion, KinectObstacleWinsOtherwiseTheLaserCell) {
 
 TEST(VirtualScan, ReproducesTheLaserWallAndAddsTheKinectTable) {
   GridFusion f;
-  const PlanarPose pose{Point2(0.12, 0.0), 0.0};
+  const ScanPose pose{Point2(0.12, 0.0), 0.0};
   const double wall = 3.02;
   const PlanarScan real = wallScan(pose, wall);
   f.addScan(real, pose);
@@ -294,7 +294,7 @@ TEST(VirtualScan, ReproducesTheLaserWallAndAddsTheKinectTable) {
 TEST(VirtualScan, NoReturnBeyondRangeMaxAndUnknownAsObstacleOption) {
   GridFusionParams p;
   GridFusion f(p);
-  const PlanarPose pose{Point2(0, 0), 0.0};
+  const ScanPose pose{Point2(0, 0), 0.0};
   f.addScan(wallScan(pose, 3.02), pose);
   f.fuse();
   PlanarScan virt = geometryOf(wallScan(pose, 3.02));
@@ -303,19 +303,19 @@ TEST(VirtualScan, NoReturnBeyondRangeMaxAndUnknownAsObstacleOption) {
   for (float r : virt.ranges) EXPECT_TRUE(std::isinf(r) && r > 0);
   // Looking backwards into cells never observed: free by default, an obstacle when asked.
   PlanarScan back = geometryOf(wallScan(pose, 3.02));
-  f.virtualScan(PlanarPose{Point2(0, 0), M_PI}, back);
+  f.virtualScan(ScanPose{Point2(0, 0), M_PI}, back);
   for (float r : back.ranges) EXPECT_TRUE(std::isinf(r));
   p.unknown_is_obstacle = true;
   GridFusion cautious(p);
   cautious.addScan(wallScan(pose, 3.02), pose);
   cautious.fuse();
-  cautious.virtualScan(PlanarPose{Point2(0, 0), M_PI}, back);
+  cautious.virtualScan(ScanPose{Point2(0, 0), M_PI}, back);
   for (float r : back.ranges) EXPECT_LT(r, 0.2f);
 }
 
 TEST(GridFusion, TheWindowFollowsTheRobotAndKeepsTheWorldInPlace) {
   GridFusion f;  // 10 m window, recentred beyond 1 m
-  PlanarPose pose{Point2(0, 0), 0.0};
+  ScanPose pose{Point2(0, 0), 0.0};
   f.addScan(wallScan(pose, 3.02), pose);
   const Point2 c0 = f.window().centrePoint();
   pose.origin = Point2(0.8, 0.0);

@@ -78,7 +78,7 @@ class GridFusion {
   KinectUpdateCounts addKinect(const Points2& points, const ViewFootprint& footprint);
   /// addScan: Bresenham from the laser's cell; free along each beam, occupied at its end cell. Throws
   /// InputError for an invalid scan geometry.
-  LaserUpdateCounts addScan(const PlanarScan& scan, const PlanarPose& laser);
+  LaserUpdateCounts addScan(const PlanarScan& scan, const ScanPose& laser);
 
   /// Table 5.3: per cell, occupied if the Kinect grid says so, else the laser grid's state. Row-major
   /// nav_msgs/OccupancyGrid data over window().
@@ -90,7 +90,7 @@ class GridFusion {
   /// Ray-casts the fused grid (call fuse() first) from `sensor`: `scan` brings the geometry and the beam
   /// count (ranges.size()); each range becomes the distance at which the beam enters the first occupied
   /// cell beyond range_min, or +inf when there is none within range_max (REP-117 no-return).
-  void virtualScan(const PlanarPose& sensor, PlanarScan& scan) const;
+  void virtualScan(const ScanPose& sensor, PlanarScan& scan) const;
 
   const OccupancyGrid2D& kinectGrid() const { return kinect_; }
   const OccupancyGrid2D& laserGrid() const { return laser_; }

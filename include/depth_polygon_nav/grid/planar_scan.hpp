@@ -25,7 +25,7 @@ struct PlanarScan {
 
 /// The sensor frame projected on the floor: its origin, the world bearing of its x axis, and whether it is
 /// mounted upside down (its z axis points down, so sensor angles turn clockwise in the world).
-struct PlanarPose {
+struct ScanPose {
   Point2 origin{0, 0};
   double yaw = 0.0;
   bool upside_down = false;

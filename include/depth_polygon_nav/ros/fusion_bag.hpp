@@ -38,7 +38,7 @@ struct FusionBagOptions {
 /// One scan as fused: the laser's planar pose at its stamp, the real and the virtual ranges.
 struct FusedScan {
   double stamp = 0.0;  ///< s, ROS time
-  PlanarPose laser;
+  ScanPose laser;
   PlanarScan real;
   PlanarScan virtual_scan;
 };

@@ -20,7 +20,7 @@ sensor_msgs::LaserScan toMsg(const PlanarScan& scan, const std_msgs::Header& hea
 
 /// The scan plane of a sensor frame given in the world: its origin, the world bearing of its x axis and
 /// whether it points its z axis down.
-PlanarPose toPlanarPose(const Eigen::Isometry3d& world_T_sensor);
+ScanPose toScanPose(const Eigen::Isometry3d& world_T_sensor);
 
 /// Row-major cell states (-1/0/100) over `window` as an OccupancyGrid whose origin is the window's corner.
 void toMsg(const GridWindow& window, const std::vector<int8_t>& states, const std_msgs::Header& header,
