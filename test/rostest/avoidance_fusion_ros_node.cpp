@@ -1,0 +1,223 @@
+// gtest node constructing AvoidanceRos and GridFusionRos in-process against the rostest master: the ROS-side
+// logic of the two wrappers (pose lookup, frame checks, drop counting, parameter reading, the bad-parameter
+// policy), without a nodelet manager in between.
+#include <geometry_msgs/Twist.h>
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "depth_polygon_nav/ros/avoidance_ros.hpp"
+#include "depth_polygon_nav/ros/conversions.hpp"
+#include "depth_polygon_nav/ros/grid_conversions.hpp"
+#include "depth_polygon_nav/ros/grid_fusion_ros.hpp"
+#include "depth_polygon_nav/ros/planner_conversions.hpp"
+
+using namespace depth_polygon_nav;
+
+namespace {
+
+template <class Condition>
+bool waitFor(Condition condition, double timeout_s) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < end && ros::ok()) {
+    if (condition()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return condition();
+}
+
+/// world -> base_footprint at the origin and world -> laser, for every test of this process.
+void publishStaticTf() {
+  static tf2_ros::StaticTransformBroadcaster broadcaster;
+  geometry_msgs::TransformStamped robot, laser;
+  robot.header.stamp = laser.header.stamp = ros::Time::now();
+  robot.header.frame_id = laser.header.frame_id = "world";
+  robot.child_frame_id = "base_footprint";
+  robot.transform.rotation.w = 1.0;
+  laser.child_frame_id = "laser";
+  laser.transform.translation.z = 0.3;
+  laser.transform.rotation.w = 1.0;
+  broadcaster.sendTransform({robot, laser});
+}
+
+bool advertised(const std::string& topic) {
+  ros::master::V_TopicInfo topics;
+  ros::master::getTopics(topics);
+  for (const auto& t : topics)
+    if (t.name == topic) return true;
+  return false;
+}
+
+/// The forward speeds of cmd_vel on `nh`.
+class Commands {
+ public:
+  explicit Commands(ros::NodeHandle& nh)
+      : sub_(nh.subscribe<geometry_msgs::Twist>("cmd_vel", 10, [this](const geometry_msgs::Twist::ConstPtr& m) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          linear_.push_back(m->linear.x);
+        })) {}
+  ~Commands() { sub_.shutdown(); }
+  std::vector<double> linear() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return linear_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<double> linear_;
+  ros::Subscriber sub_;
+};
+
+sensor_msgs::LaserScan wallScan(double range, const std::string& frame) {
+  PlanarScan scan;
+  scan.angle_min = -0.5;
+  scan.angle_increment = 0.05;
+  scan.range_min = 0.05;
+  scan.range_max = 5.0;
+  scan.ranges.assign(21, static_cast<float>(range));
+  std_msgs::Header header;
+  header.stamp = ros::Time::now();
+  header.frame_id = frame;
+  return ros_conv::toMsg(scan, header, 0.1);
+}
+
+}  // namespace
+
+TEST(AvoidanceRos, WithoutARobotPoseItStopsAndCountsTheStep) {
+  ros::NodeHandle nh("no_pose"), pnh("~no_pose");
+  pnh.setParam("robot_frame", "nowhere");
+  pnh.setParam("rate", 20.0);
+  AvoidanceRos stage(nh, pnh, "no_pose");
+  Commands commands(nh);
+  ASSERT_TRUE(waitFor([&] { return stage.diagnostics().counts().dropped_tf >= 5; }, 10.0));
+  ASSERT_TRUE(waitFor([&] { return commands.linear().size() >= 3; }, 5.0));
+  for (double v : commands.linear()) EXPECT_EQ(v, 0.0);
+  EXPECT_EQ(stage.state(), AvoidanceState::idle);
+  EXPECT_EQ(stage.diagnostics().counts().processed, 0u);
+}
+
+TEST(AvoidanceRos, FollowsAPathAtTheLoadedSpeedAndStopsForPointsOnIt) {
+  publishStaticTf();
+  ros::NodeHandle nh("follow"), pnh("~follow");
+  pnh.setParam("rate", 20.0);
+  pnh.setParam("max_linear", 0.3);
+  pnh.setParam("max_linear_accel", 2.0);
+  pnh.setParam("check_distance", 1.0);
+  AvoidanceRos stage(nh, pnh, "follow");
+  EXPECT_EQ(stage.params().follower.max_linear, 0.3);
+  EXPECT_EQ(stage.params().check_distance, 1.0);
+  EXPECT_EQ(stage.params().clear_time, SupervisorParams{}.clear_time);  // the cfg seed keeps the default
+  Commands commands(nh);
+  ros::Publisher path_pub = nh.advertise<LineArcPath>("plan_segments", 1, true);
+  ros::Publisher points_pub = nh.advertise<sensor_msgs::PointCloud2>("obstacle_points", 1);
+  Path path;
+  path.addSegment(Point2(0, 0), Point2(10, 0));
+  std_msgs::Header header;
+  header.frame_id = "world";
+  header.stamp = ros::Time::now();
+  path_pub.publish(ros_conv::toMsg(path, header, path.length(), 1.0));
+  ASSERT_TRUE(waitFor([&] { return stage.state() == AvoidanceState::following; }, 10.0));
+  ASSERT_TRUE(waitFor([&] {
+    const auto v = commands.linear();
+    return !v.empty() && std::abs(v.back() - 0.3) < 1e-9;
+  }, 5.0));
+  for (double v : commands.linear()) EXPECT_LE(v, 0.3 + 1e-9);
+
+  // Points in another frame are refused and counted; in the world frame on the path they stop the robot.
+  ASSERT_TRUE(waitFor([&] { return points_pub.getNumSubscribers() > 0; }, 5.0));
+  header.frame_id = "odom";
+  points_pub.publish(ros_conv::toCloud({Point2(0.5, 0.0)}, header));
+  ASSERT_TRUE(waitFor([&] { return stage.diagnostics().counts().dropped_bad_input >= 1; }, 5.0));
+  EXPECT_EQ(stage.state(), AvoidanceState::following);
+  header.frame_id = "world";
+  points_pub.publish(ros_conv::toCloud({Point2(0.5, 0.0)}, header));
+  ASSERT_TRUE(waitFor([&] { return stage.state() == AvoidanceState::replanning; }, 10.0));
+  EXPECT_EQ(commands.linear().back(), 0.0);
+  path_pub.shutdown();
+}
+
+TEST(AvoidanceRos, ABadParameterAtLoadAdvertisesNothing) {
+  ros::NodeHandle nh("bad_rate"), pnh("~bad_rate");
+  pnh.setParam("rate", -1.0);  // not in the cfg: read from the parameter server only
+  AvoidanceRos stage(nh, pnh, "bad_rate");
+  EXPECT_FALSE(stage.diagnostics().configured());
+  EXPECT_FALSE(advertised("/bad_rate/cmd_vel"));
+  EXPECT_FALSE(advertised(pnh.resolveName("state")));
+}
+
+TEST(GridFusionRos, ReadsTheCoreKeysTheCfgOffersUnderOtherNames) {
+  ros::NodeHandle nh("keys"), pnh("~keys");
+  pnh.setParam("laser/p_hit", 0.8);
+  pnh.setParam("virtual_scan/range_max", 3.0);
+  pnh.setParam("resolution", 0.1);
+  GridFusionRos stage(nh, pnh, "keys");
+  EXPECT_TRUE(stage.diagnostics().configured());
+  EXPECT_EQ(stage.params().laser.p_hit, 0.8);
+  EXPECT_EQ(stage.params().kinect.p_hit, LogOddsParams{}.p_hit);
+  EXPECT_EQ(stage.params().resolution, 0.1);
+  EXPECT_EQ(stage.virtualScanParams().range_max, 3.0);
+  EXPECT_TRUE(std::isnan(stage.virtualScanParams().angle_min));
+}
+
+TEST(GridFusionRos, DropsAndCountsScansWithoutAPoseOrWithBadGeometryAndForeignKinectFrames) {
+  publishStaticTf();
+  ros::NodeHandle nh("fusion"), pnh("~fusion");
+  pnh.setParam("tf_timeout", 0.2);
+  GridFusionRos stage(nh, pnh, "fusion");
+  std::atomic<int> virtual_scans{0};
+  ros::Subscriber virtual_sub = nh.subscribe<sensor_msgs::LaserScan>(
+      "virtual_scan", 10, [&](const sensor_msgs::LaserScan::ConstPtr&) { ++virtual_scans; });
+  ros::Publisher scan_pub = nh.advertise<sensor_msgs::LaserScan>("scan", 10);
+  ros::Publisher points_pub = nh.advertise<sensor_msgs::PointCloud2>("obstacle_points", 10);
+  ros::Publisher footprint_pub = nh.advertise<ViewFootprintStamped>("view_footprint", 10);
+  ASSERT_TRUE(waitFor([&] {
+    return scan_pub.getNumSubscribers() > 0 && points_pub.getNumSubscribers() > 0 &&
+           footprint_pub.getNumSubscribers() > 0 && virtual_sub.getNumPublishers() > 0;
+  }, 10.0));
+
+  scan_pub.publish(wallScan(1.0, "unplaced_laser"));
+  ASSERT_TRUE(waitFor([&] { return stage.diagnostics().counts().dropped_tf >= 1; }, 5.0));
+  EXPECT_EQ(virtual_scans.load(), 0);
+
+  sensor_msgs::LaserScan bad = wallScan(1.0, "laser");
+  bad.angle_increment = 0.0;
+  scan_pub.publish(bad);
+  ASSERT_TRUE(waitFor([&] { return stage.diagnostics().counts().dropped_bad_input >= 1; }, 5.0));
+  EXPECT_EQ(virtual_scans.load(), 0);
+
+  scan_pub.publish(wallScan(1.0, "laser"));
+  ASSERT_TRUE(waitFor([&] { return virtual_scans.load() == 1; }, 5.0));
+  EXPECT_EQ(stage.diagnostics().counts().processed, 1u);
+
+  std_msgs::Header header;
+  header.stamp = ros::Time::now();
+  header.frame_id = "odom";
+  ViewFootprint footprint;
+  footprint.bearings = {-0.5, 0.5};
+  footprint.near = {0.1, 0.1};
+  footprint.far = {2.0, 2.0};
+  const uint64_t before = stage.diagnostics().counts().dropped_bad_input;
+  points_pub.publish(ros_conv::toCloud({Point2(1.0, 0.0)}, header));
+  footprint_pub.publish(ros_conv::toMsg(footprint, header));
+  EXPECT_TRUE(waitFor([&] { return stage.diagnostics().counts().dropped_bad_input == before + 1; }, 5.0));
+  virtual_sub.shutdown();
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "avoidance_fusion_ros_test");
+  ros::NodeHandle nh;
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  const int result = RUN_ALL_TESTS();
+  spinner.stop();
+  ros::shutdown();
+  return result;
+}
