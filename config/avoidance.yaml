@@ -1,5 +1,9 @@
 # Avoidance nodelet (depth_polygon_nav/Avoidance) defaults; load into the nodelet's private namespace.
+# Live (dynamic_reconfigure, cfg/Avoidance.cfg): the speeds, accelerations, lookahead, check_distance, margin,
+# clear_time, replan_timeout; e.g. /usr/lib/dynamic_reconfigure/dynparam set /avoidance max_linear 0.2.
+# A bad value here is refused: /diagnostics says ERROR naming it and no cmd_vel is published.
 rate: 10.0                  # Hz of cmd_vel
+expected_rate: 0.0          # Hz of obstacle_points for /diagnostics (0: reported, not judged)
 world_frame: world
 robot_frame: base_footprint
 # Path follower (pure pursuit on the path's arc length)
