@@ -4,6 +4,7 @@
 #include "depth_polygon_nav/io/json_io.hpp"
 #include "depth_polygon_nav/io/path_json.hpp"
 #include "depth_polygon_nav/ros/strategy_loader.hpp"
+#include "depth_polygon_nav/planning/planner_settings.hpp"
 #include "depth_polygon_nav/planning/planner_strategy.hpp"
 #include "command.hpp"
 
@@ -36,11 +37,16 @@ int runPlan(const Args& args) {
   const auto s = args.list("start", 2), g = args.list("goal", 2);
   req.start = Point2(s[0], s[1]);
   req.goal = Point2(g[0], g[1]);
-  req.radius = args.num("radius");
-  if (req.radius < 0.0) throw UsageError("--radius must be >= 0");
-  req.safety_radius = args.num("safety", 0.0);
-  req.time_budget = args.num("time-budget", 1.0);
-  if (!(req.time_budget > 0.0)) throw UsageError("--time-budget must be > 0");
+  // The same settings type and checks as the Planner nodelet; a bad value is a usage error naming it.
+  MapParameterSource settings_source;
+  settings_source.set("robot_radius", args.str("radius"));
+  if (args.has("safety")) settings_source.set("safety_radius", args.str("safety"));
+  if (args.has("time-budget")) settings_source.set("time_budget", args.str("time-budget"));
+  try {
+    PlannerSettings::from(settings_source).applyTo(req);
+  } catch (const ParameterError& e) {
+    throw UsageError(std::string(e.what()) + " (--radius, --safety, --time-budget)");
+  }
   const std::string out = args.str("out");
 
   MapParameterSource params;

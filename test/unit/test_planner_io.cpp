@@ -122,6 +122,12 @@ TEST(DpnPlan, WritesACheckedPathAndStatuses) {
   EXPECT_EQ(run("plan --polygons data/planning/two_boxes.json --start 1.5 --goal 5,0.3 --radius 0.2 --out " + out), 2);
   EXPECT_EQ(run("plan --polygons data/planning/two_boxes.json --start 0,0 --goal 5,0.3 --out " + out), 2);
   EXPECT_EQ(run("plan --polygons data/planning/two_boxes.json --start 0,0 --goal 5,0.3 --radius 0.2 --colour red --out " + out), 2);
+  // Settings PlannerSettings refuses, as in the nodelet: usage errors too.
+  EXPECT_EQ(run("plan --polygons data/planning/two_boxes.json --start 0,0 --goal 5,0.3 --radius -0.1 --out " + out), 2);
+  EXPECT_EQ(run("plan --polygons data/planning/two_boxes.json --start 0,0 --goal 5,0.3 --radius 0.2 --time-budget 0 "
+                "--out " + out), 2);
+  EXPECT_EQ(run("plan --polygons data/planning/two_boxes.json --start 0,0 --goal 5,0.3 --radius 0.2 --safety -1 "
+                "--out " + out), 2);
   // Another planner by name.
   EXPECT_EQ(run("plan --polygons data/planning/two_boxes.json --start -0.5,0 --goal 5,0.3 --radius 0.2 "
                 "--planner depth_polygon_nav/GridAStarPlanner --resolution 0.05 --out " + out), 0);
