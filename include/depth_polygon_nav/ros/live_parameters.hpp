@@ -4,6 +4,7 @@
 //    the same code reads load-time and live values;
 //  - a change that fails (ParameterError, or any exception of `apply`) is refused: the server keeps and
 //    republishes the old values, and the error is logged naming the parameter;
+//  - at load, a value outside the cfg's range is refused like any other bad value (the server would clamp it);
 //  - at load, a failure is a parameter error on /diagnostics (the stage does not run) until a good value
 //    comes in through dynamic_reconfigure.
 // The cfg defaults only matter for names the parameter server does not have: before the server starts,
@@ -66,6 +67,11 @@ class LiveParameters {
   /// Starts the server on `pnh` and applies the load-time values through `apply` at once.
   LiveParameters(const ros::NodeHandle& pnh, StageDiagnostics& diagnostics, Apply apply)
       : pnh_(pnh), diagnostics_(diagnostics), apply_(std::move(apply)) {
+    // The server clamps load-time values to the cfg's ranges (and writes them back) before the first
+    // callback: keep what the parameter server said, so an out-of-range value is refused, not clamped.
+    Config raw = Config::__getDefault__();
+    raw.__fromServer__(pnh_);
+    raw.__toMessage__(at_load_);
     server_ = std::make_unique<dynamic_reconfigure::Server<Config>>(mutex_, pnh_);
     server_->setCallback([this](Config& config, uint32_t) { onChange(config); });
   }
@@ -85,6 +91,10 @@ class LiveParameters {
     const ConfigParameterSource live(msg);
     const RosParameterSource stored(pnh_);
     try {
+      if (!applied_ && !checked_load_) {
+        checked_load_ = true;
+        refuseClamped(msg);
+      }
       apply_(LayeredParameterSource(live, stored));
       last_ = config;
       applied_ = true;
@@ -100,13 +110,26 @@ class LiveParameters {
     }
   }
 
+  /// Throws ParameterError naming the first load-time value the server changed to fit the cfg's range.
+  void refuseClamped(const dynamic_reconfigure::Config& clamped) const {
+    auto check = [](const auto& raw, const auto& now) {
+      for (const auto& r : raw)
+        for (const auto& n : now)
+          if (r.name == n.name && r.value != n.value)
+            throw ParameterError(r.name + "=" + std::to_string(r.value) + " is outside the range of its cfg");
+    };
+    check(at_load_.doubles, clamped.doubles);
+    check(at_load_.ints, clamped.ints);
+  }
+
   ros::NodeHandle pnh_;
   StageDiagnostics& diagnostics_;
   Apply apply_;
   boost::recursive_mutex mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<Config>> server_;
   Config last_;
-  bool applied_ = false;
+  dynamic_reconfigure::Config at_load_;
+  bool applied_ = false, checked_load_ = false;
 };
 
 }  // namespace depth_polygon_nav
