@@ -1,11 +1,18 @@
 // rostest client of the Planner nodelet: publishes tf (world -> base_footprint, world -> map), polygons in
-// "world" and a goal in "map"; checks the published path with the PathChecker and exercises ~plan.
+// "world" and a goal in "map"; checks the published path with the PathChecker and exercises ~plan, live
+// parameters (dynamic_reconfigure), a planner whose robot frame tf never has, and one with a bad parameter.
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <dynamic_reconfigure/Reconfigure.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <chrono>
+#include <cmath>
+#include <map>
 #include <mutex>
+#include <optional>
 
 #include "depth_polygon_nav/ObstaclePolygonArray.h"
 #include "depth_polygon_nav/PlanPath.h"
@@ -31,6 +38,8 @@ class PlannerNodeletTest : public ::testing::Test {
     segments_sub_ = nh_.subscribe("plan_segments", 1, &PlannerNodeletTest::onSegments, this);
     path_sub_ = nh_.subscribe("plan", 1, &PlannerNodeletTest::onPath, this);
     markers_sub_ = nh_.subscribe("planner_markers", 1, &PlannerNodeletTest::onMarkers, this);
+    blind_segments_sub_ = nh_.subscribe("blind/plan_segments", 1, &PlannerNodeletTest::onBlindSegments, this);
+    diagnostics_sub_ = nh_.subscribe("/diagnostics", 50, &PlannerNodeletTest::onDiagnostics, this);
     tf_timer_ = nh_.createTimer(ros::Duration(0.05), [this](const ros::TimerEvent&) { publishTf(); });
     client_ = nh_.serviceClient<PlanPath>("planner/plan");
     ASSERT_TRUE(client_.waitForExistence(ros::Duration(20.0)));
@@ -38,7 +47,8 @@ class PlannerNodeletTest : public ::testing::Test {
 
   // Callbacks (subscriptions, the tf timer) write members declared after them: end them first.
   void TearDown() override {
-    for (ros::Subscriber* sub : {&segments_sub_, &path_sub_, &markers_sub_}) sub->shutdown();
+    for (ros::Subscriber* sub : {&segments_sub_, &path_sub_, &markers_sub_, &blind_segments_sub_, &diagnostics_sub_})
+      sub->shutdown();
     tf_timer_.stop();
   }
 
@@ -57,11 +67,42 @@ class PlannerNodeletTest : public ::testing::Test {
     tf_.sendTransform({robot, map});
   }
 
-  void publishWorld() {
+  void publishWorld(ros::Publisher* to = nullptr) {
     std_msgs::Header h;
     h.frame_id = "world";
     h.stamp = ros::Time::now();
-    polygons_pub_.publish(ros_conv::toMsg(world(), h));
+    (to ? *to : polygons_pub_).publish(ros_conv::toMsg(world(), h));
+  }
+
+  /// Sends one double through the planner's ~set_parameters; returns the configuration the server kept.
+  dynamic_reconfigure::Config reconfigure(const std::string& name, double value) {
+    dynamic_reconfigure::Reconfigure srv;
+    dynamic_reconfigure::DoubleParameter p;
+    p.name = name;
+    p.value = value;
+    srv.request.config.doubles.push_back(p);
+    EXPECT_TRUE(ros::service::call("planner/set_parameters", srv));
+    return srv.response.config;
+  }
+
+  static double valueOf(const dynamic_reconfigure::Config& c, const std::string& name) {
+    for (const auto& d : c.doubles)
+      if (d.name == name) return d.value;
+    ADD_FAILURE() << "no " << name << " in the configuration";
+    return std::nan("");
+  }
+
+  /// The newest /diagnostics status whose name contains `nodelet`, if one came.
+  std::optional<diagnostic_msgs::DiagnosticStatus> statusOf(const std::string& nodelet) const {
+    auto it = statuses_.find(nodelet);
+    if (it == statuses_.end()) return std::nullopt;
+    return it->second;
+  }
+
+  static std::string valueOf(const diagnostic_msgs::DiagnosticStatus& s, const std::string& key) {
+    for (const auto& kv : s.values)
+      if (kv.key == key) return kv.value;
+    return "";
   }
 
   geometry_msgs::PoseStamped pose(const std::string& frame, double x, double y) {
@@ -100,10 +141,21 @@ class PlannerNodeletTest : public ::testing::Test {
     std::lock_guard<std::mutex> lock(mutex_);
     markers_ = *m;
   }
+  void onBlindSegments(const LineArcPath::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    blind_segments_ = *m;
+    ++blind_segments_count_;
+  }
+  void onDiagnostics(const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& s : m->status)
+      for (const char* nodelet : {"planner_bad", "planner_blind"})
+        if (s.name.find(nodelet) != std::string::npos) statuses_[nodelet] = s;
+  }
 
   ros::NodeHandle nh_;
   ros::Publisher polygons_pub_, goal_pub_;
-  ros::Subscriber segments_sub_, path_sub_, markers_sub_;
+  ros::Subscriber segments_sub_, path_sub_, markers_sub_, blind_segments_sub_, diagnostics_sub_;
   ros::Timer tf_timer_;
   ros::ServiceClient client_;
   tf2_ros::TransformBroadcaster tf_;
@@ -113,6 +165,9 @@ class PlannerNodeletTest : public ::testing::Test {
   int segments_count_ = 0;
   nav_msgs::Path path_;
   visualization_msgs::MarkerArray markers_;
+  LineArcPath blind_segments_;
+  int blind_segments_count_ = 0;
+  std::map<std::string, diagnostic_msgs::DiagnosticStatus> statuses_;
 };
 
 TEST_F(PlannerNodeletTest, PublishesACollisionFreePathAndAnswersTheService) {
@@ -182,6 +237,114 @@ TEST_F(PlannerNodeletTest, PublishesACollisionFreePathAndAnswersTheService) {
   srv.request.planner = "";
   ASSERT_TRUE(client_.call(srv));
   EXPECT_EQ(srv.response.status, "start_in_collision");
+}
+
+
+TEST_F(PlannerNodeletTest, LiveRobotRadiusReplansAndInvalidChangesAreRefused) {
+  publishWorld();
+  ros::WallDuration(0.5).sleep();  // let tf reach the nodelet's buffer
+  goal_pub_.publish(pose("world", 5.0, 0.3));
+  ASSERT_TRUE(waitFor([&] { return !segments_.pieces.empty(); }, 20.0));
+  double before_clearance;
+  int before;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    before_clearance = segments_.clearance;
+    before = segments_count_;
+  }
+  // The robot at 0.2 m passes closer than 0.45 m to some obstacle: the change below must show.
+  EXPECT_LT(before_clearance, 0.45);
+
+  // A live robot radius replans the current goal, and the new plan keeps the new clearance.
+  const dynamic_reconfigure::Config wide = reconfigure("robot_radius", 0.45);
+  EXPECT_DOUBLE_EQ(valueOf(wide, "robot_radius"), 0.45);
+  ASSERT_TRUE(waitFor([&] { return segments_count_ > before && !segments_.pieces.empty(); }, 20.0));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    EXPECT_GE(segments_.clearance, 0.45 - 1e-6);
+    const auto rep = PathChecker(world()).check(ros_conv::fromMsg(segments_), Point2(0, 0), Point2(5.0, 0.3), 0.45);
+    EXPECT_TRUE(rep.valid) << rep.problem;
+  }
+  PlanPath srv;
+  srv.request.goal = pose("world", 5.0, 0.3);
+  ASSERT_TRUE(client_.call(srv));
+  ASSERT_EQ(srv.response.status, "ok") << srv.response.message;
+  EXPECT_GE(srv.response.clearance, 0.45 - 1e-6);
+
+  // A zero time budget is inside the cfg's range but not valid: refused, the old values kept, still planning.
+  const dynamic_reconfigure::Config refused = reconfigure("time_budget", 0.0);
+  EXPECT_DOUBLE_EQ(valueOf(refused, "time_budget"), 1.0);
+  EXPECT_DOUBLE_EQ(valueOf(refused, "robot_radius"), 0.45);
+  double stored = 0.0;
+  EXPECT_TRUE(ros::param::get("planner/time_budget", stored));
+  EXPECT_DOUBLE_EQ(stored, 1.0);
+  ASSERT_TRUE(client_.call(srv));
+  EXPECT_EQ(srv.response.status, "ok") << srv.response.message;
+
+  const dynamic_reconfigure::Config back = reconfigure("robot_radius", 0.2);
+  EXPECT_DOUBLE_EQ(valueOf(back, "robot_radius"), 0.2);
+  ASSERT_TRUE(client_.call(srv));
+  EXPECT_EQ(srv.response.status, "ok") << srv.response.message;
+  EXPECT_NEAR(srv.response.clearance, before_clearance, 1e-6);
+}
+
+TEST_F(PlannerNodeletTest, WithoutTfForTheRobotTheGoalWaitsAndTheServiceStillAnswers) {
+  // planner_blind (namespace blind) plans for a robot frame nobody publishes.
+  ros::Publisher polygons = nh_.advertise<ObstaclePolygonArray>("blind/polygons", 1, true);
+  ros::Publisher goal = nh_.advertise<geometry_msgs::PoseStamped>("blind/goal", 1, true);
+  ros::ServiceClient blind = nh_.serviceClient<PlanPath>("blind/planner_blind/plan");
+  ASSERT_TRUE(blind.waitForExistence(ros::Duration(20.0)));
+  publishWorld(&polygons);
+  goal.publish(pose("world", 5.0, 0.3));
+  ros::WallDuration(0.3).sleep();  // the goal is waiting for tf by now
+
+  PlanPath srv;
+  srv.request.start = pose("world", 0.0, 0.0);
+  srv.request.goal = pose("world", 5.0, 0.3);
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_TRUE(blind.call(srv));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(srv.response.status, "ok") << srv.response.message;
+  EXPECT_LT(seconds, 1.0);
+  // Without a start the robot's pose is needed: a defined answer at once, not a wait.
+  srv.request.start = pose("", 0.0, 0.0);
+  ASSERT_TRUE(blind.call(srv));
+  EXPECT_EQ(srv.response.status, "invalid_input");
+  EXPECT_NE(srv.response.message.find("no_such_robot"), std::string::npos) << srv.response.message;
+
+  // Past ~tf_timeout the goal counts as dropped for tf, and followers get an empty path.
+  ASSERT_TRUE(waitFor([&] { return blind_segments_count_ > 0; }, 10.0));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    EXPECT_TRUE(blind_segments_.pieces.empty());
+  }
+  ASSERT_TRUE(waitFor(
+      [&] {
+        const auto s = statusOf("planner_blind");
+        return s && !valueOf(*s, "dropped for tf").empty() && valueOf(*s, "dropped for tf") != "0";
+      },
+      10.0));
+  std::lock_guard<std::mutex> lock(mutex_);
+  EXPECT_EQ(valueOf(*statusOf("planner_blind"), "goal set"), "True");
+  EXPECT_NE(valueOf(*statusOf("planner_blind"), "waiting for tf"), "no");
+}
+
+TEST_F(PlannerNodeletTest, ABadParameterAtLoadIsAnErrorOnDiagnosticsAndTheManagerKeepsRunning) {
+  ASSERT_TRUE(waitFor([&] { return statusOf("planner_bad").has_value(); }, 20.0));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto s = *statusOf("planner_bad");
+    EXPECT_EQ(s.level, diagnostic_msgs::DiagnosticStatus::ERROR);
+    EXPECT_NE(s.message.find("robot_radius"), std::string::npos) << s.message;
+  }
+  // The bad one does not process (no service), the good one in the same manager still answers.
+  EXPECT_FALSE(ros::service::exists("planner_bad/plan", false));
+  publishWorld();
+  ros::WallDuration(0.5).sleep();
+  PlanPath srv;
+  srv.request.goal = pose("world", 5.0, 0.3);
+  ASSERT_TRUE(client_.call(srv));
+  EXPECT_EQ(srv.response.status, "ok") << srv.response.message;
 }
 
 }  // namespace
