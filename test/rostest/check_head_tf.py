@@ -8,6 +8,7 @@ import numpy as np
 import rospy
 import rostest
 import tf2_ros
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import JointState
 
@@ -92,6 +93,35 @@ class HeadTfTest(unittest.TestCase):
 
     def test_panned_and_turned(self):
         self.check_pose(-3.0, 2.5, -2.0, 0.8, math.radians(20))
+
+    def test_bad_parameter_is_an_error_and_nothing_is_broadcast(self):
+        """head_tf_bad has a two-number ~ptu_offset and its own frame names (bad_*)."""
+        statuses = []
+        sub = rospy.Subscriber("/diagnostics", DiagnosticArray,
+                               lambda m: statuses.extend(s for s in m.status if "head_tf_bad" in s.name))
+        deadline = rospy.Time.now() + rospy.Duration(20)
+        while not statuses and not rospy.is_shutdown() and rospy.Time.now() < deadline:
+            rospy.sleep(0.05)
+        sub.unregister()
+        self.assertTrue(statuses, "no diagnostics from head_tf_bad")
+        self.assertEqual(statuses[-1].level, DiagnosticStatus.ERROR)
+        self.assertIn("ptu_offset", statuses[-1].message)
+        # The good nodelet's chain is there while the bad one's frames never appear; joint states for the bad
+        # one's joints change nothing.
+        for _ in range(20):
+            for names in (["bad_pan", "bad_tilt"], ["ptu_pan", "ptu_tilt"]):
+                js = JointState()
+                js.header.stamp = rospy.Time.now()
+                js.name = names
+                js.position = [0.1, 0.2]
+                self.joints.publish(js)
+            rospy.sleep(0.05)
+        self.assertTrue(self.buffer.can_transform("camera_depth_optical_frame", "base_footprint", rospy.Time(0),
+                                                  rospy.Duration(5)))
+        for child in ("bad_base_link", "bad_optical", "bad_ptu_link"):
+            self.assertFalse(self.buffer.can_transform(child, "bad_footprint", rospy.Time(0)),
+                             child + " was broadcast")
+            self.assertNotIn(child, self.buffer.all_frames_as_string())
 
 
 if __name__ == "__main__":
