@@ -88,7 +88,6 @@ class PlannerRos {
   std::string name_, default_planner_, robot_frame_;
   double tf_timeout_ = 0.2;
   bool show_graph_ = false;
-  StageDiagnostics diagnostics_;
   tf2_ros::Buffer tf_buffer_{ros::Duration(30.0)};
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher path_pub_, segments_pub_, markers_pub_;
@@ -113,6 +112,8 @@ class PlannerRos {
   LastPlan last_;
   std::thread thread_;
 
+  // After what its state callback reads, so its timer stops before those are destroyed.
+  StageDiagnostics diagnostics_;
   std::unique_ptr<LiveParameters<PlannerConfig>> live_;  // last: its callback uses everything above
 };
 
