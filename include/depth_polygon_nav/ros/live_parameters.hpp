@@ -4,6 +4,7 @@
 //    the same code reads load-time and live values;
 //  - a change that fails (ParameterError, or any exception of `apply`) is refused: the server keeps and
 //    republishes the old values, and the error is logged naming the parameter;
+//  - at load, a value outside the cfg's range is refused like any other bad value (the server would clamp it);
 //  - at load, a failure is a parameter error on /diagnostics (the stage does not run) until a good value
 //    comes in through dynamic_reconfigure; a load-time value outside the cfg's range is such a failure too
 //    (the server would clamp it silently). Live values outside a range are clamped by dynamic_reconfigure
