@@ -3,8 +3,9 @@
 // sub-pixel matching noise is Gaussian in disparity; nothing is measured nearer than 0.5 m or beyond 6 m,
 // nor on IR-absorbing (dark) or saturating (bright) surfaces. Output: 16UC1 millimetres, 0 = no return.
 //
-// k0, k1 are the widely used OpenKinect fit of raw disparity to metres; sigma 0.5 disparity units gives
-// about 4 cm standard deviation at 5 m, the random error reported for the sensor by Khoshelham & Elberink.
+// k0, k1 are the fit of perception/kinect_disparity.hpp, which the driver converts with too; sigma 0.5
+// disparity units gives about 4 cm standard deviation at 5 m, the random error reported for the sensor by
+// Khoshelham & Elberink.
 // Normal draws come from a table of 2^16 standard normal quantiles indexed by 16 random bits: two draws per
 // generator call keep a full frame within budget, and the tails stop at 4.3 sigma, as a sensor's do.
 #pragma once
@@ -13,6 +14,7 @@
 #include <random>
 #include <vector>
 
+#include "depth_polygon_nav/perception/kinect_disparity.hpp"
 #include "depth_polygon_nav/sim/depth_renderer.hpp"
 
 namespace depth_polygon_nav::sim {
@@ -20,8 +22,8 @@ namespace depth_polygon_nav::sim {
 struct KinectErrorParams {
   double min_range = 0.5;          ///< m
   double max_range = 6.0;          ///< m
-  double k0 = 3.3309495161;        ///< 1/m at disparity 0
-  double k1 = -0.0030711016;       ///< 1/m per disparity unit
+  double k0 = KinectDisparityModel::kK0;  ///< 1/m at disparity 0
+  double k1 = KinectDisparityModel::kK1;  ///< 1/m per disparity unit
   double disparity_sigma = 0.5;    ///< Gaussian noise, disparity units; 0 = quantisation only
   bool quantize = true;            ///< round to whole disparity units (11-bit)
   void validate() const;           ///< throws InputError
