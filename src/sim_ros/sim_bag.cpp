@@ -5,6 +5,7 @@
 
 #include <boost/make_shared.hpp>
 #include <cstdio>
+#include <cstring>
 
 namespace depth_polygon_nav::ros_conv {
 
@@ -29,7 +30,7 @@ boost::shared_ptr<ros::M_string> latchedConnection(const M& msg) {
 }
 /// Every scheduled message of the run, in time order.
 void recordRun(rosbag::Bag& bag, sim::Simulator& sim, const sim::Script& script, SimMessageFactory& factory,
-               SimBagSummary& summary) {
+               const SimBagOptions& options, SimBagSummary& summary) {
   auto stampOf = [&](double t) { return ros::Time(script.start_time + t); };
   auto record = [&](const std::string& topic, double t, const auto& msg, bool latched = false) {
     if (latched)
@@ -44,6 +45,7 @@ void recordRun(rosbag::Bag& bag, sim::Simulator& sim, const sim::Script& script,
   summary.begin = script.start_time;
   sensor_msgs::Image image;
   sensor_msgs::CameraInfo info;
+  std::vector<uint16_t> mm;
   while (!schedule.empty()) {
     const sim::SensorEvent e = schedule.pop();
     sim::runScript(script, sim, e.time);
@@ -63,6 +65,11 @@ void recordRun(rosbag::Bag& bag, sim::Simulator& sim, const sim::Script& script,
         factory.depth(sim, stamp, image, info);
         record(SimTopics::kDepth, e.time, image);
         record(SimTopics::kCameraInfo, e.time, info);
+        if (options.on_depth) {
+          mm.resize(image.data.size() / 2);
+          std::memcpy(mm.data(), image.data.data(), mm.size() * 2);
+          options.on_depth(stamp.toSec(), sim, mm);
+        }
         break;
       case sim::Stream::kClock:
         break;
@@ -88,7 +95,7 @@ SimBagSummary writeSimulationBag(const sim::Scene& scene, const sim::Script& scr
   bag.open(partial, rosbag::bagmode::Write);
   bag.setCompression(compression);
   try {
-    recordRun(bag, sim, script, factory, summary);
+    recordRun(bag, sim, script, factory, options, summary);
   } catch (...) {
     bag.close();
     std::remove(partial.c_str());

@@ -1,6 +1,10 @@
 // dpn simulate: a scripted run of the simulated robot written to a rosbag, optionally with ground truth.
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <memory>
 
+#include "depth_polygon_nav/sim/fakenect_recording.hpp"
 #include "depth_polygon_nav/sim/ground_truth_json.hpp"
 #include "depth_polygon_nav/sim/sim_yaml.hpp"
 #include "depth_polygon_nav/sim_ros/sim_bag.hpp"
@@ -9,9 +13,21 @@
 namespace depth_polygon_nav::tools {
 namespace {
 
+/// The device state a Kinect tilted by `tilt` (rad, positive = looking down, as the head reports it) would
+/// send: its motor angle, and gravity turned from +y towards +z of the accelerometer.
+sim::FakenectState kinectState(double tilt) {
+  constexpr double kCountsPerG = 819.0;
+  sim::FakenectState s;
+  s.tilt_half_degrees = static_cast<int8_t>(std::lround(std::clamp(tilt * 180.0 / M_PI, -31.0, 31.0) * 2.0));
+  s.accel_x = 0;
+  s.accel_y = static_cast<int16_t>(std::lround(kCountsPerG * std::cos(tilt)));
+  s.accel_z = static_cast<int16_t>(std::lround(kCountsPerG * std::sin(tilt)));
+  return s;
+}
+
 int runSimulate(const Args& args) {
   args.allowOnly({"scene", "script", "out", "seed", "ground-truth", "ground-truth-time", "ground-truth-every",
-                  "h-min", "h-max", "compression", "quiet"});
+                  "h-min", "h-max", "compression", "fakenect", "quiet"});
   const sim::Scene scene = io::loadScene(args.str("scene"));
   const sim::Script script = io::loadScript(args.str("script"));
   const std::string out = args.str("out");
@@ -26,6 +42,17 @@ int runSimulate(const Args& args) {
   band.h_max = args.num("h-max", band.h_max);
   if (!(band.h_max > band.h_min)) throw UsageError("--h-max must be above --h-min");
 
+  std::unique_ptr<sim::FakenectRecorder> fakenect;
+  if (args.has("fakenect")) {
+    const CameraModel& c = config.camera;
+    if (c.width != sim::FakenectRecorder::kWidth || c.height != sim::FakenectRecorder::kHeight)
+      throw UsageError("--fakenect records 640x480 frames only");
+    fakenect = std::make_unique<sim::FakenectRecorder>(args.str("fakenect"));
+    options.on_depth = [&fakenect](double stamp, const sim::Simulator& s, const std::vector<uint16_t>& mm) {
+      fakenect->depthMillimetres(stamp, mm);
+      fakenect->state(stamp, kinectState(s.ptu().tilt()));
+    };
+  }
   const ros_conv::SimBagSummary summary = ros_conv::writeSimulationBag(scene, script, config, out, options);
   if (args.has("ground-truth")) {
     const double t = args.num("ground-truth-time", 0.0);
@@ -40,6 +67,7 @@ int runSimulate(const Args& args) {
   if (!args.has("quiet")) {
     std::cout << "wrote " << out << ": " << summary.end - summary.begin << " s from t=" << summary.begin << "\n";
     for (const auto& [topic, n] : summary.messages) std::cout << "  " << topic << ": " << n << " messages\n";
+    if (fakenect) std::cout << "  " << args.str("fakenect") << ": " << fakenect->frames() << " fakenect depth frames\n";
     if (summary.collisions) std::cout << "  robot overlapped an obstacle at " << summary.collisions << " poses\n";
   }
   return 0;
@@ -60,6 +88,9 @@ DPN_COMMAND_WITH_FLAGS("simulate", "simulate a scripted run in a scene and write
                        "                          for scenes with moving obstacles; run time t is stamp - start_time\n"
                        "  --h-min M --h-max M     height band of the ground truth (0.05, 1.5)\n"
                        "  --compression C         none | lz4 | bz2 (lz4)\n"
+                       "  --fakenect DIR          also the depth frames as a fakenect recording (11-bit disparity\n"
+                       "                          dumps, INDEX.txt, accelerometer dumps, no registration data),\n"
+                       "                          for `fakenect DIR roslaunch depth_polygon_nav kinect.launch`\n"
                        "  --quiet                 print nothing\n",
                        runSimulate, {"quiet"});
 

@@ -1,8 +1,11 @@
 // Records a scripted simulation into a rosbag whose `rosbag play --clock` drives the pipeline.
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "depth_polygon_nav/sim/script.hpp"
 #include "depth_polygon_nav/sim/simulator.hpp"
@@ -13,6 +16,8 @@ namespace depth_polygon_nav::ros_conv {
 struct SimBagOptions {
   std::string compression = "lz4";  ///< none | lz4 | bz2
   SimFrames frames;
+  /// Called with every depth frame written (ROS time in s, 16UC1 mm row-major), e.g. to record it elsewhere.
+  std::function<void(double stamp, const sim::Simulator& sim, const std::vector<uint16_t>& mm)> on_depth;
 };
 
 struct SimBagSummary {
