@@ -15,7 +15,7 @@ set(DPN_CATKIN_COMPONENTS
   roscpp rospy nodelet pluginlib std_msgs std_srvs geometry_msgs sensor_msgs nav_msgs visualization_msgs
   tf2 tf2_ros tf2_eigen tf2_msgs tf2_geometry_msgs image_transport cv_bridge message_filters rosbag
   laser_geometry pcl_conversions image_geometry dynamic_reconfigure rosgraph_msgs diagnostic_updater
-  diagnostic_msgs)
+  diagnostic_msgs camera_info_manager)
 find_package(catkin REQUIRED COMPONENTS ${DPN_CATKIN_COMPONENTS} message_generation)
 
 find_package(Eigen3 REQUIRED)
@@ -25,6 +25,8 @@ find_package(CGAL REQUIRED)
 find_package(ompl REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FREENECT REQUIRED libfreenect)
 
 # Messages and services: every file in msg/ and srv/ is part of the interface.
 add_message_files(DIRECTORY msg)
@@ -42,7 +44,7 @@ endif()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES depth_polygon_nav_core depth_polygon_nav_io depth_polygon_nav_sim depth_polygon_nav_ros
-    depth_polygon_nav_nodelets
+    depth_polygon_nav_freenect depth_polygon_nav_nodelets
   CATKIN_DEPENDS ${DPN_CATKIN_COMPONENTS} message_runtime)
 
 if(CMAKE_CXX_COMPILER_LAUNCHER STREQUAL "" OR NOT DEFINED CMAKE_CXX_COMPILER_LAUNCHER)
@@ -103,10 +105,18 @@ add_library(depth_polygon_nav_sim_ros ${DPN_SIM_ROS_SOURCES})
 target_compile_options(depth_polygon_nav_sim_ros PRIVATE ${DPN_WARNINGS})
 target_link_libraries(depth_polygon_nav_sim_ros PUBLIC depth_polygon_nav_ros depth_polygon_nav_sim)
 
+# The Kinect driver: the only target that links libfreenect (src/ros/freenect/, outside the ROS layer's glob),
+# so that `fakenect DIR ...` can put its stand-in library under it alone.
+file(GLOB DPN_FREENECT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/ros/freenect/*.cpp)
+add_library(depth_polygon_nav_freenect ${DPN_FREENECT_SOURCES})
+target_compile_options(depth_polygon_nav_freenect PRIVATE ${DPN_WARNINGS})
+target_include_directories(depth_polygon_nav_freenect SYSTEM PRIVATE ${FREENECT_INCLUDE_DIRS})
+target_link_libraries(depth_polygon_nav_freenect PUBLIC depth_polygon_nav_ros PRIVATE ${FREENECT_LINK_LIBRARIES})
+
 file(GLOB DPN_NODELET_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/nodelets/*.cpp)
 add_library(depth_polygon_nav_nodelets ${DPN_NODELET_SOURCES})
 target_compile_options(depth_polygon_nav_nodelets PRIVATE ${DPN_WARNINGS})
-target_link_libraries(depth_polygon_nav_nodelets PUBLIC depth_polygon_nav_ros)
+target_link_libraries(depth_polygon_nav_nodelets PUBLIC depth_polygon_nav_ros depth_polygon_nav_freenect)
 
 # Plugins: only PLUGINLIB_EXPORT_CLASS lines; the strategies themselves live in the core.
 file(GLOB DPN_PLUGIN_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plugins/*.cpp)
@@ -134,7 +144,7 @@ file(GLOB DPN_PY_SCRIPTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/*.py)
 catkin_install_python(PROGRAMS "${DPN_PY_SCRIPTS}" DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS depth_polygon_nav_core depth_polygon_nav_io depth_polygon_nav_sim depth_polygon_nav_ros
-  depth_polygon_nav_sim_ros depth_polygon_nav_nodelets depth_polygon_nav_plugins dpn ${DPN_NODE_TARGETS}
+  depth_polygon_nav_freenect depth_polygon_nav_sim_ros depth_polygon_nav_nodelets depth_polygon_nav_plugins dpn ${DPN_NODE_TARGETS}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -33,4 +33,9 @@
       path ahead against obstacle_points, stops and waits for the next plan when it is blocked, resumes the
       old path when the blockage goes away; publishes cmd_vel and ~state.</description>
   </class>
+  <class name="depth_polygon_nav/FreenectDriver" type="depth_polygon_nav::FreenectDriverNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>Kinect driver over libfreenect: 16UC1 depth (mm) with camera_info, the tilt motor (command and
+      joint state) and the accelerometer (Imu); reopens the device after an unplug.</description>
+  </class>
 </library>

@@ -52,6 +52,20 @@ Eigen::Isometry3d toEigen(const geometry_msgs::Transform& t) {
   return out;
 }
 
+sensor_msgs::CameraInfo toCameraInfo(const CameraModel& c, const std::string& frame, const ros::Time& stamp) {
+  sensor_msgs::CameraInfo info;
+  info.header.stamp = stamp;
+  info.header.frame_id = frame;
+  info.width = static_cast<uint32_t>(c.width);
+  info.height = static_cast<uint32_t>(c.height);
+  info.distortion_model = c.distortion_model.empty() ? "plumb_bob" : c.distortion_model;
+  info.D = c.D.empty() ? std::vector<double>(5, 0.0) : c.D;
+  info.K = {c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1};
+  info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  info.P = {c.fx, 0, c.cx, 0, 0, c.fy, c.cy, 0, 0, 0, 1, 0};
+  return info;
+}
+
 CameraModel toCameraModel(const sensor_msgs::CameraInfo& info) {
   CameraModel c;
   c.width = static_cast<int>(info.width);

@@ -23,20 +23,6 @@ geometry_msgs::TransformStamped toTransformMsg(const Eigen::Isometry3d& t, const
   return m;
 }
 
-sensor_msgs::CameraInfo toCameraInfo(const CameraModel& c, const std::string& frame, const ros::Time& stamp) {
-  sensor_msgs::CameraInfo info;
-  info.header.stamp = stamp;
-  info.header.frame_id = frame;
-  info.width = static_cast<uint32_t>(c.width);
-  info.height = static_cast<uint32_t>(c.height);
-  info.distortion_model = c.distortion_model.empty() ? "plumb_bob" : c.distortion_model;
-  info.D = c.D.empty() ? std::vector<double>(5, 0.0) : c.D;
-  info.K = {c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1};
-  info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-  info.P = {c.fx, 0, c.cx, 0, 0, c.fy, c.cy, 0, 0, 0, 1, 0};
-  return info;
-}
-
 tf2_msgs::TFMessage SimMessageFactory::pose(const sim::Simulator& sim, const ros::Time& stamp) const {
   tf2_msgs::TFMessage m;
   m.transforms.push_back(toTransformMsg(sim.worldToFootprint(), frames_.world, frames_.base_footprint, stamp));

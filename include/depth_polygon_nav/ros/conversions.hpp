@@ -8,6 +8,7 @@
 #include <std_msgs/Header.h>
 
 #include <Eigen/Geometry>
+#include <string>
 
 #include "depth_polygon_nav/common/geometry.hpp"
 #include "depth_polygon_nav/ObstaclePolygonArray.h"
@@ -25,6 +26,8 @@ Points2 fromCloud(const sensor_msgs::PointCloud2& cloud);
 
 Eigen::Isometry3d toEigen(const geometry_msgs::Transform& t);
 
+/// A CameraInfo of the intrinsics (no distortion = five zero plumb_bob coefficients), unrectified.
+sensor_msgs::CameraInfo toCameraInfo(const CameraModel& camera, const std::string& frame, const ros::Time& stamp);
 /// Intrinsics from K, D and the size; validate() is left to the caller.
 CameraModel toCameraModel(const sensor_msgs::CameraInfo& info);
 /// A view into a 16UC1/mono16 (mm) or 32FC1 (m) image without copying. Throws InputError naming the

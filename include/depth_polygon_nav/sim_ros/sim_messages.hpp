@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 #include <string>
 
+#include "depth_polygon_nav/ros/conversions.hpp"
 #include "depth_polygon_nav/sim/simulator.hpp"
 
 namespace depth_polygon_nav::ros_conv {
@@ -42,7 +43,6 @@ struct SimTopics {
 
 geometry_msgs::TransformStamped toTransformMsg(const Eigen::Isometry3d& t, const std::string& parent,
                                                const std::string& child, const ros::Time& stamp);
-sensor_msgs::CameraInfo toCameraInfo(const CameraModel& camera, const std::string& frame, const ros::Time& stamp);
 
 /// Builds each stream's message from the simulator's current state; stamps are the caller's.
 class SimMessageFactory {
