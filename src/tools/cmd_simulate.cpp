@@ -14,11 +14,12 @@ namespace depth_polygon_nav::tools {
 namespace {
 
 /// The device state a Kinect tilted by `tilt` (rad, positive = looking down, as the head reports it) would
-/// send: its motor angle, and gravity turned from +y towards +z of the accelerometer.
+/// send: its motor angle (positive = up, as libfreenect reports it), and gravity turned from +y towards +z
+/// of the accelerometer.
 sim::FakenectState kinectState(double tilt) {
   constexpr double kCountsPerG = 819.0;
   sim::FakenectState s;
-  s.tilt_half_degrees = static_cast<int8_t>(std::lround(std::clamp(tilt * 180.0 / M_PI, -31.0, 31.0) * 2.0));
+  s.tilt_half_degrees = static_cast<int8_t>(std::lround(std::clamp(-tilt * 180.0 / M_PI, -31.0, 31.0) * 2.0));
   s.accel_x = 0;
   s.accel_y = static_cast<int16_t>(std::lround(kCountsPerG * std::cos(tilt)));
   s.accel_z = static_cast<int16_t>(std::lround(kCountsPerG * std::sin(tilt)));
