@@ -77,7 +77,7 @@ void runPlanner(benchmark::State& state, const PlannerStrategy& planner, PlanReq
     res = planner.plan(req);
     benchmark::DoNotOptimize(res.path.pieces.data());
   }
-  if (res.status != PlanStatus::ok) state.SkipWithError(("status " + toString(res.status)).c_str());
+  if (res.status != PlanStatus::kOk) state.SkipWithError(("status " + toString(res.status)).c_str());
   state.counters["length"] = res.length;
   state.counters["clearance"] = res.clearance;
   state.counters["vertices"] = static_cast<double>(vertexCount(req));

@@ -11,12 +11,12 @@ namespace depth_polygon_nav {
 
 std::string toString(AvoidanceState s) {
   switch (s) {
-    case AvoidanceState::idle: return "idle";
-    case AvoidanceState::following: return "following";
-    case AvoidanceState::blocked: return "blocked";
-    case AvoidanceState::replanning: return "replanning";
-    case AvoidanceState::done: return "done";
-    case AvoidanceState::failed: return "failed";
+    case AvoidanceState::kIdle: return "idle";
+    case AvoidanceState::kFollowing: return "following";
+    case AvoidanceState::kBlocked: return "blocked";
+    case AvoidanceState::kReplanning: return "replanning";
+    case AvoidanceState::kDone: return "done";
+    case AvoidanceState::kFailed: return "failed";
   }
   return "unknown";
 }
@@ -64,7 +64,7 @@ void AvoidanceSupervisor::cancel() {
   follower_.clearPath();
   follower_.resetCommand();
   new_path_ = false;
-  state_ = AvoidanceState::idle;
+  state_ = AvoidanceState::kIdle;
 }
 
 bool AvoidanceSupervisor::pathBlocked() const {
@@ -103,26 +103,26 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
   // looks clear at once is not trusted.
   if (new_path_) {
     new_path_ = false;
-    if (state_ != AvoidanceState::blocked && state_ != AvoidanceState::replanning) enter(AvoidanceState::following, now);
+    if (state_ != AvoidanceState::kBlocked && state_ != AvoidanceState::kReplanning) enter(AvoidanceState::kFollowing, now);
   }
 
   switch (state_) {
-    case AvoidanceState::idle:
-    case AvoidanceState::done:
-    case AvoidanceState::failed:
+    case AvoidanceState::kIdle:
+    case AvoidanceState::kDone:
+    case AvoidanceState::kFailed:
       out.command = follower_.brake(dt);  // the goal is reached moving slowly: stop within the limits
       break;
 
-    case AvoidanceState::following: {
+    case AvoidanceState::kFollowing: {
       // Locate the robot on the path first so the check starts where the robot is.
       const VelocityCommand cmd = follower_.update(pose, dt);
       if (follower_.goalReached()) {
-        enter(AvoidanceState::done, now);
+        enter(AvoidanceState::kDone, now);
         out.command = cmd;
         break;
       }
       if (pathBlocked()) {
-        enter(AvoidanceState::blocked, now);
+        enter(AvoidanceState::kBlocked, now);
         clear_since_ = -1.0;
         out.command = follower_.brake(dt);
         break;
@@ -131,15 +131,15 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
       break;
     }
 
-    case AvoidanceState::blocked:
-    case AvoidanceState::replanning: {
+    case AvoidanceState::kBlocked:
+    case AvoidanceState::kReplanning: {
       out.command = follower_.brake(dt);
       const bool stopped = std::abs(out.command.linear) <= params_.stopped_speed &&
                            std::abs(out.command.angular) <= params_.stopped_speed;
-      if (state_ == AvoidanceState::blocked && stopped) {
+      if (state_ == AvoidanceState::kBlocked && stopped) {
         out.command = VelocityCommand{};
         follower_.resetCommand();
-        enter(AvoidanceState::replanning, now);
+        enter(AvoidanceState::kReplanning, now);
         out.request_replan = true;
       }
       // A blockage that went away (a person walked past) or a new path around it: drive after clear_time.
@@ -148,12 +148,12 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
       } else {
         if (clear_since_ < 0.0) clear_since_ = now;
         if (now - clear_since_ >= params_.clear_time) {
-          enter(AvoidanceState::following, now);
+          enter(AvoidanceState::kFollowing, now);
           break;
         }
       }
-      if (state_ == AvoidanceState::replanning && now - state_since_ > params_.replan_timeout)
-        enter(AvoidanceState::failed, now);
+      if (state_ == AvoidanceState::kReplanning && now - state_since_ > params_.replan_timeout)
+        enter(AvoidanceState::kFailed, now);
       break;
     }
   }

@@ -76,7 +76,7 @@ nlohmann::ordered_json planResultToJson(const PlanResult& r) {
   j["status"] = toString(r.status);
   j["length"] = r.length;
   j["segments"] = pathToJson(r.path);
-  j["min_clearance"] = r.status == PlanStatus::ok ? nlohmann::ordered_json(r.clearance) : nlohmann::ordered_json(nullptr);
+  j["min_clearance"] = r.status == PlanStatus::kOk ? nlohmann::ordered_json(r.clearance) : nlohmann::ordered_json(nullptr);
   j["time_ms"] = r.stats.count("time_ms") ? r.stats.at("time_ms") : 0.0;
   return j;
 }

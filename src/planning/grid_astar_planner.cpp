@@ -81,7 +81,7 @@ void GridAStarPlanner::search(const PlanRequest& req, const ObstacleField& field
   const Point2 size = field.bounds().max + pad - g.origin;
   const double cells = std::ceil(size.x() / g.h) * std::ceil(size.y() / g.h);
   if (cells > max_cells_) {
-    result = planning::makeResult(PlanStatus::invalid_input,
+    result = planning::makeResult(PlanStatus::kInvalidInput,
                                   "grid of " + std::to_string(static_cast<long long>(cells)) + " cells exceeds max_cells");
     return;
   }
@@ -93,7 +93,7 @@ void GridAStarPlanner::search(const PlanRequest& req, const ObstacleField& field
   result.stats["cells"] = cells;
   if (field.segmentFree(req.start, req.goal, req.radius)) {
     // Straight line is the shortest path; the grid cannot do better.
-    result.status = PlanStatus::ok;
+    result.status = PlanStatus::kOk;
     result.path.addSegment(req.start, req.goal);
     return;
   }
@@ -128,10 +128,10 @@ void GridAStarPlanner::search(const PlanRequest& req, const ObstacleField& field
   const int di[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   int found = -1;
   size_t pops = 0;
-  result.status = PlanStatus::no_path;
+  result.status = PlanStatus::kNoPath;
   while (!open.empty()) {
     if ((++pops & 4095) == 0 && planning::secondsSince(t0) > req.time_budget) {
-      result.status = PlanStatus::timeout;
+      result.status = PlanStatus::kTimeout;
       break;
     }
     const auto [f, c] = open.top();
@@ -140,7 +140,7 @@ void GridAStarPlanner::search(const PlanRequest& req, const ObstacleField& field
     closed[c] = 1;
     if (goal_extra[c] >= 0.0) {
       found = c;
-      result.status = PlanStatus::ok;
+      result.status = PlanStatus::kOk;
       break;
     }
     const int i = c % g.nx, j = c / g.nx;
@@ -171,7 +171,7 @@ void GridAStarPlanner::search(const PlanRequest& req, const ObstacleField& field
       if (std::abs(cross(corners.back(), pts[k], pts[k + 1])) > 1e-12 * g.h * g.h) corners.push_back(pts[k]);
     corners.push_back(pts.back());
     for (size_t k = 0; k + 1 < corners.size(); ++k) result.path.addSegment(corners[k], corners[k + 1]);
-  } else if (result.status == PlanStatus::no_path) {
+  } else if (result.status == PlanStatus::kNoPath) {
     result.message = "no free grid path between start and goal";
   } else {
     result.message = "time budget exhausted";

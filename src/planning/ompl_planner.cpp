@@ -141,9 +141,9 @@ void OmplPlanner::search(const PlanRequest& req, const ObstacleField& field, Pla
     if (simplify_) ss.simplifySolution(std::max(0.01, 0.1 * req.time_budget));
     const auto& states = ss.getSolutionPath().getStates();
     for (size_t k = 0; k + 1 < states.size(); ++k) result.path.addSegment(toPoint(states[k]), toPoint(states[k + 1]));
-    result.status = PlanStatus::ok;
+    result.status = PlanStatus::kOk;
   } else {
-    result.status = PlanStatus::timeout;
+    result.status = PlanStatus::kTimeout;
     result.message = "no path found within the time budget (sampling cannot prove that none exists)";
   }
   result.stats["motion_checks_valid"] = static_cast<double>(si->getMotionValidator()->getValidMotionCount());

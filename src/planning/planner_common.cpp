@@ -8,12 +8,12 @@ namespace depth_polygon_nav {
 
 std::string toString(PlanStatus s) {
   switch (s) {
-    case PlanStatus::ok: return "ok";
-    case PlanStatus::start_in_collision: return "start_in_collision";
-    case PlanStatus::goal_in_collision: return "goal_in_collision";
-    case PlanStatus::no_path: return "no_path";
-    case PlanStatus::invalid_input: return "invalid_input";
-    case PlanStatus::timeout: return "timeout";
+    case PlanStatus::kOk: return "ok";
+    case PlanStatus::kStartInCollision: return "start_in_collision";
+    case PlanStatus::kGoalInCollision: return "goal_in_collision";
+    case PlanStatus::kNoPath: return "no_path";
+    case PlanStatus::kInvalidInput: return "invalid_input";
+    case PlanStatus::kTimeout: return "timeout";
   }
   return "invalid_input";
 }
@@ -32,21 +32,21 @@ std::optional<PlanResult> rejectInput(const PlanRequest& request) {
   if (bad.empty() && !(std::isfinite(request.safety_radius))) bad = "safety radius is not finite";
   if (bad.empty() && !(request.time_budget > 0.0)) bad = "time budget must be > 0";
   if (bad.empty()) return std::nullopt;
-  return makeResult(PlanStatus::invalid_input, bad);
+  return makeResult(PlanStatus::kInvalidInput, bad);
 }
 
 std::optional<PlanResult> rejectEndpoints(const PlanRequest& request, const ObstacleField& field) {
   if (!field.pointFree(request.start, request.radius))
-    return makeResult(PlanStatus::start_in_collision, "start is closer than the robot radius to an obstacle");
+    return makeResult(PlanStatus::kStartInCollision, "start is closer than the robot radius to an obstacle");
   if (!field.pointFree(request.goal, request.radius))
-    return makeResult(PlanStatus::goal_in_collision, "goal is closer than the robot radius to an obstacle");
+    return makeResult(PlanStatus::kGoalInCollision, "goal is closer than the robot radius to an obstacle");
   return std::nullopt;
 }
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 void finishResult(PlanResult& result, const ObstacleField& field, const Point2& start, Clock::time_point t0) {
-  if (result.status == PlanStatus::ok) {
+  if (result.status == PlanStatus::kOk) {
     result.length = result.path.length();
     double c = std::numeric_limits<double>::infinity();
     for (const auto& piece : result.path.pieces) c = std::min(c, field.clearance(piece));

@@ -174,7 +174,7 @@ class TangentSearch {
     expand(0);
     size_t pops = 0;
     while (!open_.empty()) {
-      if ((++pops & 127) == 0 && planning::secondsSince(t0_) > req_.time_budget) return finish(out, PlanStatus::timeout);
+      if ((++pops & 127) == 0 && planning::secondsSince(t0_) > req_.time_budget) return finish(out, PlanStatus::kTimeout);
       const Entry e = open_.top();
       open_.pop();
       const Departure& d = lists_[e.dep_list][e.dep_index];
@@ -197,11 +197,11 @@ class TangentSearch {
       states_.push_back({d.to, d.to_side, d.p2, d.angle2, e.g, e.parent, e.dep_list, e.dep_index, e.sweep});
       if (d.to == n_ + 1) {
         reconstruct(static_cast<int>(states_.size()) - 1, out.path);
-        return finish(out, PlanStatus::ok);
+        return finish(out, PlanStatus::kOk);
       }
       expand(static_cast<int>(states_.size()) - 1);
     }
-    return finish(out, PlanStatus::no_path);
+    return finish(out, PlanStatus::kNoPath);
   }
 
  private:
@@ -325,10 +325,10 @@ PlanResult TangentVisibilityPlanner::plan(const PlanRequest& req) const {
       TangentSearch search(field, std::move(circles), req, t0);
       result.status = search.run(result);
       result.stats["safeguard"] = attempt == 0 ? 1.0 : 0.0;
-      if (result.status != PlanStatus::no_path) break;
+      if (result.status != PlanStatus::kNoPath) break;
     }
-    if (result.status == PlanStatus::no_path) result.message = "no collision-free path between start and goal";
-    if (result.status == PlanStatus::timeout) result.message = "time budget exhausted";
+    if (result.status == PlanStatus::kNoPath) result.message = "no collision-free path between start and goal";
+    if (result.status == PlanStatus::kTimeout) result.message = "time budget exhausted";
   });
 }
 

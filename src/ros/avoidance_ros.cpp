@@ -62,7 +62,7 @@ void AvoidanceRos::start() {
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
   state_pub_ = pnh_.advertise<std_msgs::String>("state", 1, true);
-  publishState(AvoidanceState::idle);
+  publishState(AvoidanceState::kIdle);
   path_sub_ = nh_.subscribe("plan_segments", 1, &AvoidanceRos::onPath, this);
   points_sub_ = nh_.subscribe("obstacle_points", 1, &AvoidanceRos::onPoints, this);
   timer_ = nh_.createTimer(ros::Duration(1.0 / rate_), &AvoidanceRos::onTimer, this);
@@ -154,7 +154,7 @@ void AvoidanceRos::onTimer(const ros::TimerEvent&) {
         ROS_INFO("%s: path blocked at (%.2f, %.2f): stopped, waiting for the planner's next plan", name_.c_str(),
                  pose->position.x(), pose->position.y());
       if (out.state != state_) publishState(out.state);
-      if (out.state == AvoidanceState::idle) ROS_WARN_THROTTLE(10.0, "%s: no path yet; holding still", name_.c_str());
+      if (out.state == AvoidanceState::kIdle) ROS_WARN_THROTTLE(10.0, "%s: no path yet; holding still", name_.c_str());
     }
   }
   cmd_pub_.publish(twist);
@@ -163,7 +163,7 @@ void AvoidanceRos::onTimer(const ros::TimerEvent&) {
 }
 
 void AvoidanceRos::publishState(AvoidanceState s) {
-  if (s == AvoidanceState::failed)
+  if (s == AvoidanceState::kFailed)
     ROS_WARN("%s: no new plan within ~replan_timeout while blocked: giving up until a new path arrives",
              name_.c_str());
   if (s != state_) ROS_INFO("%s: state %s -> %s", name_.c_str(), toString(state_).c_str(), toString(s).c_str());

@@ -17,7 +17,7 @@ constexpr std::chrono::milliseconds kRetryPeriod(50);
 
 PlanResult invalid(const std::string& message) {
   PlanResult r;
-  r.status = PlanStatus::invalid_input;
+  r.status = PlanStatus::kInvalidInput;
   r.message = message;
   return r;
 }
@@ -188,7 +188,7 @@ bool PlannerRos::planStoredGoal() {
     std::lock_guard<std::mutex> lock(mutex_);
     last_ = LastPlan{toString(r.status), r.length, ms};
   }
-  if (r.status == PlanStatus::ok)
+  if (r.status == PlanStatus::kOk)
     ROS_DEBUG("%s: planned %.2f m in %.2f ms", name_.c_str(), r.length, ms);
   else if (!tf_missing)
     ROS_WARN_THROTTLE(1.0, "%s: planning failed: %s (%s)", name_.c_str(), toString(r.status).c_str(),

@@ -146,7 +146,7 @@ int runBenchmarkPlanners(const Args& args) {
       }
       std::sort(times.begin(), times.end());
       const double t = times[times.size() / 2];
-      bool success = res.status == PlanStatus::ok;
+      bool success = res.status == PlanStatus::kOk;
       std::string status = toString(res.status);
       if (success) {
         const auto rep = checker.check(res.path, req.start, req.goal, req.radius);

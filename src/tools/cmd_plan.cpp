@@ -58,13 +58,13 @@ int runPlan(const Args& args) {
   const PlanResult result = planner->plan(req);
   io::writeTextAtomically(out, io::planResultToJson(result).dump(2) + "\n");
   std::cout << toString(result.status);
-  if (result.status == PlanStatus::ok)
+  if (result.status == PlanStatus::kOk)
     std::cout << " length " << result.length << " m, clearance " << result.clearance << " m, "
               << result.path.pieces.size() << " pieces, " << result.stats.at("time_ms") << " ms";
   else if (!result.message.empty())
     std::cout << ": " << result.message;
   std::cout << "\n";
-  return result.status == PlanStatus::ok ? 0 : 3;
+  return result.status == PlanStatus::kOk ? 0 : 3;
 }
 
 }  // namespace

@@ -99,7 +99,7 @@ TEST(AvoidanceRos, WithoutARobotPoseItStopsAndCountsTheStep) {
   ASSERT_TRUE(waitFor([&] { return stage.diagnostics().counts().dropped_tf >= 5; }, 10.0));
   ASSERT_TRUE(waitFor([&] { return commands.linear().size() >= 3; }, 5.0));
   for (double v : commands.linear()) EXPECT_EQ(v, 0.0);
-  EXPECT_EQ(stage.state(), AvoidanceState::idle);
+  EXPECT_EQ(stage.state(), AvoidanceState::kIdle);
   EXPECT_EQ(stage.diagnostics().counts().processed, 0u);
 }
 
@@ -123,7 +123,7 @@ TEST(AvoidanceRos, FollowsAPathAtTheLoadedSpeedAndStopsForPointsOnIt) {
   header.frame_id = "world";
   header.stamp = ros::Time::now();
   path_pub.publish(ros_conv::toMsg(path, header, path.length(), 1.0));
-  ASSERT_TRUE(waitFor([&] { return stage.state() == AvoidanceState::following; }, 10.0));
+  ASSERT_TRUE(waitFor([&] { return stage.state() == AvoidanceState::kFollowing; }, 10.0));
   ASSERT_TRUE(waitFor([&] {
     const auto v = commands.linear();
     return !v.empty() && std::abs(v.back() - 0.3) < 1e-9;
@@ -135,10 +135,10 @@ TEST(AvoidanceRos, FollowsAPathAtTheLoadedSpeedAndStopsForPointsOnIt) {
   header.frame_id = "odom";
   points_pub.publish(ros_conv::toCloud({Point2(0.5, 0.0)}, header));
   ASSERT_TRUE(waitFor([&] { return stage.diagnostics().counts().dropped_bad_input >= 1; }, 5.0));
-  EXPECT_EQ(stage.state(), AvoidanceState::following);
+  EXPECT_EQ(stage.state(), AvoidanceState::kFollowing);
   header.frame_id = "world";
   points_pub.publish(ros_conv::toCloud({Point2(0.5, 0.0)}, header));
-  ASSERT_TRUE(waitFor([&] { return stage.state() == AvoidanceState::replanning; }, 10.0));
+  ASSERT_TRUE(waitFor([&] { return stage.state() == AvoidanceState::kReplanning; }, 10.0));
   EXPECT_EQ(commands.linear().back(), 0.0);
   path_pub.shutdown();
 }

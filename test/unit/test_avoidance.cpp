@@ -163,17 +163,17 @@ TEST(AvoidanceSupervisor, BlockageStopsTheRobotAndRequestsAReplan) {
   Loop loop;
   loop.sup.setPath(line({0, 0}, {6, 0}));
   loop.step();
-  EXPECT_EQ(loop.out.state, AvoidanceState::following);
-  ASSERT_TRUE(loop.until(AvoidanceState::following));
+  EXPECT_EQ(loop.out.state, AvoidanceState::kFollowing);
+  ASSERT_TRUE(loop.until(AvoidanceState::kFollowing));
   loop.step(60);  // up to speed, past x = 1
   ASSERT_GT(loop.out.command.linear, 0.3);
   const double x_seen = loop.pose.position.x();
   // A person steps onto the path 1.2 m ahead (within check_distance 1.5).
   loop.sup.setObstacles({Point2(x_seen + 1.2, 0.1), Point2(x_seen + 1.25, 0.15)});
   loop.step();
-  EXPECT_EQ(loop.out.state, AvoidanceState::blocked);
+  EXPECT_EQ(loop.out.state, AvoidanceState::kBlocked);
   EXPECT_FALSE(loop.replan_requested);
-  ASSERT_TRUE(loop.until(AvoidanceState::replanning, 100));
+  ASSERT_TRUE(loop.until(AvoidanceState::kReplanning, 100));
   EXPECT_TRUE(loop.replan_requested);
   EXPECT_EQ(loop.out.command.linear, 0.0);
   // Stopped well before the obstacle (braking within the acceleration limit).
@@ -182,7 +182,7 @@ TEST(AvoidanceSupervisor, BlockageStopsTheRobotAndRequestsAReplan) {
   const Point2 stop = loop.pose.position;
   EXPECT_EQ(loop.out.command.angular, 0.0);
   loop.step(40);
-  EXPECT_EQ(loop.out.state, AvoidanceState::replanning);
+  EXPECT_EQ(loop.out.state, AvoidanceState::kReplanning);
   EXPECT_EQ((loop.pose.position - stop).norm(), 0.0);
 }
 
@@ -193,7 +193,7 @@ TEST(AvoidanceSupervisor, ObstacleBesideOrBeyondTheCheckedStretchDoesNotBlock) {
   loop.sup.setPath(line({0, 0}, {6, 0}));
   loop.sup.setObstacles({Point2(1.0, 0.35), Point2(1.0, -0.32), Point2(4.0, 0.0), Point2(-0.5, 0.0)});
   loop.step(20);
-  EXPECT_EQ(loop.out.state, AvoidanceState::following);
+  EXPECT_EQ(loop.out.state, AvoidanceState::kFollowing);
   EXPECT_FALSE(loop.sup.pathBlocked());
   loop.sup.setObstacles({Point2(1.0, 0.29)});  // within robot_radius 0.25 + margin 0.05
   EXPECT_TRUE(loop.sup.pathBlocked());
@@ -206,16 +206,16 @@ TEST(AvoidanceSupervisor, ResumesTheOldPathWhenTheBlockageGoesAway) {
   loop.sup.setPath(line({0, 0}, {4, 0}));
   loop.step(40);
   loop.sup.setObstacles({Point2(loop.pose.position.x() + 1.0, 0.0)});
-  ASSERT_TRUE(loop.until(AvoidanceState::replanning, 100));
+  ASSERT_TRUE(loop.until(AvoidanceState::kReplanning, 100));
   const double progress = loop.sup.follower().progress();
   // The person walked past; the planner found no path in the meantime (an empty one does not count).
   loop.sup.setPath(Path{});
   loop.sup.setObstacles({});
   const double cleared = loop.t;
-  ASSERT_TRUE(loop.until(AvoidanceState::following, 100));
+  ASSERT_TRUE(loop.until(AvoidanceState::kFollowing, 100));
   EXPECT_GE(loop.t - cleared, params.clear_time - 1e-9);
   EXPECT_NEAR(loop.sup.follower().progress(), progress, 0.05);  // the same path, where it was left
-  ASSERT_TRUE(loop.until(AvoidanceState::done));
+  ASSERT_TRUE(loop.until(AvoidanceState::kDone));
   EXPECT_LT((loop.pose.position - Point2(4, 0)).norm(), params.follower.goal_tolerance + 1e-9);
 }
 
@@ -225,7 +225,7 @@ TEST(AvoidanceSupervisor, AcceptsANewPathAroundTheObstacle) {
   loop.step(30);
   const Point2 person(loop.pose.position.x() + 1.0, 0.0);
   loop.sup.setObstacles({person});
-  ASSERT_TRUE(loop.until(AvoidanceState::replanning, 100));
+  ASSERT_TRUE(loop.until(AvoidanceState::kReplanning, 100));
   // The planner's new path from the current pose, around the person (0.8 m to the side).
   Path detour;
   const Point2 here = loop.pose.position;
@@ -234,12 +234,12 @@ TEST(AvoidanceSupervisor, AcceptsANewPathAroundTheObstacle) {
   loop.sup.setPath(detour);
   const double arrived = loop.t;
   loop.step();
-  EXPECT_EQ(loop.out.state, AvoidanceState::replanning);  // clear, but not yet for clear_time
+  EXPECT_EQ(loop.out.state, AvoidanceState::kReplanning);  // clear, but not yet for clear_time
   EXPECT_LT((loop.sup.follower().path().end() - Point2(4, 0)).norm(), 1e-12);
-  ASSERT_TRUE(loop.until(AvoidanceState::following, 100));
+  ASSERT_TRUE(loop.until(AvoidanceState::kFollowing, 100));
   EXPECT_NEAR(loop.t - arrived, SupervisorParams{}.clear_time + kDt, kDt + 1e-9);
   EXPECT_NEAR(loop.sup.follower().path().length(), detour.length(), 1e-12);
-  ASSERT_TRUE(loop.until(AvoidanceState::done));
+  ASSERT_TRUE(loop.until(AvoidanceState::kDone));
   EXPECT_LT((loop.pose.position - Point2(4, 0)).norm(), 0.1 + 1e-9);
 }
 
@@ -247,11 +247,11 @@ TEST(AvoidanceSupervisor, ANewPathThroughTheObstacleKeepsTheRobotWaiting) {
   Loop loop;
   loop.sup.setPath(line({0, 0}, {4, 0}));
   loop.sup.setObstacles({Point2(1.0, 0.0)});
-  ASSERT_TRUE(loop.until(AvoidanceState::replanning, 100));
+  ASSERT_TRUE(loop.until(AvoidanceState::kReplanning, 100));
   for (int i = 0; i < 5; ++i) {
     loop.sup.setPath(line(loop.pose.position, {4, 0.1}));  // the same way again (the model lags behind)
     loop.step(10);
-    EXPECT_EQ(loop.out.state, AvoidanceState::replanning);
+    EXPECT_EQ(loop.out.state, AvoidanceState::kReplanning);
     EXPECT_EQ(loop.out.command.linear, 0.0);
   }
 }
@@ -262,25 +262,25 @@ TEST(AvoidanceSupervisor, GivesUpAfterTheReplanTimeout) {
   Loop loop(params);
   loop.sup.setPath(line({0, 0}, {4, 0}));
   loop.sup.setObstacles({Point2(1.0, 0.0)});
-  ASSERT_TRUE(loop.until(AvoidanceState::replanning, 100));
+  ASSERT_TRUE(loop.until(AvoidanceState::kReplanning, 100));
   const double since = loop.t;
-  ASSERT_TRUE(loop.until(AvoidanceState::failed, 200));
+  ASSERT_TRUE(loop.until(AvoidanceState::kFailed, 200));
   EXPECT_NEAR(loop.t - since, params.replan_timeout, 2 * kDt);
   EXPECT_EQ(loop.out.command.linear, 0.0);
   // A new path starts over.
   loop.sup.setObstacles({});
   loop.sup.setPath(line(loop.pose.position, {0, 2}));
   loop.step();
-  EXPECT_EQ(loop.out.state, AvoidanceState::following);
+  EXPECT_EQ(loop.out.state, AvoidanceState::kFollowing);
 }
 
 TEST(AvoidanceSupervisor, IdleWithoutPath) {
   Loop loop;
   loop.sup.setPath(Path{});
   loop.step(5);
-  EXPECT_EQ(loop.out.state, AvoidanceState::idle);
+  EXPECT_EQ(loop.out.state, AvoidanceState::kIdle);
   EXPECT_EQ(loop.out.command.linear, 0.0);
-  EXPECT_EQ(toString(AvoidanceState::replanning), "replanning");
+  EXPECT_EQ(toString(AvoidanceState::kReplanning), "replanning");
   SupervisorParams bad;
   bad.check_distance = -1.0;
   EXPECT_THROW(AvoidanceSupervisor{bad}, ParameterError);
@@ -321,7 +321,7 @@ TEST(AvoidanceSupervisor, NewLimitsApplyOnTheNextStepAndBadOnesAreRefused) {
   slow.follower.max_linear = 0.1;
   loop.sup.setParams(slow);
   loop.step(40);
-  EXPECT_EQ(loop.out.state, AvoidanceState::following);
+  EXPECT_EQ(loop.out.state, AvoidanceState::kFollowing);
   EXPECT_NEAR(loop.out.command.linear, 0.1, 1e-9);
   SupervisorParams bad = slow;
   bad.follower.max_linear_accel = 0.0;

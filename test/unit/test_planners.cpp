@@ -69,7 +69,7 @@ TEST_P(PlannerConformance, FreeSpaceIsAStraightLine) {
   PlanRequest req = around();
   req.polygons.clear();
   auto res = run(req);
-  ASSERT_EQ(res.status, PlanStatus::ok) << res.message;
+  ASSERT_EQ(res.status, PlanStatus::kOk) << res.message;
   expectValid(req, res, "free");
   EXPECT_NEAR(res.length, 3.0, 1e-6);
 }
@@ -77,7 +77,7 @@ TEST_P(PlannerConformance, FreeSpaceIsAStraightLine) {
 TEST_P(PlannerConformance, GoesAroundABox) {
   PlanRequest req = around();
   auto res = run(req);
-  ASSERT_EQ(res.status, PlanStatus::ok) << res.message;
+  ASSERT_EQ(res.status, PlanStatus::kOk) << res.message;
   auto rep = expectValid(req, res, "box");
   EXPECT_GE(rep.clearance, 0.2 - 1e-7);
   EXPECT_GT(res.length, 3.0);
@@ -96,34 +96,34 @@ TEST_P(PlannerConformance, ClockwiseConcaveAndDegenerateObstacles) {
   req.goal = Point2(6.0, 0.0);
   req.radius = 0.15;
   auto res = run(req);
-  ASSERT_EQ(res.status, PlanStatus::ok) << res.message;
+  ASSERT_EQ(res.status, PlanStatus::kOk) << res.message;
   expectValid(req, res, "concave");
 }
 
 TEST_P(PlannerConformance, StartInCollision) {
   PlanRequest req = around();
   req.start = Point2(0.9, 0.0);  // 0.1 from the box, radius 0.2
-  EXPECT_EQ(run(req).status, PlanStatus::start_in_collision);
+  EXPECT_EQ(run(req).status, PlanStatus::kStartInCollision);
   req.start = Point2(1.5, 0.0);  // inside
-  EXPECT_EQ(run(req).status, PlanStatus::start_in_collision);
+  EXPECT_EQ(run(req).status, PlanStatus::kStartInCollision);
 }
 
 TEST_P(PlannerConformance, GoalInCollision) {
   PlanRequest req = around();
   req.goal = Point2(1.5, 0.5);
-  EXPECT_EQ(run(req).status, PlanStatus::goal_in_collision);
+  EXPECT_EQ(run(req).status, PlanStatus::kGoalInCollision);
 }
 
 TEST_P(PlannerConformance, InvalidInput) {
   PlanRequest req = around();
   req.goal = Point2(std::nan(""), 0.0);
-  EXPECT_EQ(run(req).status, PlanStatus::invalid_input);
+  EXPECT_EQ(run(req).status, PlanStatus::kInvalidInput);
   req = around();
   req.polygons[0].vertices[1].x() = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(run(req).status, PlanStatus::invalid_input);
+  EXPECT_EQ(run(req).status, PlanStatus::kInvalidInput);
   req = around();
   req.radius = -1.0;
-  EXPECT_EQ(run(req).status, PlanStatus::invalid_input);
+  EXPECT_EQ(run(req).status, PlanStatus::kInvalidInput);
 }
 
 TEST_P(PlannerConformance, EnclosedGoalHasNoPath) {
@@ -136,9 +136,9 @@ TEST_P(PlannerConformance, EnclosedGoalHasNoPath) {
   req.radius = 0.1;
   const auto res = run(req);
   if (GetParam().proves_no_path) {
-    EXPECT_EQ(res.status, PlanStatus::no_path);
+    EXPECT_EQ(res.status, PlanStatus::kNoPath);
   } else {
-    EXPECT_EQ(res.status, PlanStatus::timeout);
+    EXPECT_EQ(res.status, PlanStatus::kTimeout);
   }
   EXPECT_TRUE(res.path.empty());
 }
@@ -150,7 +150,7 @@ TEST_P(PlannerConformance, NarrowGapIsPassedOnlyWhenWideEnough) {
   req.goal = Point2(3, 0);
   req.radius = 0.2;
   auto res = run(req);
-  ASSERT_EQ(res.status, PlanStatus::ok) << res.message;
+  ASSERT_EQ(res.status, PlanStatus::kOk) << res.message;
   expectValid(req, res, "gap");
   // Complete planners go straight through; a sampling planner may find the long way round first.
   if (GetParam().proves_no_path) {
@@ -158,7 +158,7 @@ TEST_P(PlannerConformance, NarrowGapIsPassedOnlyWhenWideEnough) {
   }
   req.radius = 0.3;  // now the gap is too narrow: the path must go around
   res = run(req);
-  ASSERT_EQ(res.status, PlanStatus::ok) << res.message;
+  ASSERT_EQ(res.status, PlanStatus::kOk) << res.message;
   expectValid(req, res, "around");
   EXPECT_GT(res.length, 10.0);
 }
@@ -167,7 +167,7 @@ TEST_P(PlannerConformance, StartEqualsGoal) {
   PlanRequest req = around();
   req.goal = req.start;
   auto res = run(req);
-  ASSERT_EQ(res.status, PlanStatus::ok);
+  ASSERT_EQ(res.status, PlanStatus::kOk);
   EXPECT_NEAR(res.length, 0.0, 1e-9);
 }
 
@@ -209,14 +209,14 @@ TEST_P(PlannerConformance, AdversarialInputsGiveStatusesNotCrashes) {
   cases.push_back(r);
   for (size_t k = 0; k < cases.size(); ++k) {
     const PlanResult res = run(cases[k]);
-    if (res.status == PlanStatus::ok) expectValid(cases[k], res, "adversarial case " + std::to_string(k));
-    EXPECT_TRUE(res.status == PlanStatus::ok || res.status == PlanStatus::start_in_collision ||
-                res.status == PlanStatus::invalid_input || res.status == PlanStatus::timeout)
+    if (res.status == PlanStatus::kOk) expectValid(cases[k], res, "adversarial case " + std::to_string(k));
+    EXPECT_TRUE(res.status == PlanStatus::kOk || res.status == PlanStatus::kStartInCollision ||
+                res.status == PlanStatus::kInvalidInput || res.status == PlanStatus::kTimeout)
         << k << ": " << toString(res.status) << " " << res.message;
   }
-  EXPECT_EQ(run(cases[0]).status, PlanStatus::ok);
-  EXPECT_EQ(run(cases[3]).status, PlanStatus::ok);
-  EXPECT_EQ(run(cases[4]).status, PlanStatus::start_in_collision);
+  EXPECT_EQ(run(cases[0]).status, PlanStatus::kOk);
+  EXPECT_EQ(run(cases[3]).status, PlanStatus::kOk);
+  EXPECT_EQ(run(cases[4]).status, PlanStatus::kStartInCollision);
 }
 
 TEST(PlannerLoading, UnknownNamesAreClearErrors) {
@@ -247,7 +247,7 @@ TEST(TangentProperty, RandomWorldsNeverGiveACollidingPath) {
     PlanRequest req = randomWorld(worldOptions(rng), rng);
     const PlanResult res = planner->plan(req);
     switch (res.status) {
-      case PlanStatus::ok: {
+      case PlanStatus::kOk: {
         ++ok;
         PathChecker checker(req.polygons);
         auto rep = checker.check(res.path, req.start, req.goal, req.radius);
@@ -255,9 +255,9 @@ TEST(TangentProperty, RandomWorldsNeverGiveACollidingPath) {
         EXPECT_NEAR(res.clearance, rep.clearance, 1e-6) << w;
         break;
       }
-      case PlanStatus::start_in_collision:
-      case PlanStatus::goal_in_collision: ++blocked_ends; break;
-      case PlanStatus::no_path: ++none; break;
+      case PlanStatus::kStartInCollision:
+      case PlanStatus::kGoalInCollision: ++blocked_ends; break;
+      case PlanStatus::kNoPath: ++none; break;
       default: FAIL() << "world " << w << ": unexpected status " << toString(res.status) << " " << res.message;
     }
   }
@@ -279,14 +279,14 @@ TEST(TangentProperty, NeverLongerThanAFineGridAndCompleteWhereTheGridIs) {
     req.time_budget = 10.0;
     const PlanResult t = tangent->plan(req);
     const PlanResult g = grid->plan(req);
-    if (g.status == PlanStatus::ok) {
+    if (g.status == PlanStatus::kOk) {
       // The grid is conservative: where it finds a path, one exists, and the optimum is not longer.
-      ASSERT_EQ(t.status, PlanStatus::ok) << "world " << w << ": grid found a path of " << g.length;
+      ASSERT_EQ(t.status, PlanStatus::kOk) << "world " << w << ": grid found a path of " << g.length;
       expectValid(req, g, "grid world " + std::to_string(w));
       EXPECT_LE(t.length, g.length + 1e-6) << "world " << w;
       ++compared;
     }
-    if (t.status == PlanStatus::ok) expectValid(req, t, "tangent world " + std::to_string(w));
+    if (t.status == PlanStatus::kOk) expectValid(req, t, "tangent world " + std::to_string(w));
   }
   EXPECT_GT(compared, 50);
 }
@@ -303,9 +303,9 @@ TEST(TangentProperty, NeverLongerThanOmpl) {
     req.time_budget = 0.3;
     const PlanResult t = tangent->plan(req);
     const PlanResult s = rrt->plan(req);
-    if (s.status == PlanStatus::ok) {
+    if (s.status == PlanStatus::kOk) {
       expectValid(req, s, "ompl world " + std::to_string(w));
-      ASSERT_EQ(t.status, PlanStatus::ok) << w;
+      ASSERT_EQ(t.status, PlanStatus::kOk) << w;
       EXPECT_LE(t.length, s.length + 1e-6) << "world " << w;
       ++compared;
     }
@@ -353,13 +353,13 @@ TEST(TangentOptimality, ZeroRadiusMatchesBruteForceVisibilityGraph) {
     o.radius = 0.0;
     PlanRequest req = randomWorld(o, rng);
     const PlanResult res = planner->plan(req);
-    if (res.status == PlanStatus::start_in_collision || res.status == PlanStatus::goal_in_collision) continue;
+    if (res.status == PlanStatus::kStartInCollision || res.status == PlanStatus::kGoalInCollision) continue;
     const double best = bruteForceShortest(req);
     if (!std::isfinite(best)) {
-      EXPECT_EQ(res.status, PlanStatus::no_path) << "world " << w;
+      EXPECT_EQ(res.status, PlanStatus::kNoPath) << "world " << w;
       continue;
     }
-    ASSERT_EQ(res.status, PlanStatus::ok) << "world " << w << ": brute force found " << best;
+    ASSERT_EQ(res.status, PlanStatus::kOk) << "world " << w << ": brute force found " << best;
     expectValid(req, res, "r=0 world " + std::to_string(w));
     EXPECT_NEAR(res.length, best, 1e-6) << "world " << w;
     ++compared;
@@ -469,13 +469,13 @@ TEST(TangentOptimality, PositiveRadiusMatchesBruteForceTangentGraph) {
     o.radius = std::uniform_real_distribution<double>(0.05, 0.3)(rng);
     PlanRequest req = randomWorld(o, rng);
     const PlanResult res = planner->plan(req);
-    if (res.status == PlanStatus::start_in_collision || res.status == PlanStatus::goal_in_collision) continue;
+    if (res.status == PlanStatus::kStartInCollision || res.status == PlanStatus::kGoalInCollision) continue;
     const double best = bruteForceDiscShortest(req);
     if (!std::isfinite(best)) {
-      EXPECT_EQ(res.status, PlanStatus::no_path) << "world " << w;
+      EXPECT_EQ(res.status, PlanStatus::kNoPath) << "world " << w;
       continue;
     }
-    ASSERT_EQ(res.status, PlanStatus::ok) << "world " << w << ": brute force found " << best;
+    ASSERT_EQ(res.status, PlanStatus::kOk) << "world " << w << ": brute force found " << best;
     EXPECT_NEAR(res.length, best, 1e-6) << "world " << w;
     ++compared;
   }
@@ -489,7 +489,7 @@ TEST(TangentOptimality, KnownLengthAroundASquare) {
   req.start = Point2(0, 0);
   req.goal = Point2(3, 0);
   const auto res = load(kTangent)->plan(req);
-  ASSERT_EQ(res.status, PlanStatus::ok);
+  ASSERT_EQ(res.status, PlanStatus::kOk);
   EXPECT_NEAR(res.length, 2.0 * std::sqrt(2.0) + 1.0, 1e-9);
 }
 
@@ -505,11 +505,11 @@ TEST(TangentBudget, ATinyBudgetEndsInTimeout) {
   auto planner = load(kTangent);
   req.time_budget = 1e-7;
   const auto fast = planner->plan(req);
-  EXPECT_EQ(fast.status, PlanStatus::timeout) << toString(fast.status);
+  EXPECT_EQ(fast.status, PlanStatus::kTimeout) << toString(fast.status);
   EXPECT_TRUE(fast.path.empty());
   req.time_budget = 10.0;
   const auto full = planner->plan(req);
-  ASSERT_EQ(full.status, PlanStatus::ok);
+  ASSERT_EQ(full.status, PlanStatus::kOk);
   expectValid(req, full, "budget");
 }
 
@@ -526,8 +526,8 @@ TEST(TangentSafeguard, KeepsTheSafetyDistanceWhereThereIsRoom) {
   const auto plain = planner->plan(req);
   req.safety_radius = 0.6;
   const auto safe = planner->plan(req);
-  ASSERT_EQ(plain.status, PlanStatus::ok);
-  ASSERT_EQ(safe.status, PlanStatus::ok);
+  ASSERT_EQ(plain.status, PlanStatus::kOk);
+  ASSERT_EQ(safe.status, PlanStatus::kOk);
   expectValid(req, safe, "safe");
   EXPECT_NEAR(plain.clearance, 0.2, 1e-9);
   EXPECT_NEAR(safe.clearance, 0.6, 1e-6);
@@ -546,7 +546,7 @@ TEST(TangentSafeguard, NarrowGapUsesTheLargestClearanceThatFits) {
   req.radius = 0.2;
   req.safety_radius = 1.6;  // 1.6 and 0.8 do not fit next to the other wall, 0.4 does
   const auto res = load(kTangent)->plan(req);
-  ASSERT_EQ(res.status, PlanStatus::ok);
+  ASSERT_EQ(res.status, PlanStatus::kOk);
   auto rep = expectValid(req, res, "gap");
   EXPECT_LT(res.length, 6.0);  // through the gap
   EXPECT_GE(rep.clearance, 0.2 - 1e-9);

@@ -22,7 +22,7 @@
 
 namespace depth_polygon_nav {
 
-enum class AvoidanceState { idle, following, blocked, replanning, done, failed };
+enum class AvoidanceState { kIdle, kFollowing, kBlocked, kReplanning, kDone, kFailed };
 std::string toString(AvoidanceState s);
 
 struct SupervisorParams {
@@ -42,7 +42,7 @@ struct SupervisorParams {
 
 struct SupervisorOutput {
   VelocityCommand command;
-  AvoidanceState state = AvoidanceState::idle;
+  AvoidanceState state = AvoidanceState::kIdle;
   bool request_replan = false;  ///< true once, when the robot has stopped in front of a blockage
 };
 
@@ -76,7 +76,7 @@ class AvoidanceSupervisor {
   SupervisorParams params_;
   PathFollower follower_;
   Points2 obstacles_;
-  AvoidanceState state_ = AvoidanceState::idle;
+  AvoidanceState state_ = AvoidanceState::kIdle;
   bool new_path_ = false;
   double state_since_ = 0.0;
   double clear_since_ = -1.0;  ///< time the path was first seen clear again; < 0 while blocked

@@ -31,7 +31,7 @@ PlanResult runPlanner(const PlanRequest& request, Search&& search) {
   if (auto bad = rejectEndpoints(request, field)) return *bad;
   PlanResult result;
   if ((request.start - request.goal).norm() <= 1e-12)
-    result.status = PlanStatus::ok;
+    result.status = PlanStatus::kOk;
   else
     search(field, t0, result);
   finishResult(result, field, request.start, t0);

@@ -13,7 +13,7 @@
 
 namespace depth_polygon_nav {
 
-enum class PlanStatus { ok, start_in_collision, goal_in_collision, no_path, invalid_input, timeout };
+enum class PlanStatus { kOk, kStartInCollision, kGoalInCollision, kNoPath, kInvalidInput, kTimeout };
 
 /// "ok", "start_in_collision", ... (the names the tool and the messages use).
 std::string toString(PlanStatus s);
@@ -34,7 +34,7 @@ struct Circle {
 };
 
 struct PlanResult {
-  PlanStatus status = PlanStatus::invalid_input;
+  PlanStatus status = PlanStatus::kInvalidInput;
   Path path;
   double length = 0.0;
   double clearance = 0.0;  ///< smallest distance from the path to any polygon (m)

@@ -62,7 +62,7 @@ class AvoidanceRos {
   double rate_ = 10.0;
   mutable std::mutex mutex_;  // guards supervisor_, state_ and the last command
   std::unique_ptr<AvoidanceSupervisor> supervisor_;
-  AvoidanceState state_ = AvoidanceState::idle;
+  AvoidanceState state_ = AvoidanceState::kIdle;
   StageDiagnostics diagnostics_;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
