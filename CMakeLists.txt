@@ -109,10 +109,15 @@ target_compile_options(depth_polygon_nav_nodelets PRIVATE ${DPN_WARNINGS})
 target_link_libraries(depth_polygon_nav_nodelets PUBLIC depth_polygon_nav_ros)
 
 # Plugins: only PLUGINLIB_EXPORT_CLASS lines; the strategies themselves live in the core.
+# image_transport's plugins are a library of their own: image_transport loads it into every subscriber.
 file(GLOB DPN_PLUGIN_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plugins/*.cpp)
+list(FILTER DPN_PLUGIN_SOURCES EXCLUDE REGEX "/register_image_transport\\.cpp$")
 add_library(depth_polygon_nav_plugins ${DPN_PLUGIN_SOURCES})
 target_compile_options(depth_polygon_nav_plugins PRIVATE ${DPN_WARNINGS})
 target_link_libraries(depth_polygon_nav_plugins PUBLIC depth_polygon_nav_core dpn_catkin)
+add_library(depth_polygon_nav_image_transport ${PROJECT_SOURCE_DIR}/plugins/register_image_transport.cpp)
+target_compile_options(depth_polygon_nav_image_transport PRIVATE ${DPN_WARNINGS})
+target_link_libraries(depth_polygon_nav_image_transport PUBLIC depth_polygon_nav_ros)
 
 # dpn command-line tool: one file per subcommand, each registers itself.
 file(GLOB DPN_TOOL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tools/*.cpp)
@@ -134,7 +139,8 @@ file(GLOB DPN_PY_SCRIPTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/*.py)
 catkin_install_python(PROGRAMS "${DPN_PY_SCRIPTS}" DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS depth_polygon_nav_core depth_polygon_nav_io depth_polygon_nav_sim depth_polygon_nav_ros
-  depth_polygon_nav_sim_ros depth_polygon_nav_nodelets depth_polygon_nav_plugins dpn ${DPN_NODE_TARGETS}
+  depth_polygon_nav_sim_ros depth_polygon_nav_nodelets depth_polygon_nav_plugins depth_polygon_nav_image_transport dpn
+  ${DPN_NODE_TARGETS}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -173,7 +179,7 @@ if(CATKIN_ENABLE_TESTING)
     if(NOT has_main)
       target_link_libraries(${name} ${GTEST_MAIN_LIBRARIES})
     endif()
-    add_dependencies(${name} depth_polygon_nav_plugins depth_polygon_nav_nodelets dpn)
+    add_dependencies(${name} depth_polygon_nav_plugins depth_polygon_nav_image_transport depth_polygon_nav_nodelets dpn)
     # Tests of the command-line tool run the real binary.
     target_compile_definitions(${name} PRIVATE DPN_TOOL="$<TARGET_FILE:dpn>"
       DPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -192,7 +198,8 @@ if(CATKIN_ENABLE_TESTING)
   file(GLOB DPN_ROSTESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/rostest/*.test)
   foreach(t ${DPN_ROSTESTS})
     file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${t})
-    add_rostest(${rel} DEPENDENCIES depth_polygon_nav_nodelets depth_polygon_nav_plugins dpn
+    add_rostest(${rel} DEPENDENCIES depth_polygon_nav_nodelets depth_polygon_nav_plugins
+      depth_polygon_nav_image_transport dpn
       ${DPN_ROSTEST_NODE_TARGETS} ${DPN_NODE_TARGETS})
   endforeach()
 endif()

@@ -56,6 +56,7 @@
 
   <export>
     <nodelet plugin="${prefix}/plugins/nodelet_plugins.xml"/>
+    <image_transport plugin="${prefix}/plugins/image_transport_plugins.xml"/>
     <depth_polygon_nav plugin="${prefix}/plugins/clustering_plugins.xml"/>
     <depth_polygon_nav plugin="${prefix}/plugins/hull_plugins.xml"/>
     <depth_polygon_nav plugin="${prefix}/plugins/planner_plugins.xml"/>

@@ -5,6 +5,8 @@
   <arg name="start_manager" default="true"/>
   <arg name="depth_topic" default="/camera/depth/image_raw"/>
   <arg name="camera_info_topic" default="/camera/depth/camera_info"/>
+  <!-- raw, or compressedDepth (then depth_topic/compressedDepth is read: sensor_msgs/CompressedImage) -->
+  <arg name="depth_transport" default="raw"/>
   <arg name="config" default="$(find depth_polygon_nav)/config/depth_front_end.yaml"/>
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
@@ -12,6 +14,7 @@
   <node pkg="nodelet" type="nodelet" name="head_tf" args="load depth_polygon_nav/HeadTf $(arg manager)" output="screen"/>
   <node pkg="nodelet" type="nodelet" name="depth_to_points" args="load depth_polygon_nav/DepthToPoints $(arg manager)"
         output="screen">
+    <param name="image_transport" value="$(arg depth_transport)"/>
     <remap from="depth/image_raw" to="$(arg depth_topic)"/>
     <remap from="depth/camera_info" to="$(arg camera_info_topic)"/>
   </node>

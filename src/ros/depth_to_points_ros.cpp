@@ -6,6 +6,7 @@
 #include <chrono>
 
 #include "depth_polygon_nav/ViewFootprintStamped.h"
+#include "depth_polygon_nav/common/errors.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
 #include "depth_polygon_nav/ros/ros_parameter_source.hpp"
 
@@ -16,6 +17,7 @@ DepthToPointsRos::DepthToPointsRos(ros::NodeHandle nh, ros::NodeHandle pnh, cons
   pnh_.param<std::string>("world_frame", world_frame_, "world");
   pnh_.param("tf_timeout", tf_timeout_, 0.1);
   queue_size_ = std::max(1, pnh_.param("queue_size", 5));
+  pnh_.param<std::string>("image_transport", transport_, "raw");
 
   // The cfg's names start from what the parameter server says, then every change goes through from().
   const DepthProjectionParams defaults;
@@ -37,18 +39,24 @@ DepthToPointsRos::DepthToPointsRos(ros::NodeHandle nh, ros::NodeHandle pnh, cons
 
 void DepthToPointsRos::start() {
   if (camera_sub_) return;
-  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
-  points_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("obstacle_points", 5);
-  footprint_pub_ = nh_.advertise<ViewFootprintStamped>("view_footprint", 5);
-  outline_pub_ = nh_.advertise<geometry_msgs::PolygonStamped>("view_footprint_outline", 2);
+  // The transport first: an unknown one is a parameter error (the stage does not start), not a crash.
+  // Callbacks wait on mutex_ (held by the caller) until everything below exists.
   it_ = std::make_unique<image_transport::ImageTransport>(nh_);
   pending_ = std::make_unique<ros_conv::TfWaitQueue<Frame>>(
       tf_buffer_, world_frame_, static_cast<size_t>(queue_size_), tf_timeout_,
       [this](const Frame& f, const geometry_msgs::TransformStamped& pose) { projectFrame(*f.first, *f.second, pose); },
       [this](const Frame& f, const std::string& why, bool) { dropFrame(f, why); });
+  try {
+    camera_sub_ = it_->subscribeCamera("depth/image_raw", static_cast<uint32_t>(queue_size_), &DepthToPointsRos::onDepth,
+                                       this, image_transport::TransportHints(transport_, ros::TransportHints(), pnh_));
+  } catch (const image_transport::TransportLoadException& e) {
+    throw ParameterError("image_transport: no image transport '" + transport_ + "' (" + e.what() + ")");
+  }
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
+  points_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("obstacle_points", 5);
+  footprint_pub_ = nh_.advertise<ViewFootprintStamped>("view_footprint", 5);
+  outline_pub_ = nh_.advertise<geometry_msgs::PolygonStamped>("view_footprint_outline", 2);
   timer_ = nh_.createTimer(ros::Duration(0.02), &DepthToPointsRos::onTimer, this);
-  camera_sub_ = it_->subscribeCamera("depth/image_raw", static_cast<uint32_t>(queue_size_), &DepthToPointsRos::onDepth, this,
-                                     image_transport::TransportHints("raw", ros::TransportHints(), pnh_));
 }
 
 DepthProjectionParams DepthToPointsRos::params() const {
