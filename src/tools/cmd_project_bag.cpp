@@ -1,10 +1,13 @@
 // dpn project-bag: the depth front end over a recorded bag, offline. Reads the depth images, camera infos,
 // tf and pan/tilt joint states a robot (or `dpn simulate`) records, puts the head transforms the HeadTf
 // nodelet would broadcast next to the recorded tf, and writes what DepthToPoints would publish:
-// /obstacle_points and /view_footprint, one pair per depth frame, for `dpn world-model --frames`.
+// /obstacle_points and /view_footprint, one pair per depth frame, for `dpn world-model --frames`. Depth frames
+// may be raw (sensor_msgs/Image) or compressedDepth (sensor_msgs/CompressedImage on <depth topic>/compressedDepth),
+// decoded by the same code as the compressedDepth image_transport plugin.
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/JointState.h>
 #include <tf2/buffer_core.h>
@@ -18,6 +21,7 @@
 
 #include "depth_polygon_nav/perception/depth_projection.hpp"
 #include "depth_polygon_nav/io/json_io.hpp"
+#include "depth_polygon_nav/ros/compressed_depth_subscriber.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
 #include "depth_polygon_nav/ros/head_transforms.hpp"
 #include "command.hpp"
@@ -29,7 +33,7 @@ namespace {
 const char* kUsage =
     R"(usage: dpn project-bag --bag IN.bag --out OUT.bag [--first N] [--h-min H] [--h-max H]
                        [--min-range R] [--max-range R] [--depth-topic T] [--info-topic T]
-                       [--world-frame F]
+                       [--world-frame F] [--depth-transport raw|compressedDepth|auto]
 
 Runs the depth front end (HeadTf + DepthToPoints) over a recorded bag offline and writes
 /obstacle_points (PointCloud2, world frame) and /view_footprint for every depth frame whose camera pose
@@ -37,16 +41,29 @@ the recorded tf and joint states give. Prints how many frames were projected and
   --first N        only the first N depth frames (e.g. 6: the thesis's start-up sweep)
   --depth-topic    default /camera/depth/image_raw;  --info-topic  default /camera/depth/camera_info
   --world-frame    default world
+  --depth-transport  raw: Images on the depth topic; compressedDepth: CompressedImages on
+                   <depth topic>/compressedDepth; auto (default): raw if the bag has it, else compressedDepth
 )";
 
+// The topic the depth frames are read from, per --depth-transport.
+std::string depthFramesTopic(const rosbag::Bag& bag, const std::string& depth_topic, const std::string& transport) {
+  const std::string compressed = depth_topic + "/compressedDepth";
+  if (transport == "raw") return depth_topic;
+  if (transport == "compressedDepth") return compressed;
+  if (transport != "auto") throw UsageError("--depth-transport must be raw, compressedDepth or auto");
+  rosbag::View raw(bag, rosbag::TopicQuery(depth_topic));
+  return raw.size() > 0 ? depth_topic : compressed;
+}
+
 int runProjectBag(const Args& args) {
-  std::set<std::string> known{"bag", "out", "first", "depth-topic", "info-topic", "world-frame"};
+  std::set<std::string> known{"bag", "out", "first", "depth-topic", "info-topic", "world-frame", "depth-transport"};
   known.insert(projectionOptions().begin(), projectionOptions().end());
   args.allowOnly(known);
   const std::string in_path = args.str("bag"), out_path = args.str("out");
   const std::string depth_topic = args.str("depth-topic", "/camera/depth/image_raw");
   const std::string info_topic = args.str("info-topic", "/camera/depth/camera_info");
   const std::string world = args.str("world-frame", "world");
+  const std::string transport = args.str("depth-transport", "auto");
   const int first = args.integer("first", 0);
   if (first < 0) throw UsageError("--first must be >= 0 (0: every frame)");
   const DepthProjectionParams params = projectionParams(args);
@@ -91,10 +108,21 @@ int runProjectBag(const Args& args) {
   std::unique_ptr<DepthProjector> projector;
   ProjectionResult result;
   size_t projected = 0, no_info = 0, no_tf = 0, bad = 0, points = 0;
-  for (const rosbag::MessageInstance& m : rosbag::View(in, rosbag::TopicQuery(depth_topic))) {
+  const std::string frames_topic = depthFramesTopic(in, depth_topic, transport);
+  for (const rosbag::MessageInstance& m : rosbag::View(in, rosbag::TopicQuery(frames_topic))) {
     if (first > 0 && projected >= static_cast<size_t>(first)) break;
-    auto image = m.instantiate<sensor_msgs::Image>();
-    if (!image) continue;
+    sensor_msgs::ImageConstPtr image = m.instantiate<sensor_msgs::Image>();
+    if (!image) {
+      const auto compressed = m.instantiate<sensor_msgs::CompressedImage>();
+      if (!compressed) continue;
+      try {
+        image = ros_conv::fromCompressedDepth(*compressed);
+      } catch (const InputError& e) {
+        ++bad;
+        std::cerr << "dpn project-bag: frame at " << compressed->header.stamp << " dropped: " << e.what() << "\n";
+        continue;
+      }
+    }
     const auto info = infos.find(image->header.stamp);
     if (info == infos.end()) {
       ++no_info;
