@@ -98,8 +98,8 @@ TEST(CompressedDepth, RealKinectFrameRoundTripsExactly) {
     CompressedDepthOptions options;
     options.compression = compression;
     const CompressedDepth msg = encodeCompressedDepth(viewOf(mm), options);
-    EXPECT_EQ(msg.format, compression == DepthCompression::kPng ? "16UC1; compressedDepth png"
-                                                               : "16UC1; compressedDepth rvl");
+    EXPECT_EQ(msg.format,
+              compression == DepthCompression::kPng ? "16UC1; compressedDepth png" : "16UC1; compressedDepth rvl");
     EXPECT_LT(msg.data.size(), mm.total() * 2);
     expectSameMillimetres(decodeCompressedDepth(msg.format, msg.data), mm);
   }

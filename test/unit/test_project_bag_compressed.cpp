@@ -46,8 +46,8 @@ class ProjectBagCompressed : public ::testing::Test {
 
   // The frame's pose (camera_pose.txt: the camera body's x y z roll pitch yaw in the world) and its info.
   void writeCommon(rosbag::Bag& bag, int frames) const {
-    const Eigen::Isometry3d pose =
-        poseFromXyzRpy(0.213205, 0.030153, 1.438124, -0.038397, 0.575959, 0.314159) * RobotGeometry::cameraLinkToOptical();
+    const Eigen::Isometry3d pose = poseFromXyzRpy(0.213205, 0.030153, 1.438124, -0.038397, 0.575959, 0.314159) *
+                                   RobotGeometry::cameraLinkToOptical();
     tf2_msgs::TFMessage tf;
     tf.transforms.push_back(ros_conv::toTransformMsg(pose, "world", kFrame, ros::Time(1)));
     bag.write("/tf_static", ros::Time(1), tf);
