@@ -5,7 +5,7 @@
 #include <boost/make_shared.hpp>
 
 #include "depth_polygon_nav/common/errors.hpp"
-#include "depth_polygon_nav/perception/compressed_depth.hpp"
+#include "depth_polygon_nav/ros/conversions.hpp"
 
 namespace depth_polygon_nav {
 
@@ -20,6 +20,16 @@ sensor_msgs::ImagePtr ros_conv::fromCompressedDepth(const sensor_msgs::Compresse
   image->is_bigendian = 0;
   image->data = std::move(decoded.data);
   return image;
+}
+
+sensor_msgs::CompressedImage ros_conv::toCompressedDepth(const sensor_msgs::Image& image,
+                                                         const CompressedDepthOptions& options) {
+  CompressedDepth encoded = encodeCompressedDepth(toDepthView(image), options);
+  sensor_msgs::CompressedImage msg;
+  msg.header = image.header;
+  msg.format = std::move(encoded.format);
+  msg.data = std::move(encoded.data);
+  return msg;
 }
 
 void CompressedDepthSubscriber::internalCallback(const sensor_msgs::CompressedImageConstPtr& msg,

@@ -6,6 +6,8 @@
 #include <boost/make_shared.hpp>
 #include <cstdio>
 
+#include "depth_polygon_nav/ros/compressed_depth_subscriber.hpp"
+
 namespace depth_polygon_nav::ros_conv {
 
 namespace {
@@ -29,7 +31,7 @@ boost::shared_ptr<ros::M_string> latchedConnection(const M& msg) {
 }
 /// Every scheduled message of the run, in time order.
 void recordRun(rosbag::Bag& bag, sim::Simulator& sim, const sim::Script& script, SimMessageFactory& factory,
-               SimBagSummary& summary) {
+               bool compressed_depth, SimBagSummary& summary) {
   auto stampOf = [&](double t) { return ros::Time(script.start_time + t); };
   auto record = [&](const std::string& topic, double t, const auto& msg, bool latched = false) {
     if (latched)
@@ -61,7 +63,13 @@ void recordRun(rosbag::Bag& bag, sim::Simulator& sim, const sim::Script& script,
         break;
       case sim::Stream::kDepth:
         factory.depth(sim, stamp, image, info);
-        record(SimTopics::kDepth, e.time, image);
+        if (compressed_depth) {
+          CompressedDepthOptions lossless;
+          lossless.depth_max = 65.535;  // every 16-bit value is kept (a recorder's default drops beyond 10 m)
+          record(std::string(SimTopics::kDepth) + "/compressedDepth", e.time, toCompressedDepth(image, lossless));
+        } else {
+          record(SimTopics::kDepth, e.time, image);
+        }
         record(SimTopics::kCameraInfo, e.time, info);
         break;
       case sim::Stream::kClock:
@@ -77,6 +85,8 @@ SimBagSummary writeSimulationBag(const sim::Scene& scene, const sim::Script& scr
                                  const std::string& path, const SimBagOptions& options) {
   script.validate();
   const rosbag::CompressionType compression = compressionFrom(options.compression);
+  if (options.depth_format != "raw" && options.depth_format != "compressedDepth")
+    throw InputError("depth format '" + options.depth_format + "' is not raw or compressedDepth");
   config.robot.drive = script.drive;
   sim::Simulator sim(scene, config, script.start, script.start_pan, script.start_tilt);
   SimMessageFactory factory(options.frames);
@@ -88,7 +98,7 @@ SimBagSummary writeSimulationBag(const sim::Scene& scene, const sim::Script& scr
   bag.open(partial, rosbag::bagmode::Write);
   bag.setCompression(compression);
   try {
-    recordRun(bag, sim, script, factory, summary);
+    recordRun(bag, sim, script, factory, options.depth_format == "compressedDepth", summary);
   } catch (...) {
     bag.close();
     std::remove(partial.c_str());

@@ -11,7 +11,7 @@ namespace {
 
 int runSimulate(const Args& args) {
   args.allowOnly({"scene", "script", "out", "seed", "ground-truth", "ground-truth-time", "ground-truth-every",
-                  "h-min", "h-max", "compression", "quiet"});
+                  "h-min", "h-max", "compression", "depth-format", "quiet"});
   const sim::Scene scene = io::loadScene(args.str("scene"));
   const sim::Script script = io::loadScript(args.str("script"));
   const std::string out = args.str("out");
@@ -21,6 +21,9 @@ int runSimulate(const Args& args) {
   config.seed = static_cast<uint64_t>(seed);
   ros_conv::SimBagOptions options;
   options.compression = args.str("compression", "lz4");
+  options.depth_format = args.str("depth-format", "raw");
+  if (options.depth_format != "raw" && options.depth_format != "compressedDepth")
+    throw UsageError("--depth-format must be raw or compressedDepth");
   sim::GroundTruthParams band;
   band.h_min = args.num("h-min", band.h_min);
   band.h_max = args.num("h-max", band.h_max);
@@ -60,6 +63,8 @@ DPN_COMMAND_WITH_FLAGS("simulate", "simulate a scripted run in a scene and write
                        "                          for scenes with moving obstacles; run time t is stamp - start_time\n"
                        "  --h-min M --h-max M     height band of the ground truth (0.05, 1.5)\n"
                        "  --compression C         none | lz4 | bz2 (lz4)\n"
+                       "  --depth-format F        raw | compressedDepth (raw); compressedDepth writes lossless\n"
+                       "                          PNG frames on /camera/depth/image_raw/compressedDepth\n"
                        "  --quiet                 print nothing\n",
                        runSimulate, {"quiet"});
 

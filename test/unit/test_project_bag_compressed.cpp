@@ -163,3 +163,30 @@ TEST_F(ProjectBagCompressed, DepthTransportChoosesTheTopic) {
   EXPECT_EQ(stampsOf("--depth-transport compressedDepth"), std::vector<double>{2.0});
   EXPECT_EQ(projectBag("both.bag", "out.bag", "--depth-transport jpeg").exit_code, 2);
 }
+
+TEST_F(ProjectBagCompressed, SimulatedCompressedDepthBagProjectsLikeTheRawOne) {
+  const std::string sim = std::string(DPN_TOOL) +
+                          " simulate --scene ../config/scenes/thesis_room.yaml"
+                          " --script ../config/scripts/thesis_sweep.yaml --quiet --out ";
+  ASSERT_EQ(tools::runCommand(sim + path("raw_sim.bag")).exit_code, 0);
+  const auto r = tools::runCommand(sim + path("cd_sim.bag") + " --depth-format compressedDepth");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  {
+    rosbag::Bag bag(path("cd_sim.bag"), rosbag::bagmode::Read);
+    EXPECT_EQ(rosbag::View(bag, rosbag::TopicQuery(kRawTopic)).size(), 0u);
+    EXPECT_GT(rosbag::View(bag, rosbag::TopicQuery(kCompressedTopic)).size(), 6u);
+  }
+  ASSERT_EQ(projectBag("raw_sim.bag", "raw_sim_points.bag", "--first 6").exit_code, 0);
+  ASSERT_EQ(projectBag("cd_sim.bag", "cd_sim_points.bag", "--first 6").exit_code, 0);
+  const auto raw = clouds(path("raw_sim_points.bag")), cd = clouds(path("cd_sim_points.bag"));
+  ASSERT_EQ(raw.size(), 6u);
+  ASSERT_EQ(cd.size(), 6u);
+  size_t points = 0;
+  for (const auto& [stamp, cloud] : raw) {
+    ASSERT_TRUE(cd.count(stamp));
+    EXPECT_TRUE(cloud->data == cd.at(stamp)->data) << stamp;
+    points += cloud->width * cloud->height;
+  }
+  EXPECT_GT(points, 1000u);
+  EXPECT_EQ(tools::runCommand(sim + path("x.bag") + " --depth-format jpeg").exit_code, 2);
+}

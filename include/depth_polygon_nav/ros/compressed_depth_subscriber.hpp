@@ -10,11 +10,16 @@
 
 #include <string>
 
+#include "depth_polygon_nav/perception/compressed_depth.hpp"
+
 namespace depth_polygon_nav {
 
 namespace ros_conv {
 /// Decodes a compressedDepth message into a depth image with its header; throws InputError.
 sensor_msgs::ImagePtr fromCompressedDepth(const sensor_msgs::CompressedImage& msg);
+/// Encodes a 16UC1/mono16/32FC1 depth image as compressedDepth (recorded bags, tests); throws InputError.
+sensor_msgs::CompressedImage toCompressedDepth(const sensor_msgs::Image& image,
+                                               const CompressedDepthOptions& options = {});
 }  // namespace ros_conv
 
 class CompressedDepthSubscriber : public image_transport::SimpleSubscriberPlugin<sensor_msgs::CompressedImage> {

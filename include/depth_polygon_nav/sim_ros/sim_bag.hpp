@@ -12,6 +12,9 @@ namespace depth_polygon_nav::ros_conv {
 
 struct SimBagOptions {
   std::string compression = "lz4";  ///< none | lz4 | bz2
+  /// raw: sensor_msgs/Image on /camera/depth/image_raw; compressedDepth: sensor_msgs/CompressedImage (PNG,
+  /// lossless) on /camera/depth/image_raw/compressedDepth, as a robot recording that transport writes.
+  std::string depth_format = "raw";
   SimFrames frames;
 };
 
