@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include "depth_polygon_nav/ros/compressed_depth_subscriber.hpp"
+
 namespace depth_polygon_nav::ros_conv {
 
 namespace {
@@ -63,7 +65,13 @@ void recordRun(rosbag::Bag& bag, sim::Simulator& sim, const sim::Script& script,
         break;
       case sim::Stream::kDepth:
         factory.depth(sim, stamp, image, info);
-        record(SimTopics::kDepth, e.time, image);
+        if (options.depth_format == "compressedDepth") {
+          CompressedDepthOptions lossless;
+          lossless.depth_max = 65.535;  // every 16-bit value is kept (a recorder's default drops beyond 10 m)
+          record(std::string(SimTopics::kDepth) + "/compressedDepth", e.time, toCompressedDepth(image, lossless));
+        } else {
+          record(SimTopics::kDepth, e.time, image);
+        }
         record(SimTopics::kCameraInfo, e.time, info);
         if (options.on_depth) {
           mm.resize(image.data.size() / 2);
@@ -84,6 +92,8 @@ SimBagSummary writeSimulationBag(const sim::Scene& scene, const sim::Script& scr
                                  const std::string& path, const SimBagOptions& options) {
   script.validate();
   const rosbag::CompressionType compression = compressionFrom(options.compression);
+  if (options.depth_format != "raw" && options.depth_format != "compressedDepth")
+    throw InputError("depth format '" + options.depth_format + "' is not raw or compressedDepth");
   config.robot.drive = script.drive;
   sim::Simulator sim(scene, config, script.start, script.start_pan, script.start_tilt);
   SimMessageFactory factory(options.frames);

@@ -28,7 +28,7 @@ sim::FakenectState kinectState(double tilt) {
 
 int runSimulate(const Args& args) {
   args.allowOnly({"scene", "script", "out", "seed", "ground-truth", "ground-truth-time", "ground-truth-every",
-                  "h-min", "h-max", "compression", "fakenect", "quiet"});
+                  "h-min", "h-max", "compression", "depth-format", "fakenect", "quiet"});
   const sim::Scene scene = io::loadScene(args.str("scene"));
   const sim::Script script = io::loadScript(args.str("script"));
   const std::string out = args.str("out");
@@ -38,6 +38,9 @@ int runSimulate(const Args& args) {
   config.seed = static_cast<uint64_t>(seed);
   ros_conv::SimBagOptions options;
   options.compression = args.str("compression", "lz4");
+  options.depth_format = args.str("depth-format", "raw");
+  if (options.depth_format != "raw" && options.depth_format != "compressedDepth")
+    throw UsageError("--depth-format must be raw or compressedDepth");
   sim::GroundTruthParams band;
   band.h_min = args.num("h-min", band.h_min);
   band.h_max = args.num("h-max", band.h_max);
@@ -92,6 +95,8 @@ DPN_COMMAND_WITH_FLAGS("simulate", "simulate a scripted run in a scene and write
                        "  --fakenect DIR          also the depth frames as a fakenect recording (11-bit disparity\n"
                        "                          dumps, INDEX.txt, accelerometer dumps, no registration data),\n"
                        "                          for `fakenect DIR roslaunch depth_polygon_nav kinect.launch`\n"
+                       "  --depth-format F        raw | compressedDepth (raw); compressedDepth writes lossless\n"
+                       "                          PNG frames on /camera/depth/image_raw/compressedDepth\n"
                        "  --quiet                 print nothing\n",
                        runSimulate, {"quiet"});
 

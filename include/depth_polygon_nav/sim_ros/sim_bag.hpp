@@ -15,6 +15,9 @@ namespace depth_polygon_nav::ros_conv {
 
 struct SimBagOptions {
   std::string compression = "lz4";  ///< none | lz4 | bz2
+  /// raw: sensor_msgs/Image on /camera/depth/image_raw; compressedDepth: sensor_msgs/CompressedImage (PNG,
+  /// lossless) on /camera/depth/image_raw/compressedDepth, as a robot recording that transport writes.
+  std::string depth_format = "raw";
   SimFrames frames;
   /// Called with every depth frame written (ROS time in s, 16UC1 mm row-major), e.g. to record it elsewhere.
   std::function<void(double stamp, const sim::Simulator& sim, const std::vector<uint16_t>& mm)> on_depth;
