@@ -205,6 +205,10 @@ if(CATKIN_ENABLE_TESTING)
     list(APPEND DPN_ROSTEST_NODE_TARGETS ${name})
   endforeach()
 
+  # Every launch file resolves: its packages, node types, included files and args (record/replay need bag:=).
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch USE_TEST_DEPENDENCIES IGNORE_UNSET_ARGS)
+
   file(GLOB DPN_ROSTESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/rostest/*.test)
   foreach(t ${DPN_ROSTESTS})
     file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${t})

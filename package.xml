@@ -52,6 +52,7 @@
   <exec_depend>diagnostic_aggregator</exec_depend>
   <exec_depend>rostopic</exec_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>depth_image_proc</test_depend>

@@ -4,7 +4,7 @@
 # A bad value here is refused: /diagnostics says ERROR naming it and no cmd_vel is published.
 rate: 10.0                  # Hz of cmd_vel
 expected_rate: 0.0          # Hz of obstacle_points for /diagnostics (0: reported, not judged)
-world_frame: world
+# fixed_frame: the launch files\' fixed_frame arg (default odom, REP-105)
 robot_frame: base_footprint
 # Path follower (pure pursuit on the path's arc length)
 lookahead: 0.4              # m

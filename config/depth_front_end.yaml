@@ -1,6 +1,6 @@
 # DepthToPoints: depth image -> obstacle points (thesis 3.1.1-3.1.3).
 depth_to_points:
-  world_frame: world
+  # fixed_frame: the launch files\' fixed_frame arg (default odom, REP-105)
   min_range: 0.5      # m, the Kinect measures nothing nearer
   max_range: 3.5      # m, beyond this its depth is too coarse to keep (thesis 3.1.3)
   h_min: 0.05         # m, lower edge of the robot's height band (floor below)

@@ -4,7 +4,7 @@
 # a changed sensor model starts the grids afresh. Size and resolution are load-time only. A bad value here
 # is refused: /diagnostics says ERROR naming it and nothing is fused.
 grid_fusion:
-  world_frame: world
+  # fixed_frame: the launch files\' fixed_frame arg (default odom, REP-105)
   tf_timeout: 0.1          # s after a scan's stamp to wait for the laser pose; then the scan is dropped
   queue_size: 10           # scans waiting for their pose at most (and the subscriber queues)
   expected_rate: 0.0       # Hz of scans for /diagnostics (0: reported, not judged)

@@ -6,7 +6,7 @@ world_model:
   resolution: 0.01       # m, dedup grid; one point per cell; 0 keeps every point
   window_radius: 10.0    # m around the robot; 0 keeps points at any distance
   max_points: 200000     # beyond it the points farthest from the robot are dropped
-  world_frame: world
+  # fixed_frame: the launch files\' fixed_frame arg (default odom, REP-105)
   robot_frame: base_footprint
   tf_timeout: 0.05       # s a cloud waits (queued) for world -> robot at its stamp; then the last known position
   publish_rate: 0.0      # Hz; 0 publishes world_points after every update that changed it

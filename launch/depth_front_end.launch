@@ -3,6 +3,7 @@
        Give `manager` to load into an existing manager instead of starting one. -->
   <arg name="manager" default="dpn_manager"/>
   <arg name="start_manager" default="true"/>
+  <arg name="fixed_frame" default="odom" doc="REP-105 frame of the obstacle memory, polygons, grids and control"/>
   <arg name="depth_topic" default="/camera/depth/image_raw"/>
   <arg name="camera_info_topic" default="/camera/depth/camera_info"/>
   <!-- raw, or compressedDepth (then depth_topic/compressedDepth is read: sensor_msgs/CompressedImage) -->
@@ -14,6 +15,7 @@
   <node pkg="nodelet" type="nodelet" name="head_tf" args="load depth_polygon_nav/HeadTf $(arg manager)" output="screen"/>
   <node pkg="nodelet" type="nodelet" name="depth_to_points" args="load depth_polygon_nav/DepthToPoints $(arg manager)"
         output="screen">
+    <param name="fixed_frame" value="$(arg fixed_frame)"/>
     <param name="image_transport" value="$(arg depth_transport)"/>
     <remap from="depth/image_raw" to="$(arg depth_topic)"/>
     <remap from="depth/camera_info" to="$(arg camera_info_topic)"/>

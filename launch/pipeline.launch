@@ -3,9 +3,12 @@
        On the robot: roslaunch depth_polygon_nav pipeline.launch (the Kinect driver and localization run
        alongside). For recorded data use replay.launch. -->
   <arg name="manager" default="dpn_manager"/>
+  <arg name="fixed_frame" default="odom"
+       doc="REP-105 frame of the obstacle memory, polygons, grids and control; goals may come in any frame tf knows"/>
   <arg name="mode" default="FRA" doc="world model: FRA (forget what is seen anew) or AWR (add only)"/>
   <arg name="depth_topic" default="/camera/depth/image_raw"/>
   <arg name="camera_info_topic" default="/camera/depth/camera_info"/>
+  <arg name="depth_transport" default="raw" doc="raw, or compressedDepth (reads depth_topic/compressedDepth)"/>
   <arg name="planner" default="true"/>
   <arg name="avoidance" default="false" doc="drive the plan: Avoidance nodelet on cmd_vel (thesis 4.4.5)"/>
   <arg name="fusion" default="true" doc="grid fusion of Kinect and laser, virtual scan (thesis 5.2)"/>
@@ -17,16 +20,20 @@
   <include file="$(find depth_polygon_nav)/launch/depth_front_end.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="start_manager" value="false"/>
+    <arg name="fixed_frame" value="$(arg fixed_frame)"/>
     <arg name="depth_topic" value="$(arg depth_topic)"/>
     <arg name="camera_info_topic" value="$(arg camera_info_topic)"/>
+    <arg name="depth_transport" value="$(arg depth_transport)"/>
   </include>
   <include if="$(arg fusion)" file="$(find depth_polygon_nav)/launch/grid_fusion.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="start_manager" value="false"/>
+    <arg name="fixed_frame" value="$(arg fixed_frame)"/>
   </include>
   <include file="$(find depth_polygon_nav)/launch/world_model.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="start_manager" value="false"/>
+    <arg name="fixed_frame" value="$(arg fixed_frame)"/>
     <arg name="mode" value="$(arg mode)"/>
   </include>
   <include if="$(arg planner)" file="$(find depth_polygon_nav)/launch/planner.launch">
@@ -36,6 +43,7 @@
   <include if="$(arg avoidance)" file="$(find depth_polygon_nav)/launch/avoidance.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="start_manager" value="false"/>
+    <arg name="fixed_frame" value="$(arg fixed_frame)"/>
   </include>
   <node if="$(arg diagnostics)" pkg="diagnostic_aggregator" type="aggregator_node" name="diagnostic_aggregator">
     <rosparam command="load" file="$(find depth_polygon_nav)/config/diagnostics.yaml"/>

@@ -8,15 +8,19 @@
   <arg name="mode" default="FRA"/>
   <arg name="planner" default="true"/>
   <arg name="avoidance" default="false"/>
+  <arg name="fixed_frame" default="odom"/>
+  <arg name="depth_transport" default="raw" doc="raw, or compressedDepth when the bag carries that"/>
 
   <param name="use_sim_time" value="true"/>
   <include file="$(find depth_polygon_nav)/launch/pipeline.launch">
     <arg name="mode" value="$(arg mode)"/>
     <arg name="planner" value="$(arg planner)"/>
     <arg name="avoidance" value="$(arg avoidance)"/>
+    <arg name="fixed_frame" value="$(arg fixed_frame)"/>
+    <arg name="depth_transport" value="$(arg depth_transport)"/>
   </include>
   <node pkg="rosbag" type="play" name="player" output="screen"
         args="--clock --delay=$(arg delay) --rate=$(arg rate) $(arg bag)"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
-        args="-d $(find depth_polygon_nav)/rviz/depth_polygon_nav.rviz"/>
+        args="-d $(find depth_polygon_nav)/rviz/depth_polygon_nav.rviz -f $(arg fixed_frame)"/>
 </launch>

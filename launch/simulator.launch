@@ -10,6 +10,8 @@
   <arg name="real_time_factor" default="1.0"/>
   <arg name="depth_rate" default="10.0"/>
   <arg name="seed" default="1"/>
+  <arg name="odom_scale_error" default="0.0" doc="odometry drift: extra metres per metre driven"/>
+  <arg name="odom_yaw_drift" default="0.0" doc="odometry drift: rad per metre driven (map -> odom corrects it)"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="depth_polygon_nav" type="scene_simulator" name="scene_simulator" output="screen" required="true">
     <param name="scene" value="$(arg scene)"/>
@@ -21,5 +23,7 @@
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="depth_rate" value="$(arg depth_rate)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="odom_scale_error" value="$(arg odom_scale_error)"/>
+    <param name="odom_yaw_drift" value="$(arg odom_yaw_drift)"/>
   </node>
 </launch>

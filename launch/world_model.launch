@@ -1,9 +1,10 @@
 <!-- The world model (FRA/AWR point store) and the polygonizer in one nodelet manager.
-     in:  obstacle_points + view_footprint (from DepthToPoints), tf world -> base_footprint
+     in:  obstacle_points + view_footprint (from DepthToPoints), tf fixed_frame (odom) -> base_footprint
      out: world_points, polygons, polygon_markers -->
 <launch>
   <arg name="manager" default="dpn_manager"/>
   <arg name="start_manager" default="true" doc="false: load into an already running manager"/>
+  <arg name="fixed_frame" default="odom" doc="REP-105 frame of the obstacle memory, polygons, grids and control"/>
   <arg name="mode" default="FRA" doc="FRA or AWR"/>
   <arg name="config" default="$(find depth_polygon_nav)/config/world_model.yaml"/>
 
@@ -13,6 +14,7 @@
   <rosparam command="load" file="$(arg config)"/>
   <node pkg="nodelet" type="nodelet" name="world_model" output="screen"
         args="load depth_polygon_nav/WorldModel $(arg manager)">
+    <param name="fixed_frame" value="$(arg fixed_frame)"/>
     <param name="mode" value="$(arg mode)"/>
   </node>
   <node pkg="nodelet" type="nodelet" name="polygonizer" output="screen"

@@ -1,7 +1,8 @@
 // scene_simulator: the simulated robot live. Drives from cmd_vel (geometry_msgs/Twist, differential or
 // holonomic), turns the head from ptu/cmd (sensor_msgs/JointState with ptu_pan / ptu_tilt positions, rad,
 // reported tilt), moves the scene's obstacles, and publishes what `dpn simulate` writes into bags:
-//   /clock (when ~publish_clock), /tf world->base_footprint, /tf_static base_link->laser, joint_states,
+//   /clock (when ~publish_clock), /tf map->odom->base_footprint (odometry drifting by ~odom_scale_error and
+//   ~odom_yaw_drift rad/m, corrected by map->odom), /tf_static base_link->laser, joint_states,
 //   camera/depth/image_raw + camera/depth/camera_info (rendered only while someone listens), scan,
 //   ~ground_truth (ObstaclePolygonArray of footprints in the height band), ~collision (std_msgs/Bool, latched,
 //   on change: true while the robot touches an obstacle; with ~stop_at_obstacles (default) it stops there, as
@@ -35,12 +36,15 @@ class SceneSimulatorNode {
     cfg.robot.drive = sim::driveModeFromString(pnh_.param<std::string>("drive", "differential"));
     cfg.seed = static_cast<uint64_t>(std::max(0, pnh_.param("seed", 1)));
     cfg.stop_at_obstacles = pnh_.param("stop_at_obstacles", true);
+    cfg.odometry.scale_error = pnh_.param("odom_scale_error", 0.0);
+    cfg.odometry.yaw_drift = pnh_.param("odom_yaw_drift", 0.0);
     sim::Pose2 start{pnh_.param("start_x", 0.0), pnh_.param("start_y", 0.0), pnh_.param("start_yaw", 0.0)};
     const double pan = pnh_.param("pan", 0.0), tilt = pnh_.param("tilt", 25.0 * M_PI / 180.0);
     sim_ = std::make_unique<sim::Simulator>(io::loadScene(scene_path), cfg, start, pan, tilt);
 
     ros_conv::SimFrames f;
-    pnh_.param<std::string>("world_frame", f.world, f.world);
+    pnh_.param<std::string>("map_frame", f.map, f.map);
+    pnh_.param<std::string>("odom_frame", f.odom, f.odom);
     pnh_.param<std::string>("footprint_frame", f.base_footprint, f.base_footprint);
     pnh_.param<std::string>("base_frame", f.base_link, f.base_link);
     pnh_.param<std::string>("laser_frame", f.laser, f.laser);
@@ -149,7 +153,7 @@ class SceneSimulatorNode {
     for (const auto& f : sim::groundTruth(sim_->scene(), time)) polys.push_back(f.polygon);
     std_msgs::Header h;
     h.stamp = t;
-    h.frame_id = factory_.frames().world;
+    h.frame_id = factory_.frames().map;  // the scene's frame
     truth_pub_.publish(ros_conv::toMsg(polys, h));
   }
 

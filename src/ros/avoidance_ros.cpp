@@ -14,7 +14,7 @@ namespace depth_polygon_nav {
 
 AvoidanceRos::AvoidanceRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
     : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)) {
-  pnh_.param<std::string>("world_frame", world_frame_, "world");
+  pnh_.param<std::string>("fixed_frame", fixed_frame_, "odom");
   pnh_.param<std::string>("robot_frame", robot_frame_, "base_footprint");
 
   // The cfg's names start from what the parameter server says, then every change goes through from().
@@ -79,8 +79,8 @@ AvoidanceState AvoidanceRos::state() const {
 }
 
 bool AvoidanceRos::inWorld(const std_msgs::Header& h, const char* what) {
-  if (h.frame_id == world_frame_) return true;
-  const std::string why = std::string(what) + " in frame '" + h.frame_id + "', expected '" + world_frame_ + "'";
+  if (h.frame_id == fixed_frame_) return true;
+  const std::string why = std::string(what) + " in frame '" + h.frame_id + "', expected '" + fixed_frame_ + "'";
   diagnostics_.droppedBadInput(why);
   ROS_WARN_THROTTLE(5.0, "%s: ignoring %s", name_.c_str(), why.c_str());
   return false;
@@ -120,14 +120,14 @@ void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
 std::optional<PlanarPose> AvoidanceRos::robotPose() {
   // The latest pose tf has, without waiting: a control step never blocks a manager thread.
   std::string why;
-  if (!tf_buffer_.canTransform(world_frame_, robot_frame_, ros::Time(0), &why)) {
+  if (!tf_buffer_.canTransform(fixed_frame_, robot_frame_, ros::Time(0), &why)) {
     diagnostics_.droppedTf(why);
-    ROS_WARN_THROTTLE(5.0, "%s: no transform %s -> %s (%s); stopping", name_.c_str(), world_frame_.c_str(),
+    ROS_WARN_THROTTLE(5.0, "%s: no transform %s -> %s (%s); stopping", name_.c_str(), fixed_frame_.c_str(),
                       robot_frame_.c_str(), why.c_str());
     return std::nullopt;
   }
   try {
-    const auto t = tf_buffer_.lookupTransform(world_frame_, robot_frame_, ros::Time(0));
+    const auto t = tf_buffer_.lookupTransform(fixed_frame_, robot_frame_, ros::Time(0));
     PlanarPose p;
     p.position = Point2(t.transform.translation.x, t.transform.translation.y);
     p.yaw = tf2::getYaw(t.transform.rotation);

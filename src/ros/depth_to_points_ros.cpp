@@ -14,7 +14,7 @@ namespace depth_polygon_nav {
 
 DepthToPointsRos::DepthToPointsRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
     : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)) {
-  pnh_.param<std::string>("world_frame", world_frame_, "world");
+  pnh_.param<std::string>("fixed_frame", fixed_frame_, "odom");
   pnh_.param("tf_timeout", tf_timeout_, 0.1);
   queue_size_ = std::max(1, pnh_.param("queue_size", 5));
   pnh_.param<std::string>("image_transport", transport_, "raw");
@@ -43,7 +43,7 @@ void DepthToPointsRos::start() {
   // Callbacks wait on mutex_ (held by the caller) until everything below exists.
   it_ = std::make_unique<image_transport::ImageTransport>(nh_);
   pending_ = std::make_unique<ros_conv::TfWaitQueue<Frame>>(
-      tf_buffer_, world_frame_, static_cast<size_t>(queue_size_), tf_timeout_,
+      tf_buffer_, fixed_frame_, static_cast<size_t>(queue_size_), tf_timeout_,
       [this](const Frame& f, const geometry_msgs::TransformStamped& pose) { projectFrame(*f.first, *f.second, pose); },
       [this](const Frame& f, const std::string& why, bool) { dropFrame(f, why); });
   try {
@@ -88,7 +88,7 @@ void DepthToPointsRos::dropFrame(const Frame& f, const std::string& why) {
   diagnostics_.droppedTf(why);
   const auto counts = diagnostics_.counts();
   ROS_WARN_THROTTLE(5.0, "%s: no transform %s <- %s at %.3f, frame dropped (%lu of %lu so far): %s", name_.c_str(),
-                    world_frame_.c_str(), f.first->header.frame_id.c_str(), f.first->header.stamp.toSec(),
+                    fixed_frame_.c_str(), f.first->header.frame_id.c_str(), f.first->header.stamp.toSec(),
                     static_cast<unsigned long>(counts.dropped_tf), static_cast<unsigned long>(counts.received),
                     why.c_str());
 }
@@ -106,7 +106,7 @@ void DepthToPointsRos::projectFrame(const sensor_msgs::Image& image, const senso
     }
     std_msgs::Header header;
     header.stamp = image.header.stamp;
-    header.frame_id = world_frame_;
+    header.frame_id = fixed_frame_;
     points_pub_.publish(ros_conv::toCloud(result.points, header));
     footprint_pub_.publish(ros_conv::toMsg(result.footprint, header));
     if (outline_pub_.getNumSubscribers() > 0) publishOutline(result.footprint, header);

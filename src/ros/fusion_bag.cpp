@@ -120,7 +120,7 @@ FusionBagSummary fuseBag(const std::string& path, const FusionBagOptions& option
       double pan, tilt;
       geometry_msgs::TransformStamped world_footprint;
       try {
-        world_footprint = poses.tf->lookupTransform(options.world_frame, options.footprint_frame, image->header.stamp);
+        world_footprint = poses.tf->lookupTransform(options.fixed_frame, options.footprint_frame, image->header.stamp);
       } catch (const tf2::TransformException&) {
         ++summary.dropped_depth;
         continue;
@@ -145,7 +145,7 @@ FusionBagSummary fuseBag(const std::string& path, const FusionBagOptions& option
       summary.laser_frame = msg->header.frame_id;
       geometry_msgs::TransformStamped pose;
       try {
-        pose = poses.tf->lookupTransform(options.world_frame, msg->header.frame_id, msg->header.stamp);
+        pose = poses.tf->lookupTransform(options.fixed_frame, msg->header.frame_id, msg->header.stamp);
       } catch (const tf2::TransformException&) {
         ++summary.dropped_scans;
         continue;

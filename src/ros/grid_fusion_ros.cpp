@@ -63,7 +63,7 @@ bool sameGrid(const GridFusionParams& a, const GridFusionParams& b) {
 
 GridFusionRos::GridFusionRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
     : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)) {
-  pnh_.param<std::string>("world_frame", world_frame_, "world");
+  pnh_.param<std::string>("fixed_frame", fixed_frame_, "odom");
   pnh_.param("tf_timeout", tf_timeout_, 0.1);
   queue_size_ = std::max(1, pnh_.param("queue_size", 10));
 
@@ -109,7 +109,7 @@ void GridFusionRos::start() {
   const auto queue = static_cast<uint32_t>(queue_size_);
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
   pending_ = std::make_unique<ros_conv::TfWaitQueue<sensor_msgs::LaserScanConstPtr>>(
-      tf_buffer_, world_frame_, static_cast<size_t>(queue_size_), tf_timeout_,
+      tf_buffer_, fixed_frame_, static_cast<size_t>(queue_size_), tf_timeout_,
       [this](const sensor_msgs::LaserScanConstPtr& m, const geometry_msgs::TransformStamped& pose) {
         fuseScan(*m, pose);
       },
@@ -140,13 +140,13 @@ void GridFusionRos::onKinect(const sensor_msgs::PointCloud2ConstPtr& cloud,
                              const ViewFootprintStamped::ConstPtr& footprint) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++frames_;
-  if (cloud->header.frame_id != world_frame_ || footprint->header.frame_id != world_frame_) {
+  if (cloud->header.frame_id != fixed_frame_ || footprint->header.frame_id != fixed_frame_) {
     ++dropped_frames_;
-    diagnostics_.droppedBadInput("Kinect frame in '" + cloud->header.frame_id + "', not world_frame '" +
-                                 world_frame_ + "'");
-    ROS_ERROR_THROTTLE(5.0, "%s: obstacle points in '%s' and footprint in '%s', not world_frame '%s': "
+    diagnostics_.droppedBadInput("Kinect frame in '" + cloud->header.frame_id + "', not fixed_frame '" +
+                                 fixed_frame_ + "'");
+    ROS_ERROR_THROTTLE(5.0, "%s: obstacle points in '%s' and footprint in '%s', not fixed_frame '%s': "
                        "frame dropped (%zu of %zu so far)", name_.c_str(), cloud->header.frame_id.c_str(),
-                       footprint->header.frame_id.c_str(), world_frame_.c_str(), dropped_frames_, frames_);
+                       footprint->header.frame_id.c_str(), fixed_frame_.c_str(), dropped_frames_, frames_);
     return;
   }
   try {
@@ -173,7 +173,7 @@ void GridFusionRos::dropScan(const sensor_msgs::LaserScanConstPtr& msg, const st
   diagnostics_.droppedTf(why);
   const auto counts = diagnostics_.counts();
   ROS_WARN_THROTTLE(5.0, "%s: scan %s <- %s at %.3f dropped (%lu of %lu so far): %s", name_.c_str(),
-                    world_frame_.c_str(), msg->header.frame_id.c_str(), msg->header.stamp.toSec(),
+                    fixed_frame_.c_str(), msg->header.frame_id.c_str(), msg->header.stamp.toSec(),
                     static_cast<unsigned long>(counts.dropped_tf), static_cast<unsigned long>(counts.received),
                     why.c_str());
 }
@@ -215,7 +215,7 @@ void GridFusionRos::publishGrids(const ros::Time& stamp) {
   last_grid_ = stamp;
   std_msgs::Header header;
   header.stamp = stamp;
-  header.frame_id = world_frame_;
+  header.frame_id = fixed_frame_;
   if (fused_pub_.getNumSubscribers() > 0) {
     ros_conv::toMsg(fusion_->fusedWindow(), fusion_->fused(), header, grid_msg_);
     fused_pub_.publish(grid_msg_);

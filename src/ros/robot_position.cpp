@@ -8,9 +8,9 @@ namespace depth_polygon_nav {
 Point2 RobotPosition::at(const ros::Time& stamp, bool* known) {
   std::string error;
   // canTransform without a timeout answers from the buffer as it is; lookupTransform then cannot wait either.
-  if (tf_.canTransform(world_frame_, robot_frame_, stamp, &error)) {
+  if (tf_.canTransform(fixed_frame_, robot_frame_, stamp, &error)) {
     try {
-      const auto t = tf_.lookupTransform(world_frame_, robot_frame_, stamp);
+      const auto t = tf_.lookupTransform(fixed_frame_, robot_frame_, stamp);
       last_ = Point2(t.transform.translation.x, t.transform.translation.y);
       if (known) *known = true;
       return last_;
@@ -19,7 +19,7 @@ Point2 RobotPosition::at(const ros::Time& stamp, bool* known) {
     }
   }
   ROS_WARN_THROTTLE(5.0, "no transform %s -> %s at %.3f (%s); keeping the last robot position (%.2f, %.2f)",
-                    world_frame_.c_str(), robot_frame_.c_str(), stamp.toSec(), error.c_str(), last_.x(), last_.y());
+                    fixed_frame_.c_str(), robot_frame_.c_str(), stamp.toSec(), error.c_str(), last_.x(), last_.y());
   if (known) *known = false;
   return last_;
 }

@@ -11,7 +11,7 @@ namespace depth_polygon_nav {
 
 WorldModelRos::WorldModelRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
     : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)) {
-  pnh_.param<std::string>("world_frame", world_frame_, "world");
+  pnh_.param<std::string>("fixed_frame", fixed_frame_, "odom");
   pnh_.param<std::string>("robot_frame", robot_frame_, "base_footprint");
   pnh_.param("tf_timeout", tf_timeout_, 0.05);
   pnh_.param("publish_rate", publish_rate_, 0.0);
@@ -58,17 +58,17 @@ void WorldModelRos::applyParameters(const ParameterSource& source) {
     model_ = std::make_unique<WorldModel>(next);
   }
   ROS_INFO("%s: mode %s, resolution %.3f m, window %.1f m, at most %zu points, frame %s", name_.c_str(),
-           toString(next.mode), next.resolution, next.window_radius, next.max_points, world_frame_.c_str());
+           toString(next.mode), next.resolution, next.window_radius, next.max_points, fixed_frame_.c_str());
   start();
 }
 
 void WorldModelRos::start() {
   if (world_pub_) return;
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
-  robot_ = std::make_unique<RobotPosition>(tf_buffer_, world_frame_, robot_frame_);
+  robot_ = std::make_unique<RobotPosition>(tf_buffer_, fixed_frame_, robot_frame_);
   // Ready or not, a frame is integrated: without the robot pose at its stamp, around the last known one.
   pending_ = std::make_unique<ros_conv::TfWaitQueue<Frame>>(
-      tf_buffer_, world_frame_, static_cast<size_t>(queue_size_), tf_timeout_,
+      tf_buffer_, fixed_frame_, static_cast<size_t>(queue_size_), tf_timeout_,
       [this](const Frame& f, const geometry_msgs::TransformStamped&) { integrate(f); },
       [this](const Frame& f, const std::string& why, bool overflow) {
         if (overflow) {
@@ -102,10 +102,10 @@ void WorldModelRos::start() {
 }
 
 bool WorldModelRos::inWorldFrame(const std_msgs::Header& h, const char* what) {
-  if (h.frame_id == world_frame_ || h.frame_id.empty()) return true;
+  if (h.frame_id == fixed_frame_ || h.frame_id.empty()) return true;
   diagnostics_.droppedBadInput(std::string(what) + " in frame '" + h.frame_id + "'");
   ROS_ERROR_THROTTLE(5.0, "%s: %s is in frame '%s', expected the world frame '%s'; dropped", name_.c_str(), what,
-                     h.frame_id.c_str(), world_frame_.c_str());
+                     h.frame_id.c_str(), fixed_frame_.c_str());
   return false;
 }
 
@@ -182,7 +182,7 @@ void WorldModelRos::onPolygons(const ObstaclePolygonArray::ConstPtr& msg) {
 void WorldModelRos::publishIfChanged() {
   if (published_ && model_->revision() == published_revision_) return;
   std_msgs::Header header;
-  header.frame_id = world_frame_;
+  header.frame_id = fixed_frame_;
   header.stamp = last_stamp_.isZero() ? ros::Time::now() : last_stamp_;
   world_pub_.publish(ros_conv::toCloud(model_->points(), header));
   published_revision_ = model_->revision();
@@ -223,7 +223,7 @@ std::string WorldModelRos::summary(const std::string& preposition, const std::st
 bool WorldModelRos::onSave(SaveWorld::Request& req, SaveWorld::Response& res) {
   return answer(res, "save", [&] {
     if (req.path.empty()) throw io::FileError("path is empty");
-    io::saveWorld(req.path, *model_, polygons_, world_frame_);
+    io::saveWorld(req.path, *model_, polygons_, fixed_frame_);
     return "saved " + summary("to", req.path);
   });
 }
@@ -232,8 +232,8 @@ bool WorldModelRos::onLoad(LoadWorld::Request& req, LoadWorld::Response& res) {
   return answer(res, "load", [&] {
     if (req.path.empty()) throw io::FileError("path is empty");
     const io::WorldFile file = io::readWorldFile(req.path);
-    if (file.frame != world_frame_)
-      throw io::FileError("'" + req.path + "' is in frame '" + file.frame + "', this world is in '" + world_frame_ +
+    if (file.frame != fixed_frame_)
+      throw io::FileError("'" + req.path + "' is in frame '" + file.frame + "', this world is in '" + fixed_frame_ +
                           "'");
     model_->replace(file.points);
     polygons_ = file.polygons;

@@ -25,7 +25,8 @@ geometry_msgs::TransformStamped toTransformMsg(const Eigen::Isometry3d& t, const
 
 tf2_msgs::TFMessage SimMessageFactory::pose(const sim::Simulator& sim, const ros::Time& stamp) const {
   tf2_msgs::TFMessage m;
-  m.transforms.push_back(toTransformMsg(sim.worldToFootprint(), frames_.world, frames_.base_footprint, stamp));
+  m.transforms.push_back(toTransformMsg(sim.mapToOdom(), frames_.map, frames_.odom, stamp));
+  m.transforms.push_back(toTransformMsg(sim.odomToFootprint(), frames_.odom, frames_.base_footprint, stamp));
   return m;
 }
 

@@ -33,14 +33,14 @@ namespace {
 const char* kUsage =
     R"(usage: dpn project-bag --bag IN.bag --out OUT.bag [--first N] [--h-min H] [--h-max H]
                        [--min-range R] [--max-range R] [--depth-topic T] [--info-topic T]
-                       [--world-frame F] [--depth-transport raw|compressedDepth|auto]
+                       [--fixed-frame F] [--depth-transport raw|compressedDepth|auto]
 
 Runs the depth front end (HeadTf + DepthToPoints) over a recorded bag offline and writes
-/obstacle_points (PointCloud2, world frame) and /view_footprint for every depth frame whose camera pose
+/obstacle_points (PointCloud2, fixed frame) and /view_footprint for every depth frame whose camera pose
 the recorded tf and joint states give. Prints how many frames were projected and dropped.
   --first N        only the first N depth frames (e.g. 6: the thesis's start-up sweep)
   --depth-topic    default /camera/depth/image_raw;  --info-topic  default /camera/depth/camera_info
-  --world-frame    default world
+  --fixed-frame    frame of the output (default odom)
   --depth-transport  raw: Images on the depth topic; compressedDepth: CompressedImages on
                    <depth topic>/compressedDepth; auto (default): raw if the bag has it, else compressedDepth
 )";
@@ -56,13 +56,13 @@ std::string depthFramesTopic(const rosbag::Bag& bag, const std::string& depth_to
 }
 
 int runProjectBag(const Args& args) {
-  std::set<std::string> known{"bag", "out", "first", "depth-topic", "info-topic", "world-frame", "depth-transport"};
+  std::set<std::string> known{"bag", "out", "first", "depth-topic", "info-topic", "fixed-frame", "depth-transport"};
   known.insert(projectionOptions().begin(), projectionOptions().end());
   args.allowOnly(known);
   const std::string in_path = args.str("bag"), out_path = args.str("out");
   const std::string depth_topic = args.str("depth-topic", "/camera/depth/image_raw");
   const std::string info_topic = args.str("info-topic", "/camera/depth/camera_info");
-  const std::string world = args.str("world-frame", "world");
+  const std::string world = args.str("fixed-frame", "odom");
   const std::string transport = args.str("depth-transport", "auto");
   const int first = args.integer("first", 0);
   if (first < 0) throw UsageError("--first must be >= 0 (0: every frame)");

@@ -28,7 +28,7 @@ sim::FakenectState kinectState(double tilt) {
 
 int runSimulate(const Args& args) {
   args.allowOnly({"scene", "script", "out", "seed", "ground-truth", "ground-truth-time", "ground-truth-every",
-                  "h-min", "h-max", "compression", "depth-format", "fakenect", "quiet"});
+                  "h-min", "h-max", "compression", "depth-format", "fakenect", "odom-drift", "quiet"});
   const sim::Scene scene = io::loadScene(args.str("scene"));
   const sim::Script script = io::loadScript(args.str("script"));
   const std::string out = args.str("out");
@@ -36,6 +36,16 @@ int runSimulate(const Args& args) {
   if (seed < 0) throw UsageError("--seed must be >= 0");
   sim::SimulatorConfig config;
   config.seed = static_cast<uint64_t>(seed);
+  if (args.has("odom-drift")) {
+    const std::vector<double> drift = args.list("odom-drift", 2);
+    config.odometry.scale_error = drift[0];
+    config.odometry.yaw_drift = drift[1];
+    try {
+      config.odometry.validate();
+    } catch (const ParameterError& e) {
+      throw UsageError(std::string("--odom-drift: ") + e.what());
+    }
+  }
   ros_conv::SimBagOptions options;
   options.compression = args.str("compression", "lz4");
   options.depth_format = args.str("depth-format", "raw");
@@ -82,7 +92,7 @@ int runSimulate(const Args& args) {
 DPN_COMMAND_WITH_FLAGS("simulate", "simulate a scripted run in a scene and write a rosbag",
                        "usage: dpn simulate --scene S.yaml --script T.yaml --out F.bag [options]\n"
                        "  Renders the Kinect (16UC1 mm, 11-bit disparity error model) and the laser along a\n"
-                       "  scripted robot and head motion and writes /tf (world->base_footprint), /tf_static\n"
+                       "  scripted robot and head motion and writes /tf (map->odom->base_footprint), /tf_static\n"
                        "  (base_link->laser), /joint_states, /camera/depth/image_raw, /camera/depth/camera_info\n"
                        "  and /scan. Same scene, script and seed give the same bag.\n"
                        "  --seed N                noise seed (default 1)\n"
@@ -97,6 +107,8 @@ DPN_COMMAND_WITH_FLAGS("simulate", "simulate a scripted run in a scene and write
                        "                          for `fakenect DIR roslaunch depth_polygon_nav kinect.launch`\n"
                        "  --depth-format F        raw | compressedDepth (raw); compressedDepth writes lossless\n"
                        "                          PNG frames on /camera/depth/image_raw/compressedDepth\n"
+                       "  --odom-drift S,Y        odometry scale error and yaw drift (rad/m): odom -> base_footprint\n"
+                       "                          drifts, map -> odom corrects it (default 0,0: odom = map)\n"
                        "  --quiet                 print nothing\n",
                        runSimulate, {"quiet"});
 

@@ -38,7 +38,7 @@ void publishStaticTf() {
   static tf2_ros::StaticTransformBroadcaster broadcaster;
   geometry_msgs::TransformStamped robot, laser;
   robot.header.stamp = laser.header.stamp = ros::Time::now();
-  robot.header.frame_id = laser.header.frame_id = "world";
+  robot.header.frame_id = laser.header.frame_id = "odom";
   robot.child_frame_id = "base_footprint";
   robot.transform.rotation.w = 1.0;
   laser.child_frame_id = "laser";
@@ -120,7 +120,7 @@ TEST(AvoidanceRos, FollowsAPathAtTheLoadedSpeedAndStopsForPointsOnIt) {
   Path path;
   path.addSegment(Point2(0, 0), Point2(10, 0));
   std_msgs::Header header;
-  header.frame_id = "world";
+  header.frame_id = "odom";
   header.stamp = ros::Time::now();
   path_pub.publish(ros_conv::toMsg(path, header, path.length(), 1.0));
   ASSERT_TRUE(waitFor([&] { return stage.state() == AvoidanceState::kFollowing; }, 10.0));
@@ -130,13 +130,13 @@ TEST(AvoidanceRos, FollowsAPathAtTheLoadedSpeedAndStopsForPointsOnIt) {
   }, 5.0));
   for (double v : commands.linear()) EXPECT_LE(v, 0.3 + 1e-9);
 
-  // Points in another frame are refused and counted; in the world frame on the path they stop the robot.
+  // Points in another frame are refused and counted; in the fixed frame on the path they stop the robot.
   ASSERT_TRUE(waitFor([&] { return points_pub.getNumSubscribers() > 0; }, 5.0));
-  header.frame_id = "odom";
+  header.frame_id = "map";  // not the fixed frame
   points_pub.publish(ros_conv::toCloud({Point2(0.5, 0.0)}, header));
   ASSERT_TRUE(waitFor([&] { return stage.diagnostics().counts().dropped_bad_input >= 1; }, 5.0));
   EXPECT_EQ(stage.state(), AvoidanceState::kFollowing);
-  header.frame_id = "world";
+  header.frame_id = "odom";
   points_pub.publish(ros_conv::toCloud({Point2(0.5, 0.0)}, header));
   ASSERT_TRUE(waitFor([&] { return stage.state() == AvoidanceState::kReplanning; }, 10.0));
   EXPECT_EQ(commands.linear().back(), 0.0);
@@ -198,7 +198,7 @@ TEST(GridFusionRos, DropsAndCountsScansWithoutAPoseOrWithBadGeometryAndForeignKi
 
   std_msgs::Header header;
   header.stamp = ros::Time::now();
-  header.frame_id = "odom";
+  header.frame_id = "map";  // not the fixed frame
   ViewFootprint footprint;
   footprint.bearings = {-0.5, 0.5};
   footprint.near = {0.1, 0.1};

@@ -66,7 +66,7 @@ class AvoidanceClosedLoop(unittest.TestCase):
         self.assertIsNotNone(watcher.pose, "no world -> base_footprint on /tf")
 
         goal = PoseStamped()
-        goal.header.frame_id = "world"
+        goal.header.frame_id = "map"  # rviz sends map; the planner works in odom
         goal.header.stamp = rospy.Time.now()
         goal.pose.position.x, goal.pose.position.y = goal_xy
         goal.pose.orientation.w = 1.0

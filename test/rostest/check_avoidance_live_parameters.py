@@ -32,7 +32,7 @@ class AvoidanceLiveParameters(unittest.TestCase):
         cls.diagnostics = DiagnosticsWatch()
         cls.path_pub = rospy.Publisher("/plan_segments", LineArcPath, queue_size=1, latch=True)
         path = LineArcPath()
-        path.header.frame_id = "world"
+        path.header.frame_id = "odom"
         path.header.stamp = rospy.Time.now()
         path.pieces.append(LineArcPiece(type=LineArcPiece.LINE, from_=Point(0, 0, 0), to=Point(10, 0, 0)))
         path.length = 10.0

@@ -77,7 +77,7 @@ class CompressedDepthTest(unittest.TestCase):
         static = tf2_ros.StaticTransformBroadcaster()
         t = TransformStamped()
         t.header.stamp = rospy.Time.now()
-        t.header.frame_id, t.child_frame_id = "world", FRAME
+        t.header.frame_id, t.child_frame_id = "odom", FRAME
         t.transform.translation.z = 1.0
         t.transform.rotation.x, t.transform.rotation.y = -0.5, 0.5
         t.transform.rotation.z, t.transform.rotation.w = -0.5, 0.5

@@ -70,7 +70,7 @@ class DepthToPointsTest(unittest.TestCase):
         static = tf2_ros.StaticTransformBroadcaster()
         t = TransformStamped()
         t.header.stamp = rospy.Time.now()
-        t.header.frame_id = "world"
+        t.header.frame_id = "odom"
         t.child_frame_id = "camera_depth_optical_frame"
         t.transform.translation.x, t.transform.translation.z = 0.5, CAMERA_Z
         # optical (x right, y down, z forward) -> world: rotation with quaternion (-0.5, 0.5, -0.5, 0.5)
@@ -139,7 +139,7 @@ class DepthToPointsTest(unittest.TestCase):
         self.assertTrue(self.wait_clouds(1), "no obstacle_points published")
         with self.lock:
             cloud = self.clouds[-1]
-        self.assertEqual(cloud.header.frame_id, "world")
+        self.assertEqual(cloud.header.frame_id, "odom")
         self.assertIn(cloud.header.stamp, sent)
         stamp = cloud.header.stamp
         pts = np.array(list(point_cloud2.read_points(cloud, field_names=("x", "y"))))

@@ -126,7 +126,7 @@ class GridFusionBag(unittest.TestCase):
             cls.grids[name] = msg
 
     def laser_pose(self, stamp):
-        t = self.tf_buffer.lookup_transform("world", "laser", stamp, rospy.Duration(1.0))
+        t = self.tf_buffer.lookup_transform("odom", "laser", stamp, rospy.Duration(1.0))
         q = t.transform.rotation
         yaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
         return t.transform.translation.x, t.transform.translation.y, yaw
@@ -201,7 +201,7 @@ class GridFusionBag(unittest.TestCase):
         for name in ("fused_grid", "kinect_grid", "laser_grid"):
             self.assertIn(name, self.grids)
             g = self.grids[name]
-            self.assertEqual(g.header.frame_id, "world")
+            self.assertEqual(g.header.frame_id, "odom")
             self.assertAlmostEqual(g.info.resolution, 0.05, places=6)
             self.assertEqual((g.info.width, g.info.height), (200, 200))
         fused, kinect, laser = self.grids["fused_grid"], self.grids["kinect_grid"], self.grids["laser_grid"]

@@ -124,7 +124,7 @@ class GridFusionLiveParameters(unittest.TestCase):
         sub = rospy.Subscriber("/fused_grid", OccupancyGrid, grids.append)
         try:
             self.assertTrue(wait_for(lambda: len(grids) > 0, 10.0), "no fused_grid while subscribed")
-            self.assertEqual(grids[0].header.frame_id, "world")
+            self.assertEqual(grids[0].header.frame_id, "odom")
         finally:
             sub.unregister()
 

@@ -51,7 +51,7 @@ class HeadTfTest(unittest.TestCase):
         self.joints.publish(js)
         t = TransformStamped()
         t.header.stamp = stamp
-        t.header.frame_id = "world"
+        t.header.frame_id = "odom"
         t.child_frame_id = "base_footprint"
         t.transform.translation.x, t.transform.translation.y = x, y
         t.transform.rotation.z, t.transform.rotation.w = math.sin(theta / 2), math.cos(theta / 2)
@@ -64,7 +64,7 @@ class HeadTfTest(unittest.TestCase):
         while not rospy.is_shutdown() and rospy.Time.now() < deadline:
             self.publish(x, y, theta, pan, tilt, stamp)
             try:
-                got = self.buffer.lookup_transform("camera_depth_optical_frame", "world", stamp, rospy.Duration(0.2))
+                got = self.buffer.lookup_transform("camera_depth_optical_frame", "odom", stamp, rospy.Duration(0.2))
                 break
             except tf2_ros.TransformException:
                 continue

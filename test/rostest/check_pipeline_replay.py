@@ -80,7 +80,7 @@ class PipelineReplay(unittest.TestCase):
         while time.time() < deadline and (rospy.get_time() < 17.0 or cls.polygons is None):
             time.sleep(0.1)
         goal = PoseStamped()
-        goal.header.frame_id = "world"
+        goal.header.frame_id = "map"  # rviz sends map; the planner works in odom
         goal.pose.position.x, goal.pose.position.y = GOAL
         goal.pose.orientation.w = 1.0
         goal_pub.publish(goal)
@@ -106,7 +106,7 @@ class PipelineReplay(unittest.TestCase):
         paths = [p for p in self.paths if p.poses]
         self.assertTrue(paths, "no non-empty plan published")
         path = paths[-1]
-        self.assertEqual(path.header.frame_id, "world")
+        self.assertEqual(path.header.frame_id, "odom")
         end = path.poses[-1].pose.position
         self.assertLess(math.hypot(end.x - GOAL[0], end.y - GOAL[1]), 0.02)
         start = path.poses[0].pose.position

@@ -2,7 +2,8 @@
 """Generates the thesis_room sweep bag with `dpn simulate`, reads it back with the rosbag API, plays it with
 `rosbag play --clock` and checks what arrives: every topic, its rate in bag time, frames and encodings, the
 depth images themselves, the head tf chain at depth stamps, and DepthToPoints' obstacle points lying on the
-simulator's ground-truth footprints."""
+simulator's ground-truth footprints. The bag's odometry drifts (dpn simulate --odom-drift): the points come
+out in odom, and only with the bag's map -> odom do they lie on the footprints (which are in map)."""
 import json
 import os
 import shutil
@@ -11,6 +12,8 @@ import tempfile
 import threading
 import time
 import unittest
+
+import math
 
 import numpy as np
 import rosbag
@@ -58,7 +61,7 @@ class SimBagPlayback(unittest.TestCase):
         cls.truth_file = os.path.join(cls.dir, "thesis_room_truth.json")
         subprocess.check_call([dpn, "simulate", "--scene", pkg + "/config/scenes/thesis_room.yaml",
                                "--script", pkg + "/config/scripts/thesis_sweep.yaml", "--out", cls.bag,
-                               "--seed", "3", "--ground-truth", cls.truth_file, "--quiet"])
+                               "--seed", "3", "--ground-truth", cls.truth_file, "--odom-drift", "0.05,0.08", "--quiet"])
         cls.lock = threading.Lock()
         cls.got = {t: [] for t in TOPICS}
         cls.clock = []
@@ -81,14 +84,14 @@ class SimBagPlayback(unittest.TestCase):
 
     @classmethod
     def on_msg(cls, msg, topic):
-        if topic == "/tf" and msg.transforms[0].child_frame_id != "base_footprint":
+        if topic == "/tf" and msg.transforms[-1].child_frame_id != "base_footprint":
             return  # the head chain from HeadTf shares /tf; only the localization pose is the bag's
         stamp = msg.transforms[0].header.stamp if topic == "/tf" else msg.header.stamp
         with cls.lock:
             cls.got[topic].append((stamp.to_sec(), msg))
         if topic == "/camera/depth/image_raw":
             try:
-                t = cls.tf_buffer.lookup_transform("world", msg.header.frame_id, msg.header.stamp, rospy.Duration(1.0))
+                t = cls.tf_buffer.lookup_transform("map", msg.header.frame_id, msg.header.stamp, rospy.Duration(1.0))
                 cls.camera_heights.append(t.transform.translation.z)
             except tf2_ros.TransformException:
                 pass
@@ -96,8 +99,16 @@ class SimBagPlayback(unittest.TestCase):
     @classmethod
     def on_cloud(cls, msg):
         pts = [(p[0], p[1]) for p in point_cloud2.read_points(msg, field_names=("x", "y"), skip_nans=True)]
+        try:
+            t = cls.tf_buffer.lookup_transform("map", msg.header.frame_id, msg.header.stamp, rospy.Duration(1.0))
+        except tf2_ros.TransformException:
+            return
+        q = t.transform.rotation
+        yaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+        c, s, tx, ty = math.cos(yaw), math.sin(yaw), t.transform.translation.x, t.transform.translation.y
+        in_map = [(tx + c * x - s * y, ty + s * x + c * y) for x, y in pts]
         with cls.lock:
-            cls.clouds.append((msg.header, pts))
+            cls.clouds.append((msg.header, pts, in_map))
 
     def test_1_bag_reads_back(self):
         counts = {}
@@ -158,15 +169,26 @@ class SimBagPlayback(unittest.TestCase):
             truth = json.load(f)
         polys = [p["vertices"] for p in truth["polygons"]]
         self.assertGreater(len(self.clouds), 0.8 * len(self.got["/camera/depth/image_raw"]))
-        # Only the sweep (robot at rest): the ground truth is at t = 0 and obstacles do not move.
-        pts = [p for h, c in self.clouds if h.stamp.to_sec() < 10.0 + 6.0 for p in c]
-        self.assertGreater(len(pts), 5000)
-        sample = pts[:: max(1, len(pts) // 3000)]
-        near = sum(inside_or_near(p, polys, 0.1) for p in sample)
-        on = sum(inside_or_near(p, polys, 0.03) for p in sample)
+        self.assertTrue(all(h.frame_id == "odom" for h, _, _ in self.clouds))
+        # thesis_room does not move: the ground truth at t = 0 holds for the sweep and the drive after it.
+        def share_near(points, tol):
+            sample = points[:: max(1, len(points) // 3000)]
+            return sum(inside_or_near(p, polys, tol) for p in sample) / len(sample)
+        sweep = [p for h, _, m in self.clouds if h.stamp.to_sec() < 10.0 + 6.0 for p in m]
+        self.assertGreater(len(sweep), 5000)
+        near, on = share_near(sweep, 0.1), share_near(sweep, 0.03)
         print("obstacle points of the sweep: %d; within 0.10 m of a footprint %.4f, within 0.03 m %.4f"
-              % (len(pts), near / len(sample), on / len(sample)))
-        self.assertGreater(near / len(sample), 0.95)
+              % (len(sweep), near, on))
+        self.assertGreater(near, 0.95)
+        # While driving the odometry drifts: in odom the points miss the footprints, in map they do not.
+        late = [(c, m) for h, c, m in self.clouds if h.stamp.to_sec() > 10.0 + 14.0]
+        self.assertGreater(len(late), 3)
+        in_odom = [p for c, _ in late for p in c]
+        in_map = [p for _, m in late for p in m]
+        odom_near, map_near = share_near(in_odom, 0.1), share_near(in_map, 0.1)
+        print("last frames of the drive: within 0.10 m in odom %.4f, in map %.4f" % (odom_near, map_near))
+        self.assertGreater(map_near, 0.95)
+        self.assertLess(odom_near, map_near - 0.1)
 
 
 if __name__ == "__main__":

@@ -30,7 +30,7 @@ class Recorder:
         self.subs.append(rospy.Subscriber("/tf_static", TFMessage, self.static_cb, queue_size=10))
 
     def cb(self, msg, topic):
-        if topic == "/tf" and msg.transforms[0].child_frame_id != "base_footprint":
+        if topic == "/tf" and msg.transforms[-1].child_frame_id != "base_footprint":
             return
         stamp = msg.clock if topic == "/clock" else (
             msg.transforms[0].header.stamp if topic == "/tf" else msg.header.stamp)
@@ -73,8 +73,8 @@ class SimLive(unittest.TestCase):
         wait_sim(1.0)
 
     def pose(self):
-        tf = self.rec.get("/tf").transforms[0]
-        self.assertEqual(tf.header.frame_id, "world")
+        tf = self.rec.get("/tf").transforms[-1]
+        self.assertEqual(tf.header.frame_id, "odom")
         self.assertEqual(tf.child_frame_id, "base_footprint")
         return tf.transform.translation.x, tf.transform.translation.y
 

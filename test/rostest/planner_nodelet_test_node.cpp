@@ -1,5 +1,5 @@
 // rostest client of the Planner nodelet: publishes tf (world -> base_footprint, world -> map), polygons in
-// "world" and a goal in "map"; checks the published path with the PathChecker and exercises ~plan, live
+// "odom" and a goal in "map"; checks the published path with the PathChecker and exercises ~plan, live
 // parameters (dynamic_reconfigure), a planner whose robot frame tf never has, and one with a bad parameter.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <dynamic_reconfigure/Reconfigure.h>
@@ -56,7 +56,7 @@ class PlannerNodeletTest : public ::testing::Test {
     std::lock_guard<std::mutex> lock(mutex_);
     geometry_msgs::TransformStamped robot, map;
     robot.header.stamp = map.header.stamp = ros::Time::now();
-    robot.header.frame_id = map.header.frame_id = "world";
+    robot.header.frame_id = map.header.frame_id = "odom";
     robot.child_frame_id = "base_footprint";
     robot.transform.translation.x = robot_.x();
     robot.transform.translation.y = robot_.y();
@@ -69,7 +69,7 @@ class PlannerNodeletTest : public ::testing::Test {
 
   void publishWorld(ros::Publisher* to = nullptr) {
     std_msgs::Header h;
-    h.frame_id = "world";
+    h.frame_id = "odom";
     h.stamp = ros::Time::now();
     (to ? *to : polygons_pub_).publish(ros_conv::toMsg(world(), h));
   }
@@ -179,7 +179,7 @@ TEST_F(PlannerNodeletTest, PublishesACollisionFreePathAndAnswersTheService) {
   PathChecker checker(world());
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    EXPECT_EQ(segments_.header.frame_id, "world");
+    EXPECT_EQ(segments_.header.frame_id, "odom");
     const Path p = ros_conv::fromMsg(segments_);
     const auto rep = checker.check(p, Point2(0, 0), Point2(5.0, 0.3), 0.2);
     EXPECT_TRUE(rep.valid) << rep.problem;
@@ -196,7 +196,7 @@ TEST_F(PlannerNodeletTest, PublishesACollisionFreePathAndAnswersTheService) {
 
   // Service: start from tf, another planner by name.
   PlanPath srv;
-  srv.request.goal = pose("world", 5.0, 0.3);
+  srv.request.goal = pose("odom", 5.0, 0.3);
   srv.request.planner = "depth_polygon_nav/GridAStarPlanner";
   ASSERT_TRUE(client_.call(srv));
   EXPECT_EQ(srv.response.status, "ok") << srv.response.message;
@@ -205,7 +205,7 @@ TEST_F(PlannerNodeletTest, PublishesACollisionFreePathAndAnswersTheService) {
 
   // Explicit start inside an obstacle.
   srv.request.planner = "";
-  srv.request.start = pose("world", 1.5, 0.0);
+  srv.request.start = pose("odom", 1.5, 0.0);
   ASSERT_TRUE(client_.call(srv));
   EXPECT_EQ(srv.response.status, "start_in_collision");
   EXPECT_TRUE(srv.response.segments.pieces.empty());
@@ -215,7 +215,7 @@ TEST_F(PlannerNodeletTest, PublishesACollisionFreePathAndAnswersTheService) {
   srv.request.goal = pose("no_such_frame", 1, 1);
   ASSERT_TRUE(client_.call(srv));
   EXPECT_EQ(srv.response.status, "invalid_input");
-  srv.request.goal = pose("world", 5.0, 0.3);
+  srv.request.goal = pose("odom", 5.0, 0.3);
   srv.request.planner = "depth_polygon_nav/NoSuchPlanner";
   ASSERT_TRUE(client_.call(srv));
   EXPECT_EQ(srv.response.status, "invalid_input");
@@ -243,7 +243,7 @@ TEST_F(PlannerNodeletTest, PublishesACollisionFreePathAndAnswersTheService) {
 TEST_F(PlannerNodeletTest, LiveRobotRadiusReplansAndInvalidChangesAreRefused) {
   publishWorld();
   ros::WallDuration(0.5).sleep();  // let tf reach the nodelet's buffer
-  goal_pub_.publish(pose("world", 5.0, 0.3));
+  goal_pub_.publish(pose("odom", 5.0, 0.3));
   ASSERT_TRUE(waitFor([&] { return !segments_.pieces.empty(); }, 20.0));
   double before_clearance;
   int before;
@@ -266,7 +266,7 @@ TEST_F(PlannerNodeletTest, LiveRobotRadiusReplansAndInvalidChangesAreRefused) {
     EXPECT_TRUE(rep.valid) << rep.problem;
   }
   PlanPath srv;
-  srv.request.goal = pose("world", 5.0, 0.3);
+  srv.request.goal = pose("odom", 5.0, 0.3);
   ASSERT_TRUE(client_.call(srv));
   ASSERT_EQ(srv.response.status, "ok") << srv.response.message;
   EXPECT_GE(srv.response.clearance, 0.45 - 1e-6);
@@ -295,12 +295,12 @@ TEST_F(PlannerNodeletTest, WithoutTfForTheRobotTheGoalWaitsAndTheServiceStillAns
   ros::ServiceClient blind = nh_.serviceClient<PlanPath>("blind/planner_blind/plan");
   ASSERT_TRUE(blind.waitForExistence(ros::Duration(20.0)));
   publishWorld(&polygons);
-  goal.publish(pose("world", 5.0, 0.3));
+  goal.publish(pose("odom", 5.0, 0.3));
   ros::WallDuration(0.3).sleep();  // the goal is waiting for tf by now
 
   PlanPath srv;
-  srv.request.start = pose("world", 0.0, 0.0);
-  srv.request.goal = pose("world", 5.0, 0.3);
+  srv.request.start = pose("odom", 0.0, 0.0);
+  srv.request.goal = pose("odom", 5.0, 0.3);
   const auto t0 = std::chrono::steady_clock::now();
   ASSERT_TRUE(blind.call(srv));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -342,7 +342,7 @@ TEST_F(PlannerNodeletTest, ABadParameterAtLoadIsAnErrorOnDiagnosticsAndTheManage
   publishWorld();
   ros::WallDuration(0.5).sleep();
   PlanPath srv;
-  srv.request.goal = pose("world", 5.0, 0.3);
+  srv.request.goal = pose("odom", 5.0, 0.3);
   ASSERT_TRUE(client_.call(srv));
   EXPECT_EQ(srv.response.status, "ok") << srv.response.message;
 }

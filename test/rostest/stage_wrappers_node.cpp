@@ -55,7 +55,7 @@ TEST(PlannerRos, ReadsItsSettingsAppliesLiveChangesAndRefusesBadOnes) {
   // Input is counted by the subscriber callbacks.
   ros::Publisher polygons = nh.advertise<ObstaclePolygonArray>("polygons", 1, true);
   std_msgs::Header h;
-  h.frame_id = "world";
+  h.frame_id = "odom";
   polygons.publish(ros_conv::toMsg(Polygons{Polygon{0, {Point2(1, 0), Point2(2, 0), Point2(2, 1)}}}, h));
   EXPECT_TRUE(waitFor([&] { return stage.diagnostics().counts().received >= 1; }, 10.0));
 }

@@ -116,7 +116,7 @@ class Pipeline : public ::testing::Test {
   void setRobot(double x, double y) {
     geometry_msgs::TransformStamped t;
     t.header.stamp = ros::Time::now();
-    t.header.frame_id = "world";
+    t.header.frame_id = "odom";
     t.child_frame_id = "base_footprint";
     t.transform.translation.x = x;
     t.transform.translation.y = y;
@@ -138,7 +138,7 @@ class Pipeline : public ::testing::Test {
   }
 
   /// One frame to both instances: the FRA one with its footprint, the AWR one with the cloud alone.
-  ros::Time publishFrame(const Points2& points, const ViewFootprint& footprint, const std::string& frame = "world") {
+  ros::Time publishFrame(const Points2& points, const ViewFootprint& footprint, const std::string& frame = "odom") {
     std_msgs::Header h;
     h.stamp = ros::Time::now();
     h.frame_id = frame;
@@ -300,7 +300,7 @@ TEST_F(Pipeline, BadInputKeepsTheWorldAndTheNodeRunning) {
   // A malformed footprint (arrays of different lengths) drops that frame only.
   std_msgs::Header h;
   h.stamp = ros::Time::now();
-  h.frame_id = "world";
+  h.frame_id = "odom";
   auto fp = ros_conv::toMsg(frontView(), h);
   fp.far.pop_back();
   footprint_pub_.publish(fp);
@@ -416,7 +416,7 @@ TEST_F(Pipeline, MarkersAreComputedOnlyWhileSomeoneSubscribes) {
   auto send = [&](std::initializer_list<Box> boxes) {
     std_msgs::Header h;
     h.stamp = ros::Time::now();
-    h.frame_id = "world";
+    h.frame_id = "odom";
     in.publish(ros_conv::toCloud(join(boxes), h));
     return h.stamp;
   };

@@ -62,7 +62,7 @@ TEST(WorldModelRos, LoadTimeAndLiveValuesAndAModeChangeKeepsThePoints) {
   for (int i = 0; i < 50; ++i) row.emplace_back(1.0 + 0.04 * i, 0.5);
   std_msgs::Header h;
   h.stamp = ros::Time::now();
-  h.frame_id = "world";
+  h.frame_id = "odom";
   pub.publish(ros_conv::toCloud(row, h));
   ASSERT_TRUE(waitFor([&] { return stage.size() == row.size(); })) << stage.size() << " points stored";
 

@@ -49,7 +49,7 @@ class ProjectBagCompressed : public ::testing::Test {
     const Eigen::Isometry3d pose = poseFromXyzRpy(0.213205, 0.030153, 1.438124, -0.038397, 0.575959, 0.314159) *
                                    RobotGeometry::cameraLinkToOptical();
     tf2_msgs::TFMessage tf;
-    tf.transforms.push_back(ros_conv::toTransformMsg(pose, "world", kFrame, ros::Time(1)));
+    tf.transforms.push_back(ros_conv::toTransformMsg(pose, "odom", kFrame, ros::Time(1)));
     bag.write("/tf_static", ros::Time(1), tf);
     for (int i = 1; i <= frames; ++i)
       bag.write(kInfoTopic, ros::Time(i), ros_conv::toCameraInfo(camera_, kFrame, ros::Time(i)));

@@ -72,14 +72,20 @@ TEST_F(SimBag, WrittenAndReadBack) {
   for (const auto& m : all) {
     ++counts[m.getTopic()];
     if (auto tf = m.instantiate<tf2_msgs::TFMessage>()) {
-      ASSERT_EQ(tf->transforms.size(), 1u);
-      const auto& t = tf->transforms[0];
       if (m.getTopic() == SimTopics::kTf) {
-        EXPECT_EQ(t.header.frame_id, "world");
+        // REP-105: the localization's map -> odom, then the odometry's odom -> base_footprint.
+        ASSERT_EQ(tf->transforms.size(), 2u);
+        EXPECT_EQ(tf->transforms[0].header.frame_id, "map");
+        EXPECT_EQ(tf->transforms[0].child_frame_id, "odom");
+        const auto& t = tf->transforms[1];
+        EXPECT_EQ(t.header.frame_id, "odom");
         EXPECT_EQ(t.child_frame_id, "base_footprint");
         EXPECT_EQ(t.transform.translation.z, 0.0);
+        EXPECT_EQ(tf->transforms[0].header.stamp, t.header.stamp);
         pose_stamps.push_back(t.header.stamp.toSec());
       } else {
+        ASSERT_EQ(tf->transforms.size(), 1u);
+        const auto& t = tf->transforms[0];
         EXPECT_EQ(t.header.frame_id, "base_link");
         EXPECT_EQ(t.child_frame_id, "laser");
         EXPECT_NEAR(t.transform.translation.z + 0.24, 0.3, 1e-12);  // the scan plane above the floor

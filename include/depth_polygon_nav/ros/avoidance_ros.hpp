@@ -11,7 +11,7 @@
 //
 //   subscribes  plan_segments (LineArcPath), obstacle_points (PointCloud2, world frame), tf world -> robot
 //   publishes   cmd_vel (geometry_msgs/Twist) at ~rate, ~state (std_msgs/String, latched, on change)
-//   parameters  ~rate (Hz), ~world_frame, ~robot_frame, ~expected_rate (Hz of obstacle_points, diagnostics),
+//   parameters  ~rate (Hz), ~fixed_frame, ~robot_frame, ~expected_rate (Hz of obstacle_points, diagnostics),
 //               and SupervisorParams::from's (avoidance/avoidance_supervisor.hpp); live (cfg/Avoidance.cfg):
 //               ~max_linear, ~max_angular, ~max_linear_accel, ~max_angular_accel, ~lookahead,
 //               ~check_distance, ~margin, ~clear_time, ~replan_timeout
@@ -58,7 +58,7 @@ class AvoidanceRos {
   void publishState(AvoidanceState s);
 
   ros::NodeHandle nh_, pnh_;
-  std::string name_, world_frame_, robot_frame_;
+  std::string name_, fixed_frame_, robot_frame_;
   double rate_ = 10.0;
   mutable std::mutex mutex_;  // guards supervisor_, state_ and the last command
   std::unique_ptr<AvoidanceSupervisor> supervisor_;

@@ -4,7 +4,7 @@
 //   publishes   obstacle_points (sensor_msgs/PointCloud2, fixed frame, z = 0)
 //               view_footprint  (depth_polygon_nav/ViewFootprintStamped, same stamp)
 //               view_footprint_outline (geometry_msgs/PolygonStamped, for rviz; only while subscribed)
-//   parameters  ~world_frame, ~tf_timeout (s), ~queue_size, ~expected_rate (Hz, diagnostics),
+//   parameters  ~fixed_frame, ~tf_timeout (s), ~queue_size, ~expected_rate (Hz, diagnostics),
 //               ~image_transport (raw | compressedDepth | any installed transport; unknown: parameter error);
 //               live (cfg/DepthToPoints.cfg): ~min_range, ~max_range, ~h_min, ~h_max, ~footprint_columns,
 //               ~footprint_margin
@@ -55,7 +55,7 @@ class DepthToPointsRos {
   const DepthProjector& projectorFor(const sensor_msgs::CameraInfo& info);
 
   ros::NodeHandle nh_, pnh_;
-  std::string name_, world_frame_, transport_;
+  std::string name_, fixed_frame_, transport_;
   double tf_timeout_ = 0.1;
   int queue_size_ = 5;
   mutable std::mutex mutex_;  // guards params_, projector_, result_ and the queue

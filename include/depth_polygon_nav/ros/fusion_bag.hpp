@@ -23,7 +23,7 @@ struct FusionBagOptions {
   std::string depth_topic = "/camera/depth/image_raw";
   std::string camera_info_topic = "/camera/depth/camera_info";
   std::string joint_states_topic = "/joint_states";
-  std::string world_frame = "world";
+  std::string fixed_frame = "odom";
   std::string footprint_frame = "base_footprint";
   std::string base_frame = "base_link";
   std::string pan_joint = "ptu_pan";

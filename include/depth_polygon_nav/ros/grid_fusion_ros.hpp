@@ -7,7 +7,7 @@
 //   publishes   virtual_scan (sensor_msgs/LaserScan, the scan's frame and stamp), one per scan
 //               fused_grid, kinect_grid, laser_grid (nav_msgs/OccupancyGrid, world frame; at most every
 //               ~grid_period and only while subscribed)
-//   parameters  ~world_frame, ~tf_timeout (s), ~queue_size, ~expected_rate (Hz of scans, diagnostics), and
+//   parameters  ~fixed_frame, ~tf_timeout (s), ~queue_size, ~expected_rate (Hz of scans, diagnostics), and
 //               GridFusionParams::from's / VirtualScanParams::from's (grid/grid_fusion.hpp); live
 //               (cfg/GridFusion.cfg): ~grid_period, ~laser_max_range, ~unknown_is_obstacle, the sensor
 //               models' hit/miss probabilities, the virtual scan's range_max
@@ -63,7 +63,7 @@ class GridFusionRos {
   double virtualScanRate() const;  ///< Hz over the last virtual scans
 
   ros::NodeHandle nh_, pnh_;
-  std::string name_, world_frame_;
+  std::string name_, fixed_frame_;
   double tf_timeout_ = 0.1, grid_period_ = 0.2;
   int queue_size_ = 10;
   mutable std::mutex mutex_;  // guards the fusion, its settings, the queue and the counters

@@ -17,7 +17,7 @@ namespace depth_polygon_nav {
 class RobotPosition {
  public:
   RobotPosition(const tf2_ros::Buffer& tf, std::string world_frame, std::string robot_frame)
-      : tf_(tf), world_frame_(std::move(world_frame)), robot_frame_(std::move(robot_frame)) {}
+      : tf_(tf), fixed_frame_(std::move(world_frame)), robot_frame_(std::move(robot_frame)) {}
 
   /// world -> robot origin at `stamp` as tf knows it now; when tf cannot answer, the last known position.
   /// `known` (optional) tells whether this answer came from tf at `stamp`.
@@ -28,7 +28,7 @@ class RobotPosition {
 
  private:
   const tf2_ros::Buffer& tf_;
-  std::string world_frame_, robot_frame_;
+  std::string fixed_frame_, robot_frame_;
   Point2 last_{std::nan(""), std::nan("")};
 };
 

@@ -6,7 +6,7 @@
 //               tf world_frame -> robot_frame at the cloud's stamp: the centre of the window.
 //   publishes   world_points (PointCloud2, world frame, latched), on every change or at ~publish_rate
 //   services    ~clear (std_srvs/Trigger), ~save (SaveWorld), ~load (LoadWorld)
-//   parameters  ~world_frame, ~robot_frame, ~tf_timeout (s), ~publish_rate (Hz, 0 = on change),
+//   parameters  ~fixed_frame, ~robot_frame, ~tf_timeout (s), ~publish_rate (Hz, 0 = on change),
 //               ~queue_size, ~expected_rate (Hz, diagnostics);
 //               live (cfg/WorldModel.cfg): ~mode (FRA/AWR), ~resolution, ~window_radius, ~max_points
 // A frame waits in a queue (not in a manager thread) until tf knows the robot at its stamp; one still unknown
@@ -79,7 +79,7 @@ class WorldModelRos {
   std::string summary(const std::string& preposition, const std::string& path) const;
 
   ros::NodeHandle nh_, pnh_;
-  std::string name_, world_frame_, robot_frame_;
+  std::string name_, fixed_frame_, robot_frame_;
   double tf_timeout_ = 0.05, publish_rate_ = 0.0;
   int queue_size_ = 10;
 

@@ -1,7 +1,8 @@
 // Messages of the simulated robot, shared by `dpn simulate` (rosbag) and the live scene_simulator node, so
 // a bag and a live run carry the same topics, frames and encodings.
 //
-// Topics: /tf (world -> base_footprint, the localization pose), /tf_static (base_link -> laser),
+// Topics: /tf (map -> odom, the localization's correction, and odom -> base_footprint, the drifting
+// odometry; REP-105), /tf_static (base_link -> laser),
 // /joint_states (ptu_pan, ptu_tilt: reported angles, tilt without the offset), /camera/depth/image_raw
 // (16UC1 mm) + /camera/depth/camera_info, /scan. The head frames (base_footprint -> ... -> optical) are
 // NOT produced here: the head tf broadcaster derives them from /joint_states.
@@ -23,7 +24,8 @@
 namespace depth_polygon_nav::ros_conv {
 
 struct SimFrames {
-  std::string world = "world";
+  std::string map = "map";    ///< the scene's frame
+  std::string odom = "odom";
   std::string base_footprint = "base_footprint";
   std::string base_link = "base_link";
   std::string laser = "laser";
