@@ -13,8 +13,8 @@ set(DPN_WARNINGS -Wall -Wextra -Wpedantic)
 
 set(DPN_CATKIN_COMPONENTS
   roscpp rospy nodelet pluginlib std_msgs std_srvs geometry_msgs sensor_msgs nav_msgs visualization_msgs
-  tf2 tf2_ros tf2_eigen tf2_msgs tf2_geometry_msgs image_transport cv_bridge message_filters rosbag
-  laser_geometry pcl_conversions image_geometry dynamic_reconfigure rosgraph_msgs diagnostic_updater
+  tf2 tf2_ros tf2_eigen tf2_msgs tf2_geometry_msgs image_transport message_filters rosbag
+  dynamic_reconfigure rosgraph_msgs diagnostic_updater
   diagnostic_msgs camera_info_manager)
 find_package(catkin REQUIRED COMPONENTS ${DPN_CATKIN_COMPONENTS} message_generation)
 
@@ -45,7 +45,8 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES depth_polygon_nav_core depth_polygon_nav_io depth_polygon_nav_sim depth_polygon_nav_ros
     depth_polygon_nav_freenect depth_polygon_nav_nodelets
-  CATKIN_DEPENDS ${DPN_CATKIN_COMPONENTS} message_runtime)
+  CATKIN_DEPENDS ${DPN_CATKIN_COMPONENTS} message_runtime
+  DEPENDS EIGEN3)
 
 if(CMAKE_CXX_COMPILER_LAUNCHER STREQUAL "" OR NOT DEFINED CMAKE_CXX_COMPILER_LAUNCHER)
   find_program(CCACHE_PROGRAM ccache)
@@ -159,25 +160,28 @@ install(DIRECTORY launch rviz config plugins DESTINATION ${CATKIN_PACKAGE_SHARE_
   FILES_MATCHING PATTERN "*.launch" PATTERN "*.rviz" PATTERN "*.yaml" PATTERN "*.xml")
 
 # ---------------------------------------------------------------------------------------------------
-# Benchmarks (make bench): bench/bench_<name>.cpp, Google Benchmark.
-find_package(benchmark QUIET)
-if(benchmark_FOUND)
-  file(GLOB DPN_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/bench_*.cpp)
-  foreach(src ${DPN_BENCH_SOURCES})
-    get_filename_component(name ${src} NAME_WE)
-    add_executable(${name} EXCLUDE_FROM_ALL ${src})
-    target_compile_options(${name} PRIVATE ${DPN_WARNINGS})
-    target_link_libraries(${name} depth_polygon_nav_sim_ros benchmark::benchmark)
-    list(APPEND DPN_BENCH_TARGETS ${name})
-  endforeach()
-  if(DPN_BENCH_TARGETS)
-    add_custom_target(dpn_benchmarks DEPENDS ${DPN_BENCH_TARGETS})
-  endif()
-endif()
-
 # Tests: test/unit/test_<name>.cpp are gtests; test/rostest/*.test are rostests.
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
+
+  # Benchmarks (make bench): bench/bench_<name>.cpp, Google Benchmark, each case next to the ROS chain users
+  # compose today (depth_image_proc, laser_geometry, pcl_conversions, image_geometry: test dependencies only).
+  find_package(benchmark QUIET)
+  find_package(catkin QUIET COMPONENTS laser_geometry image_geometry pcl_conversions depth_image_proc)
+  if(benchmark_FOUND AND catkin_FOUND)
+    file(GLOB DPN_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/bench_*.cpp)
+    foreach(src ${DPN_BENCH_SOURCES})
+      get_filename_component(name ${src} NAME_WE)
+      add_executable(${name} EXCLUDE_FROM_ALL ${src})
+      target_compile_options(${name} PRIVATE ${DPN_WARNINGS})
+      target_include_directories(${name} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+      target_link_libraries(${name} depth_polygon_nav_sim_ros benchmark::benchmark ${catkin_LIBRARIES})
+      list(APPEND DPN_BENCH_TARGETS ${name})
+    endforeach()
+    if(DPN_BENCH_TARGETS)
+      add_custom_target(dpn_benchmarks DEPENDS ${DPN_BENCH_TARGETS})
+    endif()
+  endif()
   file(GLOB DPN_UNIT_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/unit/test_*.cpp)
   foreach(src ${DPN_UNIT_TESTS})
     get_filename_component(name ${src} NAME_WE)

@@ -27,19 +27,15 @@
   <depend>tf2_msgs</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>image_transport</depend>
-  <depend>cv_bridge</depend>
-  <depend>image_geometry</depend>
   <depend>rosgraph_msgs</depend>
   <depend>message_filters</depend>
   <depend>rosbag</depend>
-  <depend>laser_geometry</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>diagnostic_updater</depend>
   <depend>diagnostic_msgs</depend>
   <depend>camera_info_manager</depend>
   <depend>eigen</depend>
   <depend>libpcl-all-dev</depend>
-  <depend>pcl_conversions</depend>
   <depend>libopencv-dev</depend>
   <depend>cgal</depend>
   <depend>ompl</depend>
@@ -56,6 +52,9 @@
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>depth_image_proc</test_depend>
+  <test_depend>laser_geometry</test_depend>
+  <test_depend>image_geometry</test_depend>
+  <test_depend>pcl_conversions</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/plugins/nodelet_plugins.xml"/>
