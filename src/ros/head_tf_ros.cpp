@@ -29,6 +29,7 @@ HeadTfRos::HeadTfRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
   pnh_.param("ptu_base_frame", f.ptu_base, f.ptu_base);
   pnh_.param("ptu_frame", f.ptu, f.ptu);
   pnh_.param("camera_frame", f.camera, f.camera);
+  pnh_.param("depth_frame", f.depth, f.depth);
   pnh_.param("optical_frame", f.optical, f.optical);
   pnh_.param("pan_joint", f.pan_joint, f.pan_joint);
   pnh_.param("tilt_joint", f.tilt_joint, f.tilt_joint);

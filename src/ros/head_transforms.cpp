@@ -22,7 +22,8 @@ std::vector<geometry_msgs::TransformStamped> headStaticTransforms(const RobotGeo
   return {stampedTransform(g.baseFootprintToBaseLink(), f.footprint, f.base, stamp),
           stampedTransform(g.baseLinkToPtuBase(), f.base, f.ptu_base, stamp),
           stampedTransform(g.ptuLinkToCameraLink(), f.ptu, f.camera, stamp),
-          stampedTransform(RobotGeometry::cameraLinkToOptical(), f.camera, f.optical, stamp)};
+          stampedTransform(Eigen::Isometry3d::Identity(), f.camera, f.depth, stamp),
+          stampedTransform(RobotGeometry::cameraLinkToOptical(), f.depth, f.optical, stamp)};
 }
 
 std::optional<PanTilt> readPanTilt(const sensor_msgs::JointState& msg, const HeadFrames& f, PanTilt last) {

@@ -1,7 +1,7 @@
 // The ROS side of the sensor head's tf (nodelet depth_polygon_nav/HeadTf, thesis ch. 5.3), as a class gtest
 // can construct.
 //   subscribes  joint_states (sensor_msgs/JointState: the pan/tilt readings)
-//   broadcasts  static: footprint -> base -> ptu_base, ptu -> camera -> optical frame;
+//   broadcasts  static: footprint -> base -> ptu_base, ptu -> camera -> depth -> optical frame;
 //               dynamic: ptu_base -> ptu from each joint state, stamped with its time
 //   parameters  robot geometry (ros/robot_geometry_params.hpp), ~*_frame names, ~pan_joint, ~tilt_joint,
 //               ~expected_rate (Hz of the joint states, for diagnostics)

@@ -13,16 +13,18 @@
 
 namespace depth_polygon_nav::ros_conv {
 
+/// rgbd_launch's sensor frames (camera_link -> camera_depth_frame -> camera_depth_optical_frame), the names
+/// urdf/thesis_robot.urdf uses too.
 struct HeadFrames {
   std::string footprint = "base_footprint", base = "base_link", ptu_base = "ptu_base", ptu = "ptu_link",
-              camera = "camera_link", optical = "camera_depth_optical_frame";
+              camera = "camera_link", depth = "camera_depth_frame", optical = "camera_depth_optical_frame";
   std::string pan_joint = "ptu_pan", tilt_joint = "ptu_tilt";
 };
 
 geometry_msgs::TransformStamped stampedTransform(const Eigen::Isometry3d& t, const std::string& parent,
                                                  const std::string& child, const ros::Time& stamp);
 
-/// The fixed parts: footprint -> base -> ptu_base, ptu -> camera -> optical.
+/// The fixed parts: footprint -> base -> ptu_base, ptu -> camera -> depth (identity) -> optical.
 std::vector<geometry_msgs::TransformStamped> headStaticTransforms(const RobotGeometry& geometry,
                                                                   const HeadFrames& frames, const ros::Time& stamp);
 
