@@ -155,8 +155,8 @@ install(TARGETS depth_polygon_nav_core depth_polygon_nav_io depth_polygon_nav_si
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY launch rviz config plugins DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
-  FILES_MATCHING PATTERN "*.launch" PATTERN "*.rviz" PATTERN "*.yaml" PATTERN "*.xml")
+install(DIRECTORY launch rviz config plugins urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+  FILES_MATCHING PATTERN "*.launch" PATTERN "*.rviz" PATTERN "*.yaml" PATTERN "*.xml" PATTERN "*.urdf")
 
 # ---------------------------------------------------------------------------------------------------
 # Benchmarks (make bench): bench/bench_<name>.cpp, Google Benchmark.
@@ -194,6 +194,12 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(${name} PRIVATE DPN_TOOL="$<TARGET_FILE:dpn>"
       DPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()
+
+  # The URDF is checked with the parsers robot_state_publisher uses; only this test needs them.
+  find_package(urdf REQUIRED)
+  find_package(kdl_parser REQUIRED)
+  target_include_directories(test_urdf_chain SYSTEM PRIVATE ${urdf_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS})
+  target_link_libraries(test_urdf_chain ${urdf_LIBRARIES} ${kdl_parser_LIBRARIES})
 
   # C++ helpers used by rostests: test/rostest/<name>_node.cpp.
   file(GLOB DPN_ROSTEST_NODES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/rostest/*_node.cpp)

@@ -51,10 +51,13 @@
   <exec_depend>rviz</exec_depend>
   <exec_depend>diagnostic_aggregator</exec_depend>
   <exec_depend>rostopic</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>depth_image_proc</test_depend>
+  <test_depend>urdf</test_depend>
+  <test_depend>kdl_parser</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/plugins/nodelet_plugins.xml"/>
