@@ -10,6 +10,8 @@
   <arg name="avoidance" default="false" doc="drive the plan: Avoidance nodelet on cmd_vel (thesis 4.4.5)"/>
   <arg name="fusion" default="true" doc="grid fusion of Kinect and laser, virtual scan (thesis 5.2)"/>
   <arg name="diagnostics" default="true" doc="aggregate the nodelets' /diagnostics by stage on /diagnostics_agg"/>
+  <arg name="head_tf" default="true" doc="HeadTf nodelet for the head's tf (false: the robot publishes it)"/>
+  <arg name="description" default="false" doc="URDF + robot_state_publisher for the head's tf instead of HeadTf"/>
 
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
     <param name="num_worker_threads" value="4"/>
@@ -19,6 +21,8 @@
     <arg name="start_manager" value="false"/>
     <arg name="depth_topic" value="$(arg depth_topic)"/>
     <arg name="camera_info_topic" value="$(arg camera_info_topic)"/>
+    <arg name="head_tf" value="$(arg head_tf)"/>
+    <arg name="description" value="$(arg description)"/>
   </include>
   <include if="$(arg fusion)" file="$(find depth_polygon_nav)/launch/grid_fusion.launch">
     <arg name="manager" value="$(arg manager)"/>
