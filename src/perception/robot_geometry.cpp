@@ -24,12 +24,26 @@ Eigen::Isometry3d RobotGeometry::baseLinkToPtuBase() const {
   return t;
 }
 
-Eigen::Isometry3d RobotGeometry::ptuBaseToPtuLink(double pan, double reported_tilt) const {
+namespace {
+
+Eigen::Isometry3d rotation(double angle, const Eigen::Vector3d& axis) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = (Eigen::AngleAxisd(pan, Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(reported_tilt + tilt_offset, Eigen::Vector3d::UnitY()))
-                   .toRotationMatrix();
+  t.linear() = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
   return t;
+}
+
+}  // namespace
+
+Eigen::Isometry3d RobotGeometry::ptuBaseToPanLink(double pan) { return rotation(pan, Eigen::Vector3d::UnitZ()); }
+
+Eigen::Isometry3d RobotGeometry::panLinkToTiltLink(double reported_tilt) {
+  return rotation(reported_tilt, Eigen::Vector3d::UnitY());
+}
+
+Eigen::Isometry3d RobotGeometry::tiltLinkToPtuLink() const { return rotation(tilt_offset, Eigen::Vector3d::UnitY()); }
+
+Eigen::Isometry3d RobotGeometry::ptuBaseToPtuLink(double pan, double reported_tilt) const {
+  return ptuBaseToPanLink(pan) * panLinkToTiltLink(reported_tilt) * tiltLinkToPtuLink();
 }
 
 Eigen::Isometry3d RobotGeometry::ptuLinkToCameraLink() const {

@@ -27,6 +27,8 @@ HeadTfRos::HeadTfRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
   pnh_.param("footprint_frame", f.footprint, f.footprint);
   pnh_.param("base_frame", f.base, f.base);
   pnh_.param("ptu_base_frame", f.ptu_base, f.ptu_base);
+  pnh_.param("pan_frame", f.pan, f.pan);
+  pnh_.param("tilt_frame", f.tilt, f.tilt);
   pnh_.param("ptu_frame", f.ptu, f.ptu);
   pnh_.param("camera_frame", f.camera, f.camera);
   pnh_.param("depth_frame", f.depth, f.depth);
@@ -60,7 +62,7 @@ void HeadTfRos::onJoints(const sensor_msgs::JointState::ConstPtr& msg) {
     }
   }
   const ros::Time stamp = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
-  broadcaster_->sendTransform(ros_conv::headJointTransform(geometry_, frames_, joints, stamp));
+  broadcaster_->sendTransform(ros_conv::headJointTransforms(frames_, joints, stamp));
   diagnostics_.processed(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
 }
 

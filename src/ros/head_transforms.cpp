@@ -21,6 +21,7 @@ std::vector<geometry_msgs::TransformStamped> headStaticTransforms(const RobotGeo
                                                                   const ros::Time& stamp) {
   return {stampedTransform(g.baseFootprintToBaseLink(), f.footprint, f.base, stamp),
           stampedTransform(g.baseLinkToPtuBase(), f.base, f.ptu_base, stamp),
+          stampedTransform(g.tiltLinkToPtuLink(), f.tilt, f.ptu, stamp),
           stampedTransform(g.ptuLinkToCameraLink(), f.ptu, f.camera, stamp),
           stampedTransform(Eigen::Isometry3d::Identity(), f.camera, f.depth, stamp),
           stampedTransform(RobotGeometry::cameraLinkToOptical(), f.depth, f.optical, stamp)};
@@ -43,9 +44,10 @@ std::optional<PanTilt> readPanTilt(const sensor_msgs::JointState& msg, const Hea
   return last;
 }
 
-geometry_msgs::TransformStamped headJointTransform(const RobotGeometry& g, const HeadFrames& f, const PanTilt& j,
-                                                   const ros::Time& stamp) {
-  return stampedTransform(g.ptuBaseToPtuLink(j.pan, j.tilt), f.ptu_base, f.ptu, stamp);
+std::vector<geometry_msgs::TransformStamped> headJointTransforms(const HeadFrames& f, const PanTilt& j,
+                                                                 const ros::Time& stamp) {
+  return {stampedTransform(RobotGeometry::ptuBaseToPanLink(j.pan), f.ptu_base, f.pan, stamp),
+          stampedTransform(RobotGeometry::panLinkToTiltLink(j.tilt), f.pan, f.tilt, stamp)};
 }
 
 }  // namespace depth_polygon_nav::ros_conv

@@ -91,7 +91,8 @@ int runProjectBag(const Args& args) {
       try {
         if (auto j = ros_conv::readPanTilt(*js, frames, joints)) {
           joints = *j;
-          tf.setTransform(ros_conv::headJointTransform(geometry, frames, joints, js->header.stamp), "head");
+          for (const auto& t : ros_conv::headJointTransforms(frames, joints, js->header.stamp))
+            tf.setTransform(t, "head");
         }
       } catch (const std::invalid_argument&) {
         // a non-finite reading: the head keeps its last pose, as HeadTf does

@@ -20,7 +20,8 @@ from sensor_msgs.msg import JointState
 from tf2_msgs.msg import TFMessage
 
 FOOTPRINT, OPTICAL = "base_footprint", "camera_depth_optical_frame"
-HEAD_FRAMES = ("base_link", "ptu_base", "ptu_link", "camera_link", "camera_depth_frame", OPTICAL)
+HEAD_FRAMES = ("base_link", "ptu_base", "ptu_pan_link", "ptu_tilt_link", "ptu_link", "camera_link", "camera_depth_frame",
+               OPTICAL)
 
 
 class FrameTree:

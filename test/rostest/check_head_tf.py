@@ -118,7 +118,7 @@ class HeadTfTest(unittest.TestCase):
             rospy.sleep(0.05)
         self.assertTrue(self.buffer.can_transform("camera_depth_optical_frame", "base_footprint", rospy.Time(0),
                                                   rospy.Duration(5)))
-        for child in ("bad_base_link", "bad_depth", "bad_optical", "bad_ptu_link"):
+        for child in ("bad_base_link", "bad_depth", "bad_optical", "bad_pan_link", "bad_tilt_link", "bad_ptu_link"):
             self.assertFalse(self.buffer.can_transform(child, "bad_footprint", rospy.Time(0)),
                              child + " was broadcast")
             self.assertNotIn(child, self.buffer.all_frames_as_string())

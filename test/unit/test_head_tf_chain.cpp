@@ -39,7 +39,8 @@ TEST_P(HeadChain, MatchesThesisEquations) {
   // Exactly what the HeadTf nodelet broadcasts.
   const ros_conv::HeadFrames frames;
   for (const auto& t : ros_conv::headStaticTransforms(g, frames, ros::Time(10.0))) buffer.setTransform(t, "test", true);
-  buffer.setTransform(ros_conv::headJointTransform(g, frames, {q.pan, q.tilt}, ros::Time(10.0)), "test");
+  for (const auto& t : ros_conv::headJointTransforms(frames, {q.pan, q.tilt}, ros::Time(10.0)))
+    buffer.setTransform(t, "test");
   // optical <- world: P^c = R P^w + T, the form of eq. 5.5.
   const Eigen::Isometry3d camera_T_world =
       tf2::transformToEigen(buffer.lookupTransform("camera_depth_optical_frame", "world", ros::Time(10.0)));

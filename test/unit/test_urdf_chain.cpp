@@ -3,10 +3,10 @@
 // RobotGeometry::opticalInFootprint (which test_head_tf_chain checks against the thesis's eq. 5.4-5.8), and
 // every transform HeadTf broadcasts must be the URDF's between the same two frames.
 #include <gtest/gtest.h>
+#include <urdf/model.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
-#include <urdf/model.h>
 
 #include <cmath>
 #include <string>
@@ -80,8 +80,8 @@ const std::vector<Joints> kJoints = {{0, 0}, {0, 45 * M_PI / 180}, {0.9, 0.3}, {
 }  // namespace
 
 TEST_F(UrdfChain, HasTheHeadJointsAndRgbdLaunchFrames) {
-  for (const char* link : {"base_footprint", "base_link", "ptu_base", "ptu_link", "camera_link", "camera_depth_frame",
-                           "camera_depth_optical_frame"})
+  for (const char* link : {"base_footprint", "base_link", "ptu_base", "ptu_pan_link", "ptu_tilt_link", "ptu_link",
+                           "camera_link", "camera_depth_frame", "camera_depth_optical_frame"})
     EXPECT_TRUE(model_.getLink(link)) << link;
   EXPECT_EQ(model_.getRoot()->name, "base_footprint");
   for (const char* joint : {"ptu_pan", "ptu_tilt"}) {
@@ -100,7 +100,8 @@ TEST_F(UrdfChain, OpticalInFootprintEqualsRobotGeometry) {
     const Eigen::Isometry3d urdf = transform("base_footprint", "camera_depth_optical_frame", j.pan, j.tilt);
     const Eigen::Isometry3d ours = g.opticalInFootprint(j.pan, j.tilt);
     EXPECT_LT(difference(urdf, ours), 1e-9) << "pan " << j.pan << " tilt " << j.tilt << "\n"
-                                            << urdf.matrix() << "\nvs\n" << ours.matrix();
+                                            << urdf.matrix() << "\nvs\n"
+                                            << ours.matrix();
   }
 }
 
@@ -110,8 +111,8 @@ TEST_F(UrdfChain, EveryHeadTfTransformIsTheUrdfs) {
   const ros_conv::HeadFrames frames;
   for (const Joints& j : kJoints) {
     std::vector<geometry_msgs::TransformStamped> all = ros_conv::headStaticTransforms(g, frames, ros::Time(1.0));
-    all.push_back(ros_conv::headJointTransform(g, frames, {j.pan, j.tilt}, ros::Time(1.0)));
-    ASSERT_EQ(all.size(), 6u);
+    for (const auto& t : ros_conv::headJointTransforms(frames, {j.pan, j.tilt}, ros::Time(1.0))) all.push_back(t);
+    ASSERT_EQ(all.size(), 8u);
     for (const auto& t : all) {
       const Eigen::Isometry3d urdf = transform(t.header.frame_id, t.child_frame_id, j.pan, j.tilt);
       EXPECT_LT(difference(urdf, toEigen(t.transform)), 1e-9) << t.header.frame_id << " -> " << t.child_frame_id;

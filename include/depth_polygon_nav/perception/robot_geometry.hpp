@@ -1,8 +1,10 @@
 // The sensor head of the thesis robot (ch. 5.3): world -> robot -> pan/tilt unit -> Kinect camera.
 //
 // Frames (REP-103/105): base_footprint on the floor under the robot (the localization's pose), base_link
-// at base_height above it, ptu_base fixed on the robot, ptu_link turned by the pan/tilt joints,
+// at base_height above it, ptu_base fixed on the robot, ptu_pan_link turned by the pan joint, ptu_tilt_link
+// by the tilt joint as reported, ptu_link the head as it really points (tilt_offset further down),
 // camera_link the Kinect body (x forward, z up), and the optical frame (x right, y down, z forward).
+// urdf/thesis_robot.urdf describes the same links and joints.
 //
 // Joint convention: `pan` turns the head counter-clockwise seen from above and `tilt` lowers the view
 // (REP-103 yaw and pitch). The thesis's pan/tilt unit reports the opposite signs (theta_pan = -pan,
@@ -26,7 +28,13 @@ struct RobotGeometry {
 
   Eigen::Isometry3d baseFootprintToBaseLink() const;
   Eigen::Isometry3d baseLinkToPtuBase() const;
-  /// The joint: pan about z, then tilt about the panned y axis; `reported_tilt` gets tilt_offset added.
+  /// The pan joint: about z.
+  static Eigen::Isometry3d ptuBaseToPanLink(double pan);
+  /// The tilt joint as reported: about the panned y axis.
+  static Eigen::Isometry3d panLinkToTiltLink(double reported_tilt);
+  /// The reported tilt's error: tilt_offset further about y.
+  Eigen::Isometry3d tiltLinkToPtuLink() const;
+  /// The three above: pan about z, then tilt about the panned y axis, `reported_tilt` + tilt_offset.
   Eigen::Isometry3d ptuBaseToPtuLink(double pan, double reported_tilt) const;
   /// Translation T_ptu^c and the roll correction -epsilon about the body's x axis.
   Eigen::Isometry3d ptuLinkToCameraLink() const;

@@ -1,8 +1,9 @@
 // The ROS side of the sensor head's tf (nodelet depth_polygon_nav/HeadTf, thesis ch. 5.3), as a class gtest
 // can construct.
 //   subscribes  joint_states (sensor_msgs/JointState: the pan/tilt readings)
-//   broadcasts  static: footprint -> base -> ptu_base, ptu -> camera -> depth -> optical frame;
-//               dynamic: ptu_base -> ptu from each joint state, stamped with its time
+//   broadcasts  static: footprint -> base -> ptu_base, tilt -> ptu, ptu -> camera -> depth -> optical frame;
+//               dynamic: ptu_base -> pan -> tilt from each joint state, stamped with its time
+//               (the frames and values of urdf/thesis_robot.urdf under robot_state_publisher)
 //   parameters  robot geometry (ros/robot_geometry_params.hpp), ~*_frame names, ~pan_joint, ~tilt_joint,
 //               ~expected_rate (Hz of the joint states, for diagnostics)
 // A bad geometry parameter is an ERROR on /diagnostics naming it and nothing is broadcast: a head placed by

@@ -13,18 +13,20 @@
 
 namespace depth_polygon_nav::ros_conv {
 
-/// rgbd_launch's sensor frames (camera_link -> camera_depth_frame -> camera_depth_optical_frame), the names
-/// urdf/thesis_robot.urdf uses too.
+/// The links of urdf/thesis_robot.urdf, so HeadTf and robot_state_publisher give the same tree; the sensor
+/// frames are rgbd_launch's (camera_link -> camera_depth_frame -> camera_depth_optical_frame).
 struct HeadFrames {
-  std::string footprint = "base_footprint", base = "base_link", ptu_base = "ptu_base", ptu = "ptu_link",
-              camera = "camera_link", depth = "camera_depth_frame", optical = "camera_depth_optical_frame";
+  std::string footprint = "base_footprint", base = "base_link", ptu_base = "ptu_base", pan = "ptu_pan_link",
+              tilt = "ptu_tilt_link", ptu = "ptu_link", camera = "camera_link", depth = "camera_depth_frame",
+              optical = "camera_depth_optical_frame";
   std::string pan_joint = "ptu_pan", tilt_joint = "ptu_tilt";
 };
 
 geometry_msgs::TransformStamped stampedTransform(const Eigen::Isometry3d& t, const std::string& parent,
                                                  const std::string& child, const ros::Time& stamp);
 
-/// The fixed parts: footprint -> base -> ptu_base, ptu -> camera -> depth (identity) -> optical.
+/// The fixed parts: footprint -> base -> ptu_base, tilt -> ptu (the tilt offset), ptu -> camera -> depth
+/// (identity) -> optical.
 std::vector<geometry_msgs::TransformStamped> headStaticTransforms(const RobotGeometry& geometry,
                                                                   const HeadFrames& frames, const ros::Time& stamp);
 
@@ -37,8 +39,9 @@ struct PanTilt {
 /// Throws InputError for a non-finite reading.
 std::optional<PanTilt> readPanTilt(const sensor_msgs::JointState& msg, const HeadFrames& frames, PanTilt last);
 
-/// ptu_base -> ptu_link for the readings, stamped `stamp`.
-geometry_msgs::TransformStamped headJointTransform(const RobotGeometry& geometry, const HeadFrames& frames,
-                                                   const PanTilt& joints, const ros::Time& stamp);
+/// The joints for the readings, stamped `stamp`: ptu_base -> ptu_pan_link, ptu_pan_link -> ptu_tilt_link.
+/// (The tilt offset is a fixed part: the joints need no geometry.)
+std::vector<geometry_msgs::TransformStamped> headJointTransforms(const HeadFrames& frames, const PanTilt& joints,
+                                                                 const ros::Time& stamp);
 
 }  // namespace depth_polygon_nav::ros_conv
