@@ -17,6 +17,8 @@
   </include>
   <node pkg="rosbag" type="play" name="player" output="screen"
         args="--clock --delay=$(arg delay) --rate=$(arg rate) $(arg bag)"/>
+  <!-- rviz's robot model: HeadTf broadcasts the URDF's frames, so the description alone draws the robot. -->
+  <param if="$(arg rviz)" name="robot_description" textfile="$(find depth_polygon_nav)/urdf/thesis_robot.urdf"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find depth_polygon_nav)/rviz/depth_polygon_nav.rviz"/>
 </launch>
