@@ -47,6 +47,7 @@
   <exec_depend>rviz</exec_depend>
   <exec_depend>diagnostic_aggregator</exec_depend>
   <exec_depend>rostopic</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rosunit</test_depend>
@@ -55,6 +56,8 @@
   <test_depend>laser_geometry</test_depend>
   <test_depend>image_geometry</test_depend>
   <test_depend>pcl_conversions</test_depend>
+  <test_depend>urdf</test_depend>
+  <test_depend>kdl_parser</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/plugins/nodelet_plugins.xml"/>
