@@ -9,6 +9,8 @@
   <arg name="planner" default="true"/>
   <arg name="avoidance" default="false"/>
   <arg name="fixed_frame" default="odom"/>
+  <arg name="head_tf" default="true"
+       doc="false when the bag already carries the head's tf (recorded with robot_state_publisher or HeadTf)"/>
   <arg name="depth_transport" default="raw" doc="raw, or compressedDepth when the bag carries that"/>
 
   <param name="use_sim_time" value="true"/>
@@ -18,6 +20,7 @@
     <arg name="avoidance" value="$(arg avoidance)"/>
     <arg name="fixed_frame" value="$(arg fixed_frame)"/>
     <arg name="depth_transport" value="$(arg depth_transport)"/>
+    <arg name="head_tf" value="$(arg head_tf)"/>
   </include>
   <node pkg="rosbag" type="play" name="player" output="screen"
         args="--clock --delay=$(arg delay) --rate=$(arg rate) $(arg bag)"/>
