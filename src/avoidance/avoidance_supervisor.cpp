@@ -13,6 +13,7 @@ std::string toString(AvoidanceState s) {
   switch (s) {
     case AvoidanceState::kIdle: return "idle";
     case AvoidanceState::kFollowing: return "following";
+    case AvoidanceState::kTurning: return "turning";
     case AvoidanceState::kBlocked: return "blocked";
     case AvoidanceState::kReplanning: return "replanning";
     case AvoidanceState::kDone: return "done";
@@ -25,7 +26,8 @@ void SupervisorParams::validate() const {
   follower.validate();
   for (const auto& [value, name] : {std::pair{robot_radius, "robot_radius"}, {margin, "margin"},
                                     {check_distance, "check_distance"}, {clear_time, "clear_time"},
-                                    {replan_timeout, "replan_timeout"}, {stopped_speed, "stopped_speed"}}) {
+                                    {replan_timeout, "replan_timeout"}, {stopped_speed, "stopped_speed"},
+                                    {yaw_goal_tolerance, "yaw_goal_tolerance"}, {wait_time, "wait_time"}}) {
     if (!(value >= 0.0) || !std::isfinite(value))
       throw ParameterError(std::string("avoidance supervisor: ") + name + " must be >= 0, got " +
                            std::to_string(value));
@@ -37,7 +39,8 @@ SupervisorParams SupervisorParams::from(const ParameterSource& src) {
   p.follower = FollowerParams::from(src);
   for (auto [field, name] : {std::pair{&p.robot_radius, "robot_radius"}, {&p.margin, "margin"},
                              {&p.check_distance, "check_distance"}, {&p.clear_time, "clear_time"},
-                             {&p.replan_timeout, "replan_timeout"}, {&p.stopped_speed, "stopped_speed"}})
+                             {&p.replan_timeout, "replan_timeout"}, {&p.stopped_speed, "stopped_speed"},
+                             {&p.yaw_goal_tolerance, "yaw_goal_tolerance"}, {&p.wait_time, "wait_time"}})
     *field = src.get(name, *field);
   p.validate();
   return p;
@@ -50,6 +53,11 @@ AvoidanceSupervisor::AvoidanceSupervisor(const SupervisorParams& params)
 
 void AvoidanceSupervisor::setPath(const Path& path) {
   if (path.empty()) return;  // no path found: keep the previous one (checked before it is driven)
+  if (stoppedForBlocker() && last_time_ - state_since_ < params_.wait_time) {
+    held_path_ = path;  // the blocker may walk on: the old path gets wait_time to clear first
+    return;
+  }
+  held_path_.reset();
   follower_.setPath(path);
   new_path_ = true;
 }
@@ -61,9 +69,10 @@ void AvoidanceSupervisor::setParams(const SupervisorParams& params) {
 }
 
 void AvoidanceSupervisor::cancel() {
-  follower_.clearPath();
-  follower_.resetCommand();
+  follower_.clearPath();  // the last command is kept: idle brakes from it within the limits
   new_path_ = false;
+  held_path_.reset();
+  goal_yaw_.reset();
   state_ = AvoidanceState::kIdle;
 }
 
@@ -86,6 +95,10 @@ bool AvoidanceSupervisor::pathBlocked() const {
       if (pointSegmentDistance(q, ahead[i], ahead[i + 1]) < r) return true;
   }
   return false;
+}
+
+bool AvoidanceSupervisor::stoppedForBlocker() const {
+  return state_ == AvoidanceState::kBlocked || state_ == AvoidanceState::kReplanning;
 }
 
 void AvoidanceSupervisor::enter(AvoidanceState s, double now) {
@@ -117,7 +130,7 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
       // Locate the robot on the path first so the check starts where the robot is.
       const VelocityCommand cmd = follower_.update(pose, dt);
       if (follower_.goalReached()) {
-        enter(AvoidanceState::kDone, now);
+        enter(goal_yaw_ ? AvoidanceState::kTurning : AvoidanceState::kDone, now);
         out.command = cmd;
         break;
       }
@@ -131,8 +144,27 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
       break;
     }
 
+    case AvoidanceState::kTurning: {
+      // Arrived: brake the forward speed first, then turn on the spot to the goal's heading.
+      const double error = std::remainder(*goal_yaw_ - pose.yaw, 2.0 * M_PI);
+      if (std::abs(error) <= params_.yaw_goal_tolerance) {
+        out.command = follower_.brake(dt);
+        enter(AvoidanceState::kDone, now);
+        break;
+      }
+      out.command = std::abs(follower_.lastCommand().linear) > params_.stopped_speed ? follower_.brake(dt)
+                                                                                      : follower_.turnBy(error, dt);
+      break;
+    }
+
     case AvoidanceState::kBlocked:
     case AvoidanceState::kReplanning: {
+      if (held_path_ && now - state_since_ >= params_.wait_time) {
+        // The blocker stayed: drive the path around it (after clear_time, like every path after a stop).
+        follower_.setPath(*held_path_);
+        held_path_.reset();
+        clear_since_ = -1.0;
+      }
       out.command = follower_.brake(dt);
       const bool stopped = std::abs(out.command.linear) <= params_.stopped_speed &&
                            std::abs(out.command.angular) <= params_.stopped_speed;
@@ -148,6 +180,7 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
       } else {
         if (clear_since_ < 0.0) clear_since_ = now;
         if (now - clear_since_ >= params_.clear_time) {
+          held_path_.reset();  // the old path cleared first: resume it
           enter(AvoidanceState::kFollowing, now);
           break;
         }

@@ -30,6 +30,7 @@ FollowerParams FollowerParams::from(const ParameterSource& source) {
                              {&f.rotate_in_place_angle, "rotate_in_place_angle"},
                              {&f.sample_spacing, "sample_spacing"}, {&f.search_window, "search_window"}})
     *field = source.get(name, *field);
+  f.goal_tolerance = source.get("xy_goal_tolerance", f.goal_tolerance);
   f.validate();
   return f;
 }
@@ -40,7 +41,7 @@ void FollowerParams::validate() const {
   requirePositive(max_angular, "max_angular");
   requirePositive(max_linear_accel, "max_linear_accel");
   requirePositive(max_angular_accel, "max_angular_accel");
-  requirePositive(goal_tolerance, "goal_tolerance");
+  requirePositive(goal_tolerance, "xy_goal_tolerance");
   requirePositive(rotate_in_place_angle, "rotate_in_place_angle");
   requirePositive(sample_spacing, "sample_spacing");
   requirePositive(search_window, "search_window");
@@ -179,6 +180,15 @@ VelocityCommand PathFollower::update(const PlanarPose& pose, double dt) {
     wanted.linear = v;
     wanted.angular = curvature * v;
   }
+  return limited(wanted, dt);
+}
+
+VelocityCommand PathFollower::turnBy(double yaw_error, double dt) {
+  // The speed from which the turn can still stop on the heading (w^2 = 2 a phi), with a floor so it ends.
+  const double w = std::min(params_.max_angular,
+                            std::max(0.1, std::sqrt(2.0 * params_.max_angular_accel * std::abs(yaw_error))));
+  VelocityCommand wanted;
+  wanted.angular = std::copysign(w, yaw_error);
   return limited(wanted, dt);
 }
 

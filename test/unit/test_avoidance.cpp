@@ -329,3 +329,74 @@ TEST(AvoidanceSupervisor, NewLimitsApplyOnTheNextStepAndBadOnesAreRefused) {
   EXPECT_EQ(loop.sup.params().follower.max_linear_accel, slow.follower.max_linear_accel);
   EXPECT_EQ(loop.sup.follower().params().max_linear_accel, slow.follower.max_linear_accel);
 }
+
+TEST(AvoidanceSupervisor, TurnsToTheGoalYawAfterArriving) {
+  SupervisorParams params;
+  params.yaw_goal_tolerance = 0.05;
+  Loop loop(params);
+  loop.sup.setPath(line({0, 0}, {2, 0}));
+  loop.sup.setGoalYaw(M_PI / 2);
+  ASSERT_TRUE(loop.until(AvoidanceState::kTurning));
+  EXPECT_LT((loop.pose.position - Point2(2, 0)).norm(), params.follower.goal_tolerance + 1e-9);
+  ASSERT_TRUE(loop.until(AvoidanceState::kDone, 400));
+  EXPECT_LT(std::abs(std::remainder(loop.pose.yaw - M_PI / 2, 2 * M_PI)), params.yaw_goal_tolerance + 0.02);
+  EXPECT_LT((loop.pose.position - Point2(2, 0)).norm(), params.follower.goal_tolerance + 0.02);  // on the spot
+  loop.step(20);  // braked to a standstill at the heading
+  EXPECT_EQ(loop.out.state, AvoidanceState::kDone);
+  EXPECT_EQ(loop.out.command.angular, 0.0);
+  EXPECT_EQ(loop.out.command.linear, 0.0);
+}
+
+TEST(AvoidanceSupervisor, WithoutAGoalYawArrivalIsDone) {
+  Loop loop;
+  loop.sup.setPath(line({0, 0}, {2, 0}));
+  ASSERT_TRUE(loop.until(AvoidanceState::kDone));
+}
+
+TEST(AvoidanceSupervisor, CancelBrakesWithinTheDecelerationLimit) {
+  Loop loop;
+  loop.sup.setPath(line({0, 0}, {6, 0}));
+  loop.step(60);
+  const double v = loop.out.command.linear;
+  ASSERT_GT(v, 0.3);
+  loop.sup.cancel();
+  loop.step();
+  EXPECT_EQ(loop.out.state, AvoidanceState::kIdle);
+  EXPECT_NEAR(loop.out.command.linear, v - SupervisorParams{}.follower.max_linear_accel * kDt, 1e-9);
+  const double brake_time = v / SupervisorParams{}.follower.max_linear_accel;
+  loop.step(static_cast<int>(std::ceil(brake_time / kDt)));
+  EXPECT_EQ(loop.out.command.linear, 0.0);
+}
+
+TEST(AvoidanceSupervisor, HoldsAPathAroundTheBlockerBackForWaitTime) {
+  SupervisorParams params;
+  params.wait_time = 2.0;
+  params.clear_time = 0.5;
+  Loop loop(params);
+  loop.sup.setPath(line({0, 0}, {4, 0}));
+  loop.step(30);
+  const Point2 person(loop.pose.position.x() + 1.0, 0.0);
+  loop.sup.setObstacles({person});
+  ASSERT_TRUE(loop.until(AvoidanceState::kReplanning, 100));
+  Path detour;
+  detour.addSegment(loop.pose.position, {person.x(), 0.8});
+  detour.addSegment({person.x(), 0.8}, {4, 0});
+
+  // The person walks on before wait_time: the old path is resumed, the detour forgotten.
+  Loop walker = loop;
+  walker.sup.setPath(detour);
+  walker.step(5);
+  EXPECT_EQ(walker.out.state, AvoidanceState::kReplanning);
+  walker.sup.setObstacles({});
+  ASSERT_TRUE(walker.until(AvoidanceState::kFollowing, 100));
+  EXPECT_NEAR(walker.sup.follower().path().length(), 4.0, 1e-9);
+  ASSERT_TRUE(walker.until(AvoidanceState::kDone));
+
+  // The person stays: the detour is driven once wait_time has passed since the stop.
+  const double stopped = loop.t;
+  loop.sup.setPath(detour);
+  ASSERT_TRUE(loop.until(AvoidanceState::kFollowing, 200));
+  EXPECT_GE(loop.t - stopped, params.wait_time);
+  EXPECT_NEAR(loop.sup.follower().path().length(), detour.length(), 1e-9);
+  ASSERT_TRUE(loop.until(AvoidanceState::kDone));
+}

@@ -3,7 +3,7 @@
 // the path ahead, stop and wait for a plan on the rebuilt model; keep the previous path and drive it on when
 // the blocking points are gone long enough (a person who walked past) and no new path came.
 //
-//   idle ──path──> following ──goal reached──> done
+//   idle ──path──> following ──goal reached──> [turning to the goal's yaw, when one is set] ──> done
 //                   │    ^
 //        blocked ahead   │ the path (a new one, or else the old one) clear for clear_time
 //                   v    │
@@ -12,9 +12,12 @@
 // A new non-empty path replaces the old one in every state; while blocked or replanning it, like the old
 // one, must stay clear for clear_time before the robot drives it (what stands right in front of the sensor
 // is not seen, so a path that only looks clear is not trusted at once). An empty path (the planner found
-// none) is not a new path: the supervisor keeps the one it has.
+// none) is not a new path: the supervisor keeps the one it has. A path around the blocker that comes within
+// wait_time of the stop is held back: a person who walks on clears the old path first and the robot resumes it
+// (table 4.2); only a blocker still there after wait_time is driven around.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "depth_polygon_nav/common/parameters.hpp"
@@ -22,7 +25,7 @@
 
 namespace depth_polygon_nav {
 
-enum class AvoidanceState { kIdle, kFollowing, kBlocked, kReplanning, kDone, kFailed };
+enum class AvoidanceState { kIdle, kFollowing, kTurning, kBlocked, kReplanning, kDone, kFailed };
 std::string toString(AvoidanceState s);
 
 struct SupervisorParams {
@@ -33,6 +36,8 @@ struct SupervisorParams {
   double clear_time = 1.0;      ///< s the old path must stay clear before it is resumed
   double replan_timeout = 10.0; ///< s waiting for a plan before giving up (failed)
   double stopped_speed = 0.02;  ///< m/s (and rad/s) below which the robot counts as stopped
+  double yaw_goal_tolerance = 0.1;  ///< rad off the goal's yaw that counts as turned (with a goal yaw)
+  double wait_time = 0.0;       ///< s after a stop during which a path around the blocker is held back
   /// Throws ParameterError naming the field for negative or non-finite values (the follower's too).
   void validate() const;
   /// Settings by name (the fields' names; the follower's too, e.g. "lookahead"), defaults for missing ones;
@@ -58,7 +63,9 @@ class AvoidanceSupervisor {
   /// Throws ParameterError and keeps the old ones when `params` is invalid.
   void setParams(const SupervisorParams& params);
   const SupervisorParams& params() const { return params_; }
-  /// Forgets the path: idle, zero command.
+  /// The heading to turn to on the spot once the path's end is reached; nullopt: none (done on arrival).
+  void setGoalYaw(std::optional<double> yaw) { goal_yaw_ = yaw; }
+  /// Forgets the path and the goal yaw: idle, braking from the last command within the deceleration limits.
   void cancel();
 
   /// One control step at time `now` (s, monotonic) with the robot at `pose`.
@@ -71,6 +78,7 @@ class AvoidanceSupervisor {
   bool pathBlocked() const;
 
  private:
+  bool stoppedForBlocker() const;  ///< blocked or replanning
   void enter(AvoidanceState s, double now);
 
   SupervisorParams params_;
@@ -78,6 +86,8 @@ class AvoidanceSupervisor {
   Points2 obstacles_;
   AvoidanceState state_ = AvoidanceState::kIdle;
   bool new_path_ = false;
+  std::optional<Path> held_path_;  ///< a path that came within wait_time of the stop
+  std::optional<double> goal_yaw_;
   double state_since_ = 0.0;
   double clear_since_ = -1.0;  ///< time the path was first seen clear again; < 0 while blocked
   double last_time_ = -1.0;

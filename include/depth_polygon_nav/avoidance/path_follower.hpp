@@ -30,13 +30,14 @@ struct FollowerParams {
   double max_angular = 1.2;             ///< rad/s
   double max_linear_accel = 0.6;        ///< m/s^2, also the braking deceleration towards the goal
   double max_angular_accel = 3.0;       ///< rad/s^2
-  double goal_tolerance = 0.1;          ///< m from the path's end counts as arrived
+  double goal_tolerance = 0.1;          ///< m from the path's end counts as arrived (name: xy_goal_tolerance)
   double rotate_in_place_angle = 1.0;   ///< rad; a steering target further off the heading turns on the spot
   double sample_spacing = 0.02;         ///< m between the path points the follower tracks
   double search_window = 1.0;           ///< m of path ahead of the last progress searched for the nearest point
   /// Throws ParameterError naming the field for a non-positive or non-finite value.
   void validate() const;
-  /// Settings by the fields' names ("lookahead", "max_linear", ...), defaults for missing ones; validated.
+  /// Settings by the fields' names ("lookahead", "max_linear", ...; goal_tolerance is "xy_goal_tolerance" as in
+  /// move_base, the older "goal_tolerance" still read), defaults for missing ones; validated.
   static FollowerParams from(const ParameterSource& source);
 };
 
@@ -77,6 +78,8 @@ class PathFollower {
   /// The command for the robot at `pose`, `dt` seconds after the previous one (speed and acceleration
   /// limited). Zero once the goal is reached or without a path.
   VelocityCommand update(const PlanarPose& pose, double dt);
+  /// Turns on the spot by `yaw_error` (rad, ccw positive) within the limits, slowing so it stops on the heading.
+  VelocityCommand turnBy(double yaw_error, double dt);
   /// Brakes towards standstill within the acceleration limits (the path and progress are kept).
   VelocityCommand brake(double dt);
   /// Sets the remembered command to zero (e.g. after the robot was stopped from outside).
