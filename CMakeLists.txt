@@ -15,7 +15,7 @@ set(DPN_CATKIN_COMPONENTS
   roscpp rospy nodelet pluginlib std_msgs std_srvs geometry_msgs sensor_msgs nav_msgs visualization_msgs
   tf2 tf2_ros tf2_eigen tf2_msgs tf2_geometry_msgs image_transport cv_bridge message_filters rosbag
   laser_geometry pcl_conversions image_geometry dynamic_reconfigure rosgraph_msgs diagnostic_updater
-  diagnostic_msgs camera_info_manager)
+  diagnostic_msgs camera_info_manager actionlib actionlib_msgs move_base_msgs)
 find_package(catkin REQUIRED COMPONENTS ${DPN_CATKIN_COMPONENTS} message_generation)
 
 find_package(Eigen3 REQUIRED)
