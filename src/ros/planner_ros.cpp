@@ -1,5 +1,6 @@
 #include "depth_polygon_nav/ros/planner_ros.hpp"
 
+#include <diagnostic_msgs/KeyValue.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
 #include <cmath>
@@ -101,6 +102,7 @@ void PlannerRos::start() {
   path_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, true);
   segments_pub_ = nh_.advertise<LineArcPath>("plan_segments", 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("planner_markers", 1, true);
+  status_pub_ = nh_.advertise<diagnostic_msgs::KeyValue>("plan_status", 1, true);
   thread_ = std::thread(&PlannerRos::planningLoop, this);
   polygons_sub_ = nh_.subscribe("polygons", 1, &PlannerRos::onPolygons, this);
   goal_sub_ = nh_.subscribe("goal", 1, &PlannerRos::onGoal, this);
@@ -290,6 +292,10 @@ void PlannerRos::publish(const PlanResult& r, const std_msgs::Header& frame, dou
   path_pub_.publish(ros_conv::toNavPath(r.path, h, spacing));
   segments_pub_.publish(ros_conv::toMsg(r.path, h, r.length, r.clearance));
   if (markers_pub_.getNumSubscribers() > 0) markers_pub_.publish(ros_conv::plannerMarkers(r, h, spacing));
+  diagnostic_msgs::KeyValue status;
+  status.key = toString(r.status);
+  status.value = r.message;
+  status_pub_.publish(status);
 }
 
 bool PlannerRos::onPlan(PlanPath::Request& req, PlanPath::Response& res) {

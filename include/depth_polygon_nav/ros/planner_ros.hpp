@@ -2,7 +2,9 @@
 // newest polygons and goal and plans from the robot's tf pose to the goal on a thread of its own.
 //   subscribes  polygons (ObstaclePolygonArray), goal (geometry_msgs/PoseStamped, e.g. rviz 2D Nav Goal), tf
 //   publishes   plan (nav_msgs/Path), plan_segments (LineArcPath), planner_markers (MarkerArray; computed only
-//               while someone subscribes)
+//               while someone subscribes), plan_status (diagnostic_msgs/KeyValue, latched: key the PlanStatus name
+//               of the last plan of the stored goal, value its message; the Avoidance nodelet's move_base action
+//               aborts on it)
 //   service     ~plan (PlanPath): one request, optionally with another planner, on the caller's thread
 //   parameters  ~planner (plugin name), ~robot_frame, ~tf_timeout (s), ~show_graph, ~expected_rate (Hz, of the
 //               polygons, for diagnostics); live (cfg/Planner.cfg, a change replans the current goal):
@@ -90,7 +92,7 @@ class PlannerRos {
   bool show_graph_ = false;
   tf2_ros::Buffer tf_buffer_{ros::Duration(30.0)};
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  ros::Publisher path_pub_, segments_pub_, markers_pub_;
+  ros::Publisher path_pub_, segments_pub_, markers_pub_, status_pub_;
   ros::Subscriber polygons_sub_, goal_sub_;
   ros::ServiceServer service_;
 
