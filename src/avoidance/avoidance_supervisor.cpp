@@ -116,7 +116,7 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
   // looks clear at once is not trusted.
   if (new_path_) {
     new_path_ = false;
-    if (state_ != AvoidanceState::kBlocked && state_ != AvoidanceState::kReplanning) enter(AvoidanceState::kFollowing, now);
+    if (!stoppedForBlocker()) enter(AvoidanceState::kFollowing, now);
   }
 
   switch (state_) {
@@ -146,7 +146,7 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
 
     case AvoidanceState::kTurning: {
       // Arrived: brake the forward speed first, then turn on the spot to the goal's heading.
-      const double error = std::remainder(*goal_yaw_ - pose.yaw, 2.0 * M_PI);
+      const double error = goal_yaw_ ? std::remainder(*goal_yaw_ - pose.yaw, 2.0 * M_PI) : 0.0;
       if (std::abs(error) <= params_.yaw_goal_tolerance) {
         out.command = follower_.brake(dt);
         enter(AvoidanceState::kDone, now);
