@@ -19,7 +19,7 @@ SOURCE := source $(WS)/devel/setup.bash
 # rostest runs its own master on a fixed port: one run at a time per machine.
 ROSTEST_LOCK := /tmp/depth_polygon_nav-rostest.lock
 
-.PHONY: all setup workspace build lint test bench demo clean
+.PHONY: all setup workspace build lint test bench demo clean drive-soak
 
 all: build
 
@@ -53,6 +53,13 @@ bench: build
 	cd $(WS)/build && make -j$(JOBS) dpn_benchmarks
 	@mkdir -p bench_out
 	@$(SOURCE) && scripts/run_benchmarks.sh $(WS)/devel/lib/depth_polygon_nav bench_out
+
+# The dynamic scene over 20 phases of the person's walk through the move_base action; prints the success rate
+# and fails below 95%.
+drive-soak: build
+	@$(SOURCE) && set -o pipefail && flock $(ROSTEST_LOCK) rostest --text depth_polygon_nav avoidance_dynamic.test \
+	  phases:=20 min_success:=0.95 time_limit:=1200 2>&1 | tee $(WS)/drive_soak.log \
+	  | grep --line-buffered -E "avoidance phases:|phase [0-9]+:"
 
 demo: build
 	@$(SOURCE) && scripts/demo.sh demo_out

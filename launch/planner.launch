@@ -2,7 +2,8 @@
   <!-- The Planner nodelet. Give `manager` to load it into a running nodelet manager (the pipeline's). -->
   <arg name="manager" default="planner_manager"/>
   <arg name="start_manager" default="true"/>
-  <arg name="goal_topic" default="/move_base_simple/goal"/>
+  <arg name="goal_topic" default="/move_base_simple/goal"
+       doc="the goals to plan to; the pipeline with avoidance gives the move_base action's /move_base/current_goal"/>
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
   <node pkg="nodelet" type="nodelet" name="planner" args="load depth_polygon_nav/Planner $(arg manager)" output="screen">
     <rosparam command="load" file="$(find depth_polygon_nav)/config/planner.yaml"/>

@@ -3,6 +3,8 @@
 #include <geometry_msgs/Twist.h>
 #include <std_msgs/String.h>
 #include <tf2/utils.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
 #include <chrono>
 #include <cmath>
@@ -11,6 +13,31 @@
 #include "depth_polygon_nav/ros/planner_conversions.hpp"
 
 namespace depth_polygon_nav {
+
+namespace {
+// A path counts as one to the active goal when it ends this close to it (the Planner places the goal with the
+// transform it had; odometry drift between map and odom moves it a little in between).
+constexpr double kGoalMatch = 0.25;  // m
+constexpr double kScanTfTimeout = 0.5;  // s a scan may wait for its transform
+constexpr size_t kScanQueue = 3;
+
+/// The scan's returns within its valid range, in the frame `t` maps the scan's frame into.
+Points2 scanPoints(const sensor_msgs::LaserScan& scan, const geometry_msgs::TransformStamped& t) {
+  const Eigen::Isometry3d to_fixed = tf2::transformToEigen(t);
+  Points2 out;
+  out.reserve(scan.ranges.size());
+  for (size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double r = scan.ranges[i];
+    if (!std::isfinite(r) || r < scan.range_min || r > scan.range_max) continue;
+    const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    const Eigen::Vector3d p = to_fixed * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0);
+    out.emplace_back(p.x(), p.y());
+  }
+  return out;
+}
+
+bool isZero(const geometry_msgs::Twist& t) { return t.linear.x == 0.0 && t.angular.z == 0.0; }
+}  // namespace
 
 AvoidanceRos::AvoidanceRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
     : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)) {
@@ -29,9 +56,17 @@ AvoidanceRos::AvoidanceRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
   Live::seed(pnh_, "margin", defaults.margin);
   Live::seed(pnh_, "clear_time", defaults.clear_time);
   Live::seed(pnh_, "replan_timeout", defaults.replan_timeout);
+  Live::seed(pnh_, "wait_time", defaults.wait_time);
+  Live::seed(pnh_, "xy_goal_tolerance", pnh_.param("goal_tolerance", defaults.follower.goal_tolerance));
+  Live::seed(pnh_, "yaw_goal_tolerance", defaults.yaw_goal_tolerance);
   diagnostics_.setState([this](diagnostic_updater::DiagnosticStatusWrapper& status) {
     std::lock_guard<std::mutex> lock(mutex_);
     status.add("avoidance state", toString(state_));
+    status.add("goal active", active_);
+    status.add("cmd_vel", moving_ ? "driving" : "silent");
+    status.add("kinect points", obstacles_[kDepth].points.size());
+    status.add("scan points", obstacles_[kScan].points.size());
+    status.add("virtual scan points", obstacles_[kVirtualScan].points.size());
     if (!supervisor_) return;
     const PathFollower& follower = supervisor_->follower();
     status.add("path length left (m)", follower.hasPath() ? follower.track().length() - follower.progress() : 0.0);
@@ -42,18 +77,32 @@ AvoidanceRos::AvoidanceRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
   live_ = std::make_unique<Live>(pnh_, diagnostics_, [this](const ParameterSource& s) { applyParameters(s); });
 }
 
+AvoidanceRos::~AvoidanceRos() {
+  timer_.stop();
+  if (server_) server_->shutdown();
+}
+
 void AvoidanceRos::applyParameters(const ParameterSource& source) {
   const SupervisorParams next = SupervisorParams::from(source);  // throws ParameterError
   const double rate = source.get("rate", rate_);
   if (!(rate > 0.0) || !std::isfinite(rate))
     throw ParameterError("rate must be > 0 Hz, got " + std::to_string(rate));
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (supervisor_) {
-    supervisor_->setParams(next);  // keeps the path and the state
-  } else {
-    supervisor_ = std::make_unique<AvoidanceSupervisor>(next);
+  const int failures = source.get("max_plan_failures", max_plan_failures_);
+  if (failures < 1) throw ParameterError("max_plan_failures must be >= 1, got " + std::to_string(failures));
+  const double obstacle_timeout = source.get("obstacle_timeout", obstacle_timeout_);
+  if (!(obstacle_timeout > 0.0) || !std::isfinite(obstacle_timeout))
+    throw ParameterError("obstacle_timeout must be > 0 s, got " + std::to_string(obstacle_timeout));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (supervisor_) {
+      supervisor_->setParams(next);  // keeps the path and the state
+    } else {
+      supervisor_ = std::make_unique<AvoidanceSupervisor>(next);
+    }
+    rate_ = rate;
+    max_plan_failures_ = failures;
+    obstacle_timeout_ = obstacle_timeout;
   }
-  rate_ = rate;
   start();
 }
 
@@ -62,9 +111,36 @@ void AvoidanceRos::start() {
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
   state_pub_ = pnh_.advertise<std_msgs::String>("state", 1, true);
-  publishState(AvoidanceState::kIdle);
+  goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("move_base/current_goal", 1, true);
+  action_goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    publishState(AvoidanceState::kIdle);
+    const auto dropped = [this](const sensor_msgs::LaserScan::ConstPtr&, const std::string& why, bool) {
+      diagnostics_.droppedTf("a scan: " + why);
+    };
+    for (const Source s : {kScan, kVirtualScan}) {
+      const auto ready = [this, s](const sensor_msgs::LaserScan::ConstPtr& scan,
+                                   const geometry_msgs::TransformStamped& t) {
+        obstacles_[s] = Obstacles{scanPoints(*scan, t), scan->header.stamp};  // called under the lock
+      };
+      scan_queues_[s - kScan] =
+          std::make_unique<ScanQueue>(tf_buffer_, fixed_frame_, kScanQueue, kScanTfTimeout, ready, dropped);
+    }
+  }
+  server_ = std::make_unique<Server>(nh_, "move_base", false);
+  server_->registerGoalCallback([this] { onGoal(); });
+  server_->registerPreemptCallback([this] { onPreempt(); });
+  server_->start();
   path_sub_ = nh_.subscribe("plan_segments", 1, &AvoidanceRos::onPath, this);
+  status_sub_ = nh_.subscribe("plan_status", 10, &AvoidanceRos::onPlanStatus, this);
   points_sub_ = nh_.subscribe("obstacle_points", 1, &AvoidanceRos::onPoints, this);
+  using ScanCallback = boost::function<void(const sensor_msgs::LaserScan::ConstPtr&)>;
+  scan_sub_ = nh_.subscribe<sensor_msgs::LaserScan>(
+      "scan", 1, ScanCallback([this](const sensor_msgs::LaserScan::ConstPtr& m) { onScan(kScan, m); }));
+  virtual_scan_sub_ = nh_.subscribe<sensor_msgs::LaserScan>(
+      "virtual_scan", 1, ScanCallback([this](const sensor_msgs::LaserScan::ConstPtr& m) { onScan(kVirtualScan, m); }));
+  simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &AvoidanceRos::onSimpleGoal, this);
   timer_ = nh_.createTimer(ros::Duration(1.0 / rate_), &AvoidanceRos::onTimer, this);
 }
 
@@ -78,7 +154,7 @@ AvoidanceState AvoidanceRos::state() const {
   return state_;
 }
 
-bool AvoidanceRos::inWorld(const std_msgs::Header& h, const char* what) {
+bool AvoidanceRos::inFixedFrame(const std_msgs::Header& h, const char* what) {
   if (h.frame_id == fixed_frame_) return true;
   const std::string why = std::string(what) + " in frame '" + h.frame_id + "', expected '" + fixed_frame_ + "'";
   diagnostics_.droppedBadInput(why);
@@ -86,8 +162,72 @@ bool AvoidanceRos::inWorld(const std_msgs::Header& h, const char* what) {
   return false;
 }
 
+void AvoidanceRos::onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+  // As move_base does: the shortcut becomes an action goal, so it preempts and ends like any other.
+  move_base_msgs::MoveBaseActionGoal goal;
+  goal.header.stamp = ros::Time::now();
+  goal.goal_id.stamp = goal.header.stamp;
+  goal.goal.target_pose = *msg;
+  action_goal_pub_.publish(goal);
+}
+
+void AvoidanceRos::onGoal() {
+  const geometry_msgs::PoseStamped goal = server_->acceptNewGoal()->target_pose;  // preempts the old one
+  const auto& p = goal.pose.position;
+  const auto& q = goal.pose.orientation;
+  if (goal.header.frame_id.empty() || !std::isfinite(p.x) || !std::isfinite(p.y) ||
+      !std::isfinite(tf2::getYaw(q)) || q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w < 1e-12) {
+    diagnostics_.droppedBadInput("goal without a frame, with a non-finite position or no orientation");
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (active_) endGoalLocked();
+    }
+    server_->setAborted(move_base_msgs::MoveBaseResult(),
+                        "bad goal: it needs a frame, a finite position and an orientation");
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (active_) endGoalLocked();  // the robot brakes until the plan to the new goal arrives
+    action_mode_ = active_ = true;
+    ++goal_seq_;
+    goal_ = goal;
+    have_goal_path_ = false;
+    plan_failures_ = 0;
+  }
+  ROS_INFO("%s: new goal (%.2f, %.2f) in '%s'", name_.c_str(), p.x, p.y, goal.header.frame_id.c_str());
+  goal_pub_.publish(goal);
+}
+
+void AvoidanceRos::onPreempt() {
+  if (server_->isNewGoalAvailable()) return;  // onGoal follows and preempts the old goal
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (active_) endGoalLocked();
+  }
+  ROS_INFO("%s: goal cancelled: stopping", name_.c_str());
+  server_->setPreempted(move_base_msgs::MoveBaseResult(), "cancelled");
+}
+
+void AvoidanceRos::endGoalLocked() {
+  active_ = false;
+  supervisor_->cancel();
+}
+
+std::optional<PlanarPose> AvoidanceRos::goalInFixedFrame(std::string& why) const {
+  if (!tf_buffer_.canTransform(fixed_frame_, goal_.header.frame_id, ros::Time(0), &why)) return std::nullopt;
+  try {
+    geometry_msgs::PoseStamped out;
+    tf2::doTransform(goal_, out, tf_buffer_.lookupTransform(fixed_frame_, goal_.header.frame_id, ros::Time(0)));
+    return PlanarPose{Point2(out.pose.position.x, out.pose.position.y), tf2::getYaw(out.pose.orientation)};
+  } catch (const tf2::TransformException& e) {
+    why = e.what();
+    return std::nullopt;
+  }
+}
+
 void AvoidanceRos::onPath(const LineArcPath::ConstPtr& msg) {
-  if (!msg->pieces.empty() && !inWorld(msg->header, "a path")) return;
+  if (!msg->pieces.empty() && !inFixedFrame(msg->header, "a path")) return;
   Path path;
   try {
     path = ros_conv::fromMsg(*msg);
@@ -97,14 +237,30 @@ void AvoidanceRos::onPath(const LineArcPath::ConstPtr& msg) {
     return;
   }
   std::lock_guard<std::mutex> lock(mutex_);
+  if (action_mode_) {
+    if (!active_ || path.empty()) return;  // a failed plan is reported on plan_status
+    std::string why;
+    const auto goal = goalInFixedFrame(why);
+    if (!goal || (path.end() - goal->position).norm() > kGoalMatch) return;  // a plan to an earlier goal
+    have_goal_path_ = true;
+    plan_failures_ = 0;
+  }
   if (path.empty() && supervisor_->follower().hasPath())
     ROS_DEBUG("%s: the planner found no path; keeping the previous one", name_.c_str());
   supervisor_->setPath(path);
 }
 
+void AvoidanceRos::onPlanStatus(const diagnostic_msgs::KeyValue::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  // Once a path is driven, the supervisor handles failed replans (keep the path, replan_timeout).
+  if (!active_ || have_goal_path_ || msg->key == "ok") return;
+  ++plan_failures_;
+  last_plan_failure_ = msg->key + (msg->value.empty() ? "" : ": " + msg->value);
+}
+
 void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   diagnostics_.received();
-  if (!inWorld(msg->header, "obstacle points")) return;
+  if (!inFixedFrame(msg->header, "obstacle points")) return;
   Points2 points;
   try {
     points = ros_conv::fromCloud(*msg);
@@ -114,7 +270,16 @@ void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
     return;
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  supervisor_->setObstacles(points);
+  obstacles_[kDepth] = Obstacles{std::move(points), msg->header.stamp};
+}
+
+void AvoidanceRos::onScan(Source source, const sensor_msgs::LaserScan::ConstPtr& msg) {
+  if (msg->header.frame_id.empty() || !(msg->angle_increment != 0.0) || !std::isfinite(msg->angle_min)) {
+    diagnostics_.droppedBadInput("a scan without a frame or with bad angles");
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  scan_queues_[source - kScan]->push(msg, msg->header.frame_id, msg->header.stamp);
 }
 
 std::optional<PlanarPose> AvoidanceRos::robotPose() {
@@ -143,21 +308,80 @@ std::optional<PlanarPose> AvoidanceRos::robotPose() {
 void AvoidanceRos::onTimer(const ros::TimerEvent&) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::optional<PlanarPose> pose = robotPose();
+  const ros::Time now = ros::Time::now();
   geometry_msgs::Twist twist;
+  bool publish = false;
+  Outcome outcome;
+  std::optional<move_base_msgs::MoveBaseFeedback> feedback;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    for (auto& q : scan_queues_) q->process();  // transforms that came after the scan
+    Points2 points;
+    for (const Obstacles& o : obstacles_)
+      if ((now - o.stamp).toSec() <= obstacle_timeout_) points.insert(points.end(), o.points.begin(), o.points.end());
+    supervisor_->setObstacles(points);
+
+    if (active_) {
+      std::string why;
+      const auto goal = goalInFixedFrame(why);
+      // Until tf places the goal no yaw is set; the Planner cannot place it either and reports that.
+      if (goal) supervisor_->setGoalYaw(goal->yaw);
+    }
     if (pose) {
-      const SupervisorOutput out = supervisor_->update(*pose, ros::Time::now().toSec());
+      const SupervisorOutput out = supervisor_->update(*pose, now.toSec());
       twist.linear.x = out.command.linear;
       twist.angular.z = out.command.angular;
       if (out.request_replan)
         ROS_INFO("%s: path blocked at (%.2f, %.2f): stopped, waiting for the planner's next plan", name_.c_str(),
                  pose->position.x(), pose->position.y());
       if (out.state != state_) publishState(out.state);
-      if (out.state == AvoidanceState::kIdle) ROS_WARN_THROTTLE(10.0, "%s: no path yet; holding still", name_.c_str());
+    }
+    if (active_) {
+      outcome.goal = goal_seq_;
+      if (state_ == AvoidanceState::kDone && have_goal_path_) {
+        outcome.kind = Outcome::kSucceeded;
+        active_ = false;  // the supervisor brakes the last of the turn to a stop in done
+      } else if (state_ == AvoidanceState::kFailed) {
+        outcome = Outcome{Outcome::kAborted, "timeout: blocked without a new plan for replan_timeout", goal_seq_};
+        endGoalLocked();
+      } else if (!have_goal_path_ && plan_failures_ >= max_plan_failures_) {
+        const bool in_collision = last_plan_failure_.rfind("start_in_collision", 0) == 0;
+        outcome = Outcome{Outcome::kAborted,
+                          std::string(in_collision ? "start in collision" : "no path") + " after " +
+                              std::to_string(plan_failures_) + " plans (" + last_plan_failure_ + ")",
+                          goal_seq_};
+        endGoalLocked();
+      } else if (pose) {
+        feedback.emplace();
+        feedback->base_position.header.frame_id = fixed_frame_;
+        feedback->base_position.header.stamp = now;
+        feedback->base_position.pose.position.x = pose->position.x();
+        feedback->base_position.pose.position.y = pose->position.y();
+        tf2::Quaternion q;
+        q.setRPY(0.0, 0.0, pose->yaw);
+        feedback->base_position.pose.orientation = tf2::toMsg(q);
+      }
+    }
+    // Silent unless driving: a stop is announced by one zero, then teleop or a twist mux may take over.
+    const bool moving = !isZero(twist);
+    publish = moving || moving_;
+    moving_ = moving;
+  }
+  if (publish) cmd_pub_.publish(twist);
+  if (feedback) server_->publishFeedback(*feedback);
+  if (outcome.kind != Outcome::kNone) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (outcome.goal != goal_seq_) outcome.kind = Outcome::kNone;  // a new goal came in between
+    }
+    if (outcome.kind == Outcome::kSucceeded) {
+      ROS_INFO("%s: goal reached", name_.c_str());
+      server_->setSucceeded(move_base_msgs::MoveBaseResult(), "goal reached");
+    } else if (outcome.kind == Outcome::kAborted) {
+      ROS_WARN("%s: goal aborted: %s", name_.c_str(), outcome.text.c_str());
+      server_->setAborted(move_base_msgs::MoveBaseResult(), outcome.text);
     }
   }
-  cmd_pub_.publish(twist);
   if (pose)
     diagnostics_.processed(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
 }

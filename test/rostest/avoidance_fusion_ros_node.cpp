@@ -97,8 +97,10 @@ TEST(AvoidanceRos, WithoutARobotPoseItStopsAndCountsTheStep) {
   AvoidanceRos stage(nh, pnh, "no_pose");
   Commands commands(nh);
   ASSERT_TRUE(waitFor([&] { return stage.diagnostics().counts().dropped_tf >= 5; }, 10.0));
-  ASSERT_TRUE(waitFor([&] { return commands.linear().size() >= 3; }, 5.0));
-  for (double v : commands.linear()) EXPECT_EQ(v, 0.0);
+  ASSERT_TRUE(waitFor([&] { return advertised(nh.resolveName("cmd_vel")); }, 5.0));
+  // Standing still, cmd_vel is silent (teleop or a twist mux may take over): not even zeros.
+  ros::Duration(0.3).sleep();  // several control steps at 20 Hz, in which a command would have come
+  EXPECT_TRUE(commands.linear().empty());
   EXPECT_EQ(stage.state(), AvoidanceState::kIdle);
   EXPECT_EQ(stage.diagnostics().counts().processed, 0u);
 }

@@ -1,30 +1,57 @@
 // The ROS side of the avoidance loop (nodelet depth_polygon_nav/Avoidance, thesis 4.4.5), as a class gtest
-// can construct: drives the Planner's line/arc path with the AvoidanceSupervisor, checking it against the
-// obstacle points of the current depth frame; stops in front of a blockage and waits for the Planner's next
-// plan, or drives the old path on once the blockage has gone.
+// can construct: drives the Planner's line/arc path with the AvoidanceSupervisor, checking it against every
+// sensor's obstacle points; stops in front of a blockage and waits for the Planner's next plan, or drives the
+// old path on once the blockage has gone (table 4.2).
 //
-// Replanning: the Planner already replans from the robot's tf pose on every new polygons message, i.e. each
-// time the world model has been rebuilt from a new frame. So this class calls nothing: after a stop it waits
-// for that next plan_segments message (no service round trip, no goal bookkeeping here, and nothing that
-// blocks a manager thread). An empty plan (the Planner found none, e.g. a person stands in the way) is not a
-// new plan: the old path is kept and driven again once it is clear for ~clear_time.
+// Goals: a move_base_msgs/MoveBaseAction server `move_base` (the standard interface; rviz and scripts send
+// goals in `map` or any frame tf knows). `move_base_simple/goal` is republished as an action goal on
+// `move_base/goal`, as move_base does, so both go through the same server. An accepted goal is handed to the
+// Planner as a topic, `move_base/current_goal` (PoseStamped, latched; the Planner's `goal` is remapped to it):
+// the Planner keeps its own thread and replans on every new polygons message, and this class calls nothing.
+// A goal ends
+//   SUCCEEDED  within xy_goal_tolerance of the goal and turned on the spot to its yaw (yaw_goal_tolerance),
+//   ABORTED    no path (or start in collision) in ~max_plan_failures plans in a row before a first path; no new
+//              plan within replan_timeout while blocked (timeout); a goal tf cannot place; bad goal,
+//   PREEMPTED  cancelled (the robot brakes within its deceleration limits) or replaced by a new goal.
+// While a goal is active only paths ending at it are driven (a plan of a previous goal still on its way is
+// not); paths that arrive without any action goal ever sent (a Planner driven directly) are followed as before.
 //
-//   subscribes  plan_segments (LineArcPath), obstacle_points (PointCloud2, world frame), tf world -> robot
-//   publishes   cmd_vel (geometry_msgs/Twist) at ~rate, ~state (std_msgs/String, latched, on change)
+// Replanning: after a stop this class waits for the Planner's next plan_segments message. An empty plan (the
+// Planner found none, e.g. a person stands in the way) is not a new plan: the old path is kept and driven again
+// once it is clear for ~clear_time; a path around the blocker is held back for ~wait_time so someone walking
+// past clears the old path first.
+//
+// Blocking check: the obstacle points of the current depth frame, the laser `scan` and the `virtual_scan`
+// (each placed in the fixed frame at its stamp through the tf wait queue) together; a source older than
+// ~obstacle_timeout no longer counts.
+//
+//   subscribes  plan_segments (LineArcPath), plan_status (KeyValue), obstacle_points (PointCloud2, fixed frame),
+//               scan, virtual_scan (LaserScan), move_base_simple/goal (PoseStamped), tf
+//   publishes   cmd_vel (Twist) at ~rate only while driving, plus one zero Twist when the robot has stopped
+//               (done, cancelled, failed, blocked); silent otherwise so teleop or a twist mux can take over.
+//               ~state (std_msgs/String, latched, on change), move_base/current_goal
+//   action      move_base (move_base_msgs/MoveBaseAction; feedback: the robot's pose in the fixed frame)
 //   parameters  ~rate (Hz), ~fixed_frame, ~robot_frame, ~expected_rate (Hz of obstacle_points, diagnostics),
-//               and SupervisorParams::from's (avoidance/avoidance_supervisor.hpp); live (cfg/Avoidance.cfg):
-//               ~max_linear, ~max_angular, ~max_linear_accel, ~max_angular_accel, ~lookahead,
-//               ~check_distance, ~margin, ~clear_time, ~replan_timeout
+//               ~max_plan_failures, ~obstacle_timeout (s), and SupervisorParams::from's
+//               (avoidance/avoidance_supervisor.hpp); live (cfg/Avoidance.cfg): the speeds and accelerations,
+//               ~lookahead, ~check_distance, ~margin, ~clear_time, ~replan_timeout, ~wait_time,
+//               ~xy_goal_tolerance, ~yaw_goal_tolerance
 // The robot pose is the latest tf knows (canTransform without waiting); a control step without one stops
-// the robot and is counted as dropped for tf. With a bad parameter nothing is advertised (no cmd_vel) and
-// /diagnostics says ERROR naming it.
+// the robot and is counted as dropped for tf. With a bad parameter nothing is advertised (no cmd_vel, no
+// action server) and /diagnostics says ERROR naming it.
 #pragma once
 
+#include <actionlib/server/simple_action_server.h>
+#include <diagnostic_msgs/KeyValue.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <move_base_msgs/MoveBaseAction.h>
 #include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <array>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -35,12 +62,16 @@
 #include "depth_polygon_nav/avoidance/avoidance_supervisor.hpp"
 #include "depth_polygon_nav/ros/live_parameters.hpp"
 #include "depth_polygon_nav/ros/stage_diagnostics.hpp"
+#include "depth_polygon_nav/ros/tf_wait_queue.hpp"
 
 namespace depth_polygon_nav {
 
 class AvoidanceRos {
  public:
   AvoidanceRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name);
+  ~AvoidanceRos();
+  AvoidanceRos(const AvoidanceRos&) = delete;
+  AvoidanceRos& operator=(const AvoidanceRos&) = delete;
 
   /// The supervisor's settings in use (after the last accepted change).
   SupervisorParams params() const;
@@ -48,28 +79,66 @@ class AvoidanceRos {
   const StageDiagnostics& diagnostics() const { return diagnostics_; }
 
  private:
+  using Server = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>;
+  /// One sensor's obstacle points in the fixed frame and when they were seen.
+  struct Obstacles {
+    Points2 points;
+    ros::Time stamp;
+  };
+  enum Source { kDepth, kScan, kVirtualScan, kSources };
+  using ScanQueue = ros_conv::TfWaitQueue<sensor_msgs::LaserScan::ConstPtr>;
+  /// How the current goal ends, decided under the lock and reported to the action server after it.
+  struct Outcome {
+    enum Kind { kNone, kSucceeded, kAborted } kind = kNone;
+    std::string text;
+    unsigned goal = 0;
+  };
+
   void applyParameters(const ParameterSource& source);
   void start();  ///< subscribes and advertises, once, after the first accepted parameters
-  bool inWorld(const std_msgs::Header& h, const char* what);
+  bool inFixedFrame(const std_msgs::Header& h, const char* what);
   void onPath(const LineArcPath::ConstPtr& msg);
+  void onPlanStatus(const diagnostic_msgs::KeyValue::ConstPtr& msg);
   void onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg);
+  void onScan(Source source, const sensor_msgs::LaserScan::ConstPtr& msg);
+  void onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
+  void onGoal();
+  void onPreempt();
   void onTimer(const ros::TimerEvent&);
   std::optional<PlanarPose> robotPose();
+  /// The active goal in the fixed frame at the newest transform; nullopt (and why) when tf cannot place it.
+  std::optional<PlanarPose> goalInFixedFrame(std::string& why) const;
+  /// Ends the active goal's driving under the lock: the supervisor forgets the path and brakes.
+  void endGoalLocked();
   void publishState(AvoidanceState s);
 
   ros::NodeHandle nh_, pnh_;
   std::string name_, fixed_frame_, robot_frame_;
-  double rate_ = 10.0;
-  mutable std::mutex mutex_;  // guards supervisor_, state_ and the last command
-  std::unique_ptr<AvoidanceSupervisor> supervisor_;
-  AvoidanceState state_ = AvoidanceState::kIdle;
-  StageDiagnostics diagnostics_;
+  double rate_ = 10.0, obstacle_timeout_ = 1.0;
+  int max_plan_failures_ = 5;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  ros::Publisher cmd_pub_, state_pub_;
-  ros::Subscriber path_sub_, points_sub_;
+
+  mutable std::mutex mutex_;  // guards everything below up to the publishers
+  std::unique_ptr<AvoidanceSupervisor> supervisor_;
+  AvoidanceState state_ = AvoidanceState::kIdle;
+  std::array<Obstacles, kSources> obstacles_;
+  std::array<std::unique_ptr<ScanQueue>, 2> scan_queues_;  ///< scan, virtual_scan
+  bool action_mode_ = false;     ///< an action goal was sent once: only paths to the active goal count
+  bool active_ = false;          ///< a goal is being driven to
+  unsigned goal_seq_ = 0;        ///< counts accepted goals, so an outcome is reported for its own goal
+  geometry_msgs::PoseStamped goal_;
+  bool have_goal_path_ = false;  ///< a path to the active goal arrived
+  int plan_failures_ = 0;
+  std::string last_plan_failure_;
+  bool moving_ = false;  ///< the last published command was not zero: one zero follows when it is
+
+  StageDiagnostics diagnostics_;
+  ros::Publisher cmd_pub_, state_pub_, goal_pub_, action_goal_pub_;
+  ros::Subscriber path_sub_, status_sub_, points_sub_, scan_sub_, virtual_scan_sub_, simple_goal_sub_;
   ros::Timer timer_;
-  std::unique_ptr<LiveParameters<AvoidanceConfig>> live_;
+  std::unique_ptr<Server> server_;
+  std::unique_ptr<LiveParameters<AvoidanceConfig>> live_;  // last: its callback uses everything above
 };
 
 }  // namespace depth_polygon_nav
