@@ -59,7 +59,8 @@ bench: build
 drive-soak: build
 	@$(SOURCE) && set -o pipefail && flock $(ROSTEST_LOCK) rostest --text depth_polygon_nav avoidance_dynamic.test \
 	  phases:=20 min_success:=0.95 time_limit:=1200 2>&1 | tee $(WS)/drive_soak.log \
-	  | grep --line-buffered -E "avoidance phases:|phase [0-9]+:"
+	  | grep --line-buffered -E "avoidance phases:|phase [0-9]+:"; \
+	  grep -q "RESULT: SUCCESS" $(WS)/drive_soak.log
 
 demo: build
 	@$(SOURCE) && scripts/demo.sh demo_out
