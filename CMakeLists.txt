@@ -14,8 +14,8 @@ set(DPN_WARNINGS -Wall -Wextra -Wpedantic)
 set(DPN_CATKIN_COMPONENTS
   roscpp rospy nodelet pluginlib std_msgs std_srvs geometry_msgs sensor_msgs nav_msgs visualization_msgs
   tf2 tf2_ros tf2_eigen tf2_msgs tf2_geometry_msgs image_transport message_filters rosbag
-  dynamic_reconfigure rosgraph_msgs diagnostic_updater
-  diagnostic_msgs camera_info_manager)
+  dynamic_reconfigure rosgraph_msgs diagnostic_updater diagnostic_msgs camera_info_manager actionlib
+  actionlib_msgs move_base_msgs)
 find_package(catkin REQUIRED COMPONENTS ${DPN_CATKIN_COMPONENTS} message_generation)
 
 find_package(Eigen3 REQUIRED)
