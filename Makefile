@@ -19,7 +19,7 @@ SOURCE := source $(WS)/devel/setup.bash
 # rostest runs its own master on a fixed port: one run at a time per machine.
 ROSTEST_LOCK := /tmp/depth_polygon_nav-rostest.lock
 
-.PHONY: all setup workspace build lint test bench demo clean drive-soak
+.PHONY: all setup workspace build lint test install-check bench demo clean drive-soak
 
 all: build
 
@@ -47,7 +47,22 @@ test: lint build
 	rm -rf $(WS)/build/test_results/depth_polygon_nav
 	cd $(WS) && flock $(ROSTEST_LOCK) catkin_make -j1 $(CATKIN_ARGS) run_tests > $(WS)/run_tests.log 2>&1 \
 	  || { tail -50 $(WS)/run_tests.log; exit 1; }
+	@$(MAKE) --no-print-directory install-check
 	@/usr/bin/python3 scripts/test_summary.py $(WS)/build/test_results/depth_polygon_nav
+
+# The package as installed: make install into a temporary prefix, then a rostest of the pipeline with only
+# that install space (and /usr) on the paths; its result joins the other tests' results.
+install-check: build
+	@prefix=$$(mktemp -d /tmp/dpn_install.XXXXXX) && trap 'rm -rf "$$prefix"' EXIT && \
+	  { cd $(WS) && catkin_make -j$(JOBS) $(CATKIN_ARGS) -DCMAKE_INSTALL_PREFIX=$$prefix install \
+	      > $(WS)/install.log 2>&1 || { tail -30 $(WS)/install.log; exit 1; }; } && \
+	  env -u ROS_PACKAGE_PATH -u CMAKE_PREFIX_PATH -u PYTHONPATH -u LD_LIBRARY_PATH bash -c ' \
+	    source "$$0/setup.bash" && test "$$(rospack find depth_polygon_nav)" = "$$0/share/depth_polygon_nav" && \
+	    "$$0/lib/depth_polygon_nav/dpn" simulate --scene "$$0/share/depth_polygon_nav/config/scenes/thesis_room.yaml" \
+	      --script "$$0/share/depth_polygon_nav/config/scripts/thesis_sweep.yaml" --out "$$0/sweep.bag" --quiet && \
+	    flock $(ROSTEST_LOCK) rostest --package=depth_polygon_nav --results-base-dir $(WS)/build/test_results \
+	      --results-filename rostest-install_space.xml $(ROOT)/test/install/pipeline_install.test bag:="$$0/sweep.bag" \
+	      > $(WS)/install_check.log 2>&1 || { tail -30 $(WS)/install_check.log; exit 1; }' "$$prefix"
 
 bench: build
 	cd $(WS)/build && make -j$(JOBS) dpn_benchmarks
