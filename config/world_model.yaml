@@ -6,6 +6,8 @@ world_model:
   resolution: 0.01       # m, dedup grid; one point per cell; 0 keeps every point
   window_radius: 10.0    # m around the robot; 0 keeps points at any distance
   max_points: 200000     # beyond it the points farthest from the robot are dropped
+  decay_time: 0.3        # s a stored point in sensed free space (Kinect view, laser beams) survives unconfirmed
+  laser_clear_margin: 0.05  # m short of a laser hit where its beam stops freeing space
   # fixed_frame: the launch files\' fixed_frame arg (default odom, REP-105)
   robot_frame: base_footprint
   tf_timeout: 0.05       # s a cloud waits (queued) for world -> robot at its stamp; then the last known position
@@ -15,7 +17,7 @@ world_model:
 polygonizer:
   clustering: depth_polygon_nav/DbscanClustering
   hull: depth_polygon_nav/ConcaveHull
-  max_rate: 2.0          # Hz, at most this many runs per second, only when new points arrived or settings changed
+  max_rate: 30.0         # Hz, at most this many runs per second (the Kinect's rate), only on new points or settings
   min_cluster_size: 3    # smaller clusters get no polygon
   max_polygon_extent: 1.5  # m; a larger cluster (walls around the robot) is hulled per tile of this size
   # Strategy settings under ~<class_name_in_snake_case>/; eps, min_points and max_edge are live as ~eps, ...

@@ -53,7 +53,11 @@ void DepthToPointsRos::start() {
   } catch (const image_transport::TransportLoadException& e) {
     throw ParameterError("image_transport: no image transport '" + transport_ + "' (" + e.what() + ")");
   }
-  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
+  // A frame waiting for tf is handed on by the /tf message that completes it; the timer only drops late ones.
+  tf_listener_ = std::make_unique<ros_conv::TfWakeListener>(tf_buffer_, nh_, [this] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (pending_) pending_->process();
+  });
   points_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("obstacle_points", 5);
   footprint_pub_ = nh_.advertise<ViewFootprintStamped>("view_footprint", 5);
   outline_pub_ = nh_.advertise<geometry_msgs::PolygonStamped>("view_footprint_outline", 2);

@@ -107,7 +107,11 @@ void GridFusionRos::applyParameters(const ParameterSource& given) {
 void GridFusionRos::start() {
   if (timer_) return;
   const auto queue = static_cast<uint32_t>(queue_size_);
-  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
+  // A frame waiting for tf is handed on by the /tf message that completes it; the timer only drops late ones.
+  tf_listener_ = std::make_unique<ros_conv::TfWakeListener>(tf_buffer_, nh_, [this] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (pending_) pending_->process();
+  });
   pending_ = std::make_unique<ros_conv::TfWaitQueue<sensor_msgs::LaserScanConstPtr>>(
       tf_buffer_, fixed_frame_, static_cast<size_t>(queue_size_), tf_timeout_,
       [this](const sensor_msgs::LaserScanConstPtr& m, const geometry_msgs::TransformStamped& pose) {

@@ -67,7 +67,7 @@ PolygonizerRos::PolygonizerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   seedFromNamespace(pnh_, "smoothing", kSmoothingKeys);
   using Live = LiveParameters<PolygonizerConfig>;
   Live::seed(pnh_, "max_polygon_extent", 1.5);  // the nodelet tiles the walls around the robot by default
-  Live::seed(pnh_, "max_rate", 2.0);
+  Live::seed(pnh_, "max_rate", kDefaultMaxRate);
   diagnostics_.setState([this](diagnostic_updater::DiagnosticStatusWrapper& status) {
     std::lock_guard<std::mutex> lock(mutex_);
     status.add("clustering", clustering_type_);
@@ -91,7 +91,7 @@ PolygonizerParams PolygonizerRos::params() const {
 void PolygonizerRos::applyParameters(const ParameterSource& source) {
   // Everything is built before anything is swapped: a throw here leaves the running pipeline as it was.
   const PolygonizerParams params = PolygonizerParams::from(source);
-  const double max_rate = source.get("max_rate", 2.0);
+  const double max_rate = source.get("max_rate", kDefaultMaxRate);
   if (!(max_rate > 0.0)) throw ParameterError("max_rate: must be > 0 Hz, got " + std::to_string(max_rate));
   const RosParameterSource clustering_stored(ros::NodeHandle(pnh_, clustering_ns_));
   const RosParameterSource hull_stored(ros::NodeHandle(pnh_, hull_ns_));
@@ -121,18 +121,28 @@ void PolygonizerRos::start() {
 
 void PolygonizerRos::onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud) {
   diagnostics_.received();
-  std::lock_guard<std::mutex> lock(mutex_);
-  pending_ = cloud;  // only the newest counts
-  last_cloud_ = cloud;
+  bool due = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_ = cloud;  // only the newest counts
+    last_cloud_ = cloud;
+    due = (ros::WallTime::now() - last_run_).toSec() >= 1.0 / max_rate_;
+  }
+  // Within the rate a cloud is polygonized as it arrives (no wait for a timer tick); faster ones wait for the timer.
+  if (due) run();
 }
 
-void PolygonizerRos::onTimer(const ros::TimerEvent&) {
+void PolygonizerRos::onTimer(const ros::TimerEvent&) { run(); }
+
+void PolygonizerRos::run() {
+  std::lock_guard<std::mutex> running(run_mutex_);  // one run at a time, so polygons go out in order
   sensor_msgs::PointCloud2::ConstPtr cloud;
   std::shared_ptr<const Polygonizer> polygonizer;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     cloud.swap(pending_);
     polygonizer = polygonizer_;
+    if (cloud) last_run_ = ros::WallTime::now();
   }
   if (!cloud) return;  // nothing new since the last run
   const auto t0 = std::chrono::steady_clock::now();

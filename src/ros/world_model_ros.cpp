@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "depth_polygon_nav/io/json_io.hpp"
 #include "depth_polygon_nav/io/world_file.hpp"
@@ -16,6 +17,7 @@ WorldModelRos::WorldModelRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   pnh_.param("tf_timeout", tf_timeout_, 0.05);
   pnh_.param("publish_rate", publish_rate_, 0.0);
   queue_size_ = std::max(1, pnh_.param("queue_size", 10));
+  pnh_.param("laser_clear_margin", laser_clear_margin_, 0.05);
 
   const WorldModelParams defaults;
   using Live = LiveParameters<WorldModelConfig>;
@@ -23,6 +25,7 @@ WorldModelRos::WorldModelRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   Live::seed(pnh_, "resolution", defaults.resolution);
   Live::seed(pnh_, "window_radius", defaults.window_radius);
   Live::seed(pnh_, "max_points", static_cast<int>(defaults.max_points));
+  Live::seed(pnh_, "decay_time", defaults.decay_time);
   diagnostics_.setState([this](diagnostic_updater::DiagnosticStatusWrapper& status) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!model_) return;
@@ -30,6 +33,9 @@ WorldModelRos::WorldModelRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
     status.add("mode", toString(model_->params().mode));
     status.add("resolution (m)", model_->params().resolution);
     status.add("window radius (m)", model_->params().window_radius);
+    status.add("decay time (s)", model_->params().decay_time);
+    status.add("scans clearing free space", scans_used_);
+    status.add("points forgotten by the laser", removed_by_laser_);
     status.add("last update (s ago)", last_update_.isZero() ? -1.0 : (ros::WallTime::now() - last_update_).toSec());
     status.add("frames waiting for tf", pending_ ? pending_->size() : 0u);
     status.add("frames placed at the last known robot position", placed_at_last_position_);
@@ -64,7 +70,12 @@ void WorldModelRos::applyParameters(const ParameterSource& source) {
 
 void WorldModelRos::start() {
   if (world_pub_) return;
-  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
+  // A frame waiting for tf is handed on by the /tf message that completes it; the timer only drops late ones.
+  tf_listener_ = std::make_unique<ros_conv::TfWakeListener>(tf_buffer_, nh_, [this] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (pending_) pending_->process();
+    if (pending_scans_) pending_scans_->process();
+  });
   robot_ = std::make_unique<RobotPosition>(tf_buffer_, fixed_frame_, robot_frame_);
   // Ready or not, a frame is integrated: without the robot pose at its stamp, around the last known one.
   pending_ = std::make_unique<ros_conv::TfWaitQueue<Frame>>(
@@ -79,9 +90,20 @@ void WorldModelRos::start() {
         ++placed_at_last_position_;
         integrate(f);
       });
+  // A scan without its laser pose frees nothing: clearing at a guessed pose would erase real obstacles.
+  pending_scans_ = std::make_unique<ros_conv::TfWaitQueue<sensor_msgs::LaserScan::ConstPtr>>(
+      tf_buffer_, fixed_frame_, static_cast<size_t>(queue_size_), tf_timeout_,
+      [this](const sensor_msgs::LaserScan::ConstPtr& m, const geometry_msgs::TransformStamped& pose) {
+        clearAlongScan(*m, pose);
+      },
+      [this](const sensor_msgs::LaserScan::ConstPtr& m, const std::string& why, bool) {
+        diagnostics_.droppedTf("scan: " + why);
+        ROS_WARN_THROTTLE(5.0, "%s: scan %.3f dropped: %s", name_.c_str(), m->header.stamp.toSec(), why.c_str());
+      });
 
   world_pub_ = nh_.advertise<Cloud>("world_points", 1, /*latch=*/true);
   polygons_sub_ = nh_.subscribe("polygons", 1, &WorldModelRos::onPolygons, this);
+  scan_sub_ = nh_.subscribe("scan", static_cast<uint32_t>(queue_size_), &WorldModelRos::onScan, this);
   clear_srv_ = pnh_.advertiseService("clear", &WorldModelRos::onClear, this);
   save_srv_ = pnh_.advertiseService("save", &WorldModelRos::onSave, this);
   load_srv_ = pnh_.advertiseService("load", &WorldModelRos::onLoad, this);
@@ -159,7 +181,7 @@ void WorldModelRos::queue(const Cloud& cloud, const ViewFootprint& footprint) {
 void WorldModelRos::integrate(const Frame& frame) {
   const auto t0 = std::chrono::steady_clock::now();
   const Point2 robot = robot_->at(frame.stamp);  // tf knows it now, or the last known position
-  const WorldUpdateStats s = model_->update(frame.points, frame.footprint, robot);
+  const WorldUpdateStats s = model_->update(frame.points, frame.footprint, robot, frame.stamp.toSec());
   last_stamp_ = frame.stamp;
   last_update_ = ros::WallTime::now();
   ROS_DEBUG("%s: frame %.3f: %zu in, %zu added, %zu dedup, %zu removed in view, %zu left window, total %zu",
@@ -169,9 +191,39 @@ void WorldModelRos::integrate(const Frame& frame) {
   diagnostics_.processed(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
 }
 
+void WorldModelRos::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (model_->params().mode != WorldUpdateMode::kFRA) return;  // AWR never forgets
+  pending_scans_->push(scan, scan->header.frame_id, scan->header.stamp);
+}
+
+void WorldModelRos::clearAlongScan(const sensor_msgs::LaserScan& scan, const geometry_msgs::TransformStamped& pose) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto& q = pose.transform.rotation;
+  // The scan plane is horizontal (REP-103 laser frames): its yaw in the world is all that counts.
+  const double yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  const Point2 origin(pose.transform.translation.x, pose.transform.translation.y);
+  ViewFootprint free;
+  try {
+    free = laserFreeSpace(origin, yaw, scan.angle_min, scan.angle_increment, scan.ranges, scan.range_min,
+                          scan.range_max, laser_clear_margin_);
+  } catch (const std::invalid_argument& e) {
+    diagnostics_.droppedBadInput(std::string("scan: ") + e.what());
+    ROS_ERROR_THROTTLE(5.0, "%s: scan: %s; dropped", name_.c_str(), e.what());
+    return;
+  }
+  removed_by_laser_ += model_->forget(free, scan.header.stamp.toSec());
+  ++scans_used_;
+  last_update_ = ros::WallTime::now();
+  if (publish_rate_ <= 0.0) publishIfChanged();
+  ROS_DEBUG("%s: scan %.3f cleared in %.2f ms", name_.c_str(), scan.header.stamp.toSec(),
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+}
+
 void WorldModelRos::onTimer(const ros::TimerEvent&) {
   std::lock_guard<std::mutex> lock(mutex_);
   pending_->process();
+  pending_scans_->process();
 }
 
 void WorldModelRos::onPolygons(const ObstaclePolygonArray::ConstPtr& msg) {

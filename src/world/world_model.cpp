@@ -27,6 +27,8 @@ void WorldModelParams::validate() const {
                          std::to_string(window_radius));
   if (max_points == 0 || max_points > std::numeric_limits<uint32_t>::max())
     throw ParameterError("max_points: must be in [1, 2^32), got " + std::to_string(max_points));
+  if (!std::isfinite(decay_time) || decay_time < 0.0)
+    throw ParameterError("decay_time: must be >= 0 s, got " + std::to_string(decay_time));
 }
 
 void checkFootprint(const ViewFootprint& f) {
@@ -44,6 +46,36 @@ void checkFootprint(const ViewFootprint& f) {
   }
 }
 
+ViewFootprint laserFreeSpace(const Point2& origin, double yaw, double angle_min, double angle_increment,
+                             const std::vector<float>& ranges, double range_min, double range_max, double margin) {
+  if (!(std::abs(angle_increment) > 0.0) || !std::isfinite(angle_increment) || !std::isfinite(angle_min))
+    throw InputError("laser scan: angle_increment must be finite and non-zero");
+  if (!isFinite(origin) || !std::isfinite(yaw)) throw InputError("laser scan: the laser pose is not finite");
+  ViewFootprint f;
+  f.apex = origin;
+  f.centre_bearing = yaw;
+  const size_t n = ranges.size();
+  f.bearings.resize(n);
+  f.near.resize(n);
+  f.far.resize(n);
+  const double near = std::max(0.0, std::isfinite(range_min) ? range_min : 0.0);
+  for (size_t k = 0; k < n; ++k) {
+    // Bearings must increase: a scan turning clockwise is read backwards.
+    const size_t i = angle_increment > 0.0 ? k : n - 1 - k;
+    f.bearings[k] = angle_min + angle_increment * static_cast<double>(i);
+    const double r = ranges[i];
+    double free_to = 0.0;  // nothing seen
+    if (std::isinf(r) && r > 0.0) {
+      free_to = range_max;  // no echo: free as far as the laser reaches
+    } else if (std::isfinite(r) && r >= range_min) {
+      free_to = r > range_max ? range_max : r - margin;
+    }
+    f.near[k] = near;
+    f.far[k] = std::isfinite(free_to) ? std::max(0.0, free_to) : 0.0;
+  }
+  return f;
+}
+
 WorldModelParams WorldModelParams::from(const ParameterSource& source) {
   WorldModelParams p;
   p.mode = worldUpdateModeFromString(source.get("mode", toString(p.mode)));
@@ -52,6 +84,7 @@ WorldModelParams WorldModelParams::from(const ParameterSource& source) {
   const int max_points = source.get("max_points", static_cast<int>(p.max_points));
   if (max_points <= 0) throw ParameterError("max_points: must be positive, got " + std::to_string(max_points));
   p.max_points = static_cast<size_t>(max_points);
+  p.decay_time = source.get("decay_time", p.decay_time);
   p.validate();
   return p;
 }
@@ -120,16 +153,21 @@ WorldModel::CellKey WorldModel::cellOf(const Point2& p) const {
          static_cast<uint32_t>(index(p.y()));
 }
 
-bool WorldModel::insert(const Point2& p, LastCell& last) {
+bool WorldModel::insert(const Point2& p, double time, LastCell& last) {
   if (dedup()) {
     const CellKey key = cellOf(p);
     // Neighbouring pixels of a depth row mostly fall into one cell: skip the hash lookup for them.
     if (last.valid && last.key == key) return false;
     last = {key, true};
-    if (!cells_.try_emplace(key, static_cast<uint32_t>(points_.size())).second) return false;
+    const auto [it, inserted] = cells_.try_emplace(key, static_cast<uint32_t>(points_.size()));
+    if (!inserted) {
+      confirmed_[it->second] = std::max(confirmed_[it->second], time);  // seen again: confirmed
+      return false;
+    }
     keys_.push_back(key);
   }
   points_.push_back(p);
+  confirmed_.push_back(time);
   return true;
 }
 
@@ -143,8 +181,31 @@ void WorldModel::removeAt(size_t i) {
     }
     keys_.pop_back();
   }
-  if (i != last) points_[i] = points_[last];
+  if (i != last) {
+    points_[i] = points_[last];
+    confirmed_[i] = confirmed_[last];
+  }
   points_.pop_back();
+  confirmed_.pop_back();
+}
+
+size_t WorldModel::removeInside(const ViewFootprint& area, double older_than) {
+  const FootprintBound bound(area);
+  size_t removed = 0;
+  for (size_t i = points_.size(); i-- > 0;) {  // descending: see enforceCapacity()
+    if (confirmed_[i] < older_than && bound.mayContain(points_[i]) && area.contains(points_[i])) {
+      removeAt(i);
+      ++removed;
+    }
+  }
+  return removed;
+}
+
+size_t WorldModel::forget(const ViewFootprint& free_space, double time) {
+  const size_t removed = removeInside(free_space, time - params_.decay_time);
+  if (removed > 0) ++revision_;
+  last_time_ = std::max(last_time_, time);
+  return removed;
 }
 
 size_t WorldModel::enforceCapacity(const Point2& robot_xy) {
@@ -164,22 +225,26 @@ size_t WorldModel::enforceCapacity(const Point2& robot_xy) {
   return before - points_.size();
 }
 
-WorldUpdateStats WorldModel::update(const Points2& points, const ViewFootprint& footprint,
-                                    const Point2& robot_xy) {
+WorldUpdateStats WorldModel::update(const Points2& points, const ViewFootprint& footprint, const Point2& robot_xy,
+                                    double time) {
   WorldUpdateStats s;
   s.input = points.size();
   const bool window = params_.window_radius > 0.0 && std::isfinite(params_.window_radius) && isFinite(robot_xy);
   const double r2 = params_.window_radius * params_.window_radius;
   const bool fra = params_.mode == WorldUpdateMode::kFRA;
+  // Without decay, what is in view goes before the frame adds its points (a moved point takes its new place);
+  // with decay the frame first confirms what it sees again, and only the unconfirmed old points go.
+  const bool forget_first = fra && params_.decay_time <= 0.0;
   const FootprintBound bound(footprint);
   if (isFinite(robot_xy)) last_robot_ = robot_xy;
+  last_time_ = std::max(last_time_, time);
 
   for (size_t i = points_.size(); i-- > 0;) {  // descending: see enforceCapacity()
     const Point2& p = points_[i];
     if (window && (p - robot_xy).squaredNorm() > r2) {
       removeAt(i);
       ++s.removed_outside_window;
-    } else if (fra && bound.mayContain(p) && footprint.contains(p)) {
+    } else if (forget_first && bound.mayContain(p) && footprint.contains(p)) {
       removeAt(i);
       ++s.removed_in_view;
     }
@@ -191,12 +256,13 @@ WorldUpdateStats WorldModel::update(const Points2& points, const ViewFootprint& 
       ++s.invalid;
     } else if (window && (p - robot_xy).squaredNorm() > r2) {
       ++s.outside_window;
-    } else if (insert(p, last)) {
+    } else if (insert(p, time, last)) {
       ++s.added;
     } else {
       ++s.deduplicated;
     }
   }
+  if (fra && !forget_first) s.removed_in_view = removeInside(footprint, time - params_.decay_time);
   s.removed_over_capacity = enforceCapacity(robot_xy);
   s.total = points_.size();
   if (s.added + s.removed_in_view + s.removed_outside_window + s.removed_over_capacity > 0) ++revision_;
@@ -207,10 +273,11 @@ size_t WorldModel::replace(const Points2& points) {
   WorldModel fresh(params_);
   LastCell last;
   for (const Point2& p : points)
-    if (isFinite(p)) fresh.insert(p, last);
+    if (isFinite(p)) fresh.insert(p, last_time_, last);
   fresh.enforceCapacity(last_robot_);
   // Only non-throwing moves from here on.
   points_.swap(fresh.points_);
+  confirmed_.swap(fresh.confirmed_);
   keys_.swap(fresh.keys_);
   cells_.swap(fresh.cells_);
   ++revision_;
@@ -222,8 +289,9 @@ void WorldModel::setParams(const WorldModelParams& params) {
   if (params.resolution != params_.resolution) {
     WorldModel rebinned(params);
     LastCell last;
-    for (const Point2& p : points_) rebinned.insert(p, last);
+    for (size_t i = 0; i < points_.size(); ++i) rebinned.insert(points_[i], confirmed_[i], last);
     points_.swap(rebinned.points_);
+    confirmed_.swap(rebinned.confirmed_);
     keys_.swap(rebinned.keys_);
     cells_.swap(rebinned.cells_);
     ++revision_;
@@ -233,6 +301,7 @@ void WorldModel::setParams(const WorldModelParams& params) {
 
 void WorldModel::clear() {
   points_.clear();
+  confirmed_.clear();
   keys_.clear();
   cells_.clear();
   ++revision_;

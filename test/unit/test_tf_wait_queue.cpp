@@ -77,6 +77,26 @@ TEST(TfWaitQueue, DropsTheOldestWhenFull) {
   EXPECT_EQ(q.size(), 2u);
 }
 
+TEST(TfWaitQueue, AFedTfMessageCompletesTheWaitingFrame) {
+  tf2_ros::Buffer tf;
+  Log log;
+  TfWaitQueue<int> q(tf, "world", 10, 5.0, log.onReady(), log.onDropped());
+  const ros::Time t = ros::Time::now();
+  q.push(3, "camera", t);
+  tf2_msgs::TFMessage msg;
+  msg.transforms.push_back(transform("world", "base", t));
+  depth_polygon_nav::ros_conv::feedBuffer(tf, msg, "test", false);
+  q.process();
+  EXPECT_TRUE(log.ready.empty());  // the chain is not complete yet
+  msg.transforms = {transform("base", "camera", t)};
+  geometry_msgs::TransformStamped bad = transform("", "camera", t);  // refused by tf2, must not throw
+  msg.transforms.push_back(bad);
+  EXPECT_NO_THROW(depth_polygon_nav::ros_conv::feedBuffer(tf, msg, "test", true));
+  q.process();
+  EXPECT_EQ(log.ready, std::vector<int>({3}));
+  EXPECT_DOUBLE_EQ(log.x, 3.0);
+}
+
 int main(int argc, char** argv) {
   ros::Time::init();
   testing::InitGoogleTest(&argc, argv);

@@ -278,6 +278,95 @@ TEST(WorldModel, RevisionChangesOnlyWithThePoints) {
   EXPECT_EQ(m.size(), 0u);
 }
 
+// Forgetting what moved: a walking person leaves no trail, what is only hidden stays.
+TEST(WorldModel, AFreshlySeenFreeCellLosesItsPointAndAnOccludedOneStays) {
+  WorldModelParams p = params(WorldUpdateMode::kFRA);
+  p.decay_time = 0.5;
+  WorldModel m(p);
+  m.update({kInView, kHidden, kObstacle}, ViewFootprint{}, Point2(0, 0), 0.0);
+  ASSERT_EQ(m.size(), 3u);
+  // Within decay_time an unconfirmed point in view stays (a sensor flicker does not erase it)...
+  m.update({kObstacle}, footprintWithObstacle(), Point2(0, 0), 0.3);
+  EXPECT_TRUE(stores(m, kInView));
+  // ...after it, the seen-free one goes; the obstacle, confirmed every frame, and the hidden point stay.
+  const WorldUpdateStats s = m.update({kObstacle}, footprintWithObstacle(), Point2(0, 0), 0.6);
+  EXPECT_EQ(s.removed_in_view, 1u);
+  EXPECT_FALSE(stores(m, kInView));
+  EXPECT_TRUE(stores(m, kObstacle));
+  EXPECT_TRUE(stores(m, kHidden));
+}
+
+TEST(WorldModel, DecayTimeCountsOnlyInsideTheSensedArea) {
+  WorldModelParams p = params(WorldUpdateMode::kFRA);
+  p.decay_time = 0.2;
+  WorldModel m(p);
+  m.update({kInView, kBeside, kBeyond, kHidden}, ViewFootprint{}, Point2(0, 0), 0.0);
+  // Long unconfirmed, but only kInView lies in sensed free space.
+  m.update({}, footprintWithObstacle(), Point2(0, 0), 10.0);
+  EXPECT_EQ(asSet(m.points()), asSet({kBeside, kBeyond, kHidden}));
+  // Seen again in time keeps a point alive across many frames.
+  m.update({kInView}, ViewFootprint{}, Point2(0, 0), 10.0);
+  for (double t = 10.1; t < 12.0; t += 0.1) m.update({kInView}, footprintWithObstacle(), Point2(0, 0), t);
+  EXPECT_TRUE(stores(m, kInView));
+}
+
+TEST(WorldModel, LaserBeamsFreeTheirCellsUpToTheHit) {
+  WorldModelParams p = params(WorldUpdateMode::kFRA);
+  WorldModel m(p);
+  const Point2 on_beam(1.0, 0.0), at_hit(2.0, 0.0), behind_hit(2.5, 0.0), off_scan(-1.0, 0.0), no_echo(0.0, 3.0);
+  m.update({on_beam, at_hit, behind_hit, off_scan, no_echo}, ViewFootprint{}, Point2(0, 0), 0.0);
+  // 181 beams over +-90 deg, 2 m ahead; the beams near +90 deg get no echo, one beam is NaN.
+  std::vector<float> ranges(181, 4.0f);
+  for (size_t i = 80; i <= 100; ++i) ranges[i] = 2.0f;
+  for (size_t i = 170; i < 181; ++i) ranges[i] = std::numeric_limits<float>::infinity();
+  const double inc = M_PI / 180.0;
+  const ViewFootprint free = laserFreeSpace(Point2(0, 0), 0.0, -M_PI / 2, inc, ranges, 0.1, 5.0, 0.05);
+  EXPECT_NO_THROW(checkFootprint(free));
+  EXPECT_EQ(m.forget(free, 1.0), 2u);  // on_beam and no_echo (free to range_max)
+  EXPECT_EQ(asSet(m.points()), asSet({at_hit, behind_hit, off_scan}));
+
+  // A clockwise scan (negative increment) frees the same space.
+  WorldModel cw(p);
+  cw.update({on_beam, at_hit}, ViewFootprint{}, Point2(0, 0), 0.0);
+  std::vector<float> reversed(ranges.rbegin(), ranges.rend());
+  EXPECT_EQ(cw.forget(laserFreeSpace(Point2(0, 0), 0.0, M_PI / 2, -inc, reversed, 0.1, 5.0, 0.05), 1.0), 1u);
+  EXPECT_TRUE(stores(cw, at_hit));
+
+  // NaN beams saw nothing; with decay_time a point the Kinect confirmed lately survives the laser.
+  std::vector<float> unknown(181, std::numeric_limits<float>::quiet_NaN());
+  EXPECT_EQ(m.forget(laserFreeSpace(Point2(0, 0), 0.0, -M_PI / 2, inc, unknown, 0.1, 5.0, 0.05), 2.0), 0u);
+  p.decay_time = 1.0;
+  WorldModel decaying(p);
+  decaying.update({on_beam}, ViewFootprint{}, Point2(0, 0), 0.0);
+  EXPECT_EQ(decaying.forget(free, 0.5), 0u);
+  EXPECT_EQ(decaying.forget(free, 1.5), 1u);
+  EXPECT_THROW(laserFreeSpace(Point2(0, 0), 0.0, 0.0, 0.0, ranges, 0.1, 5.0, 0.05), InputError);
+}
+
+TEST(WorldModel, AMovingObstacleLeavesNoTrail) {
+  // A 20 cm person walks across the view 2 m ahead, 1 cm per frame; the camera sees the ground to 3 m
+  // except the bearings the person hides.
+  WorldModelParams p = params(WorldUpdateMode::kFRA);
+  p.decay_time = 0.1;
+  WorldModel m(p);
+  double t = 0.0;
+  for (double y = -0.8; y <= 0.8; y += 0.01, t += 1.0 / 30.0) {
+    Points2 person;
+    for (double dy = 0.0; dy <= 0.2; dy += 0.01) person.emplace_back(2.0, y + dy);
+    ViewFootprint f;
+    for (int i = -50; i <= 50; ++i) {
+      const double b = 0.01 * i;
+      const double lo = std::atan2(y, 2.0), hi = std::atan2(y + 0.2, 2.0);
+      f.bearings.push_back(b);
+      f.near.push_back(0.5);
+      f.far.push_back(b >= lo - 0.01 && b <= hi + 0.01 ? 2.05 : 3.0);
+    }
+    m.update(person, f, Point2(0, 0), t);
+    for (const Point2& q : m.points())
+      ASSERT_GE(q.y(), y - 0.1 - 1e-9) << "trail at y " << q.y() << " while the person is at " << y;
+  }
+}
+
 TEST(WorldModel, ParametersAreValidated) {
   EXPECT_EQ(worldUpdateModeFromString("awr"), WorldUpdateMode::kAWR);
   EXPECT_EQ(worldUpdateModeFromString("FRA"), WorldUpdateMode::kFRA);
@@ -291,6 +380,14 @@ TEST(WorldModel, ParametersAreValidated) {
   p = {};
   p.max_points = 0;
   EXPECT_THROW(WorldModel{p}, ParameterError);
+  p = {};
+  p.decay_time = -1.0;
+  try {
+    WorldModel{p};
+    ADD_FAILURE() << "a negative decay_time was accepted";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("decay_time"), std::string::npos) << e.what();
+  }
 }
 
 namespace {

@@ -62,7 +62,7 @@ class DepthToPointsRos {
   DepthProjectionParams params_;
   StageDiagnostics diagnostics_;
   tf2_ros::Buffer tf_buffer_{ros::Duration(30.0)};
-  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<ros_conv::TfWakeListener> tf_listener_;
   std::unique_ptr<image_transport::ImageTransport> it_;
   image_transport::CameraSubscriber camera_sub_;
   ros::Publisher points_pub_, footprint_pub_, outline_pub_;

@@ -71,7 +71,7 @@ class GridFusionRos {
   VirtualScanParams virtual_params_;
   StageDiagnostics diagnostics_;
   tf2_ros::Buffer tf_buffer_{ros::Duration(30.0)};
-  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<ros_conv::TfWakeListener> tf_listener_;
   ros::Subscriber scan_sub_;
   message_filters::Subscriber<sensor_msgs::PointCloud2> points_sub_;
   message_filters::Subscriber<ViewFootprintStamped> footprint_sub_;

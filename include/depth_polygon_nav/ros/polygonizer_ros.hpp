@@ -11,7 +11,7 @@
 //               namespaces, seeded from them), ~min_cluster_size, ~max_polygon_extent (m; larger clusters are
 //               hulled per tile of that size, 0 = never), ~min_vertex_distance, ~collinear_tolerance,
 //               ~douglas_peucker_tolerance (seeded from ~smoothing/...), ~max_rate (Hz; a run happens only
-//               when a new cloud arrived)
+//               when a new cloud arrived, at once when the last run is 1/max_rate ago, else at the next tick)
 // A change re-creates the strategies with the new values; the running pipeline is swapped only when the
 // whole new one could be built, so a refused change leaves the old one working.
 #pragma once
@@ -44,6 +44,8 @@ class PolygonizerRos {
   void start();  ///< subscribes and advertises, once, after the first accepted parameters
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud);
   void onTimer(const ros::TimerEvent&);
+  void run();  ///< polygonizes the pending cloud, if any
+  static constexpr double kDefaultMaxRate = 30.0;  ///< Hz: the Kinect's frame rate
 
   ros::NodeHandle nh_, pnh_;
   std::string name_, clustering_type_, hull_type_, clustering_ns_, hull_ns_;
@@ -52,10 +54,12 @@ class PolygonizerRos {
   StrategyLoader<ClusteringStrategy> clustering_loader_{"depth_polygon_nav::ClusteringStrategy"};
   StrategyLoader<HullStrategy> hull_loader_{"depth_polygon_nav::HullStrategy"};
 
+  std::mutex run_mutex_;
   mutable std::mutex mutex_;  // guards everything below that callbacks touch
   std::shared_ptr<const Polygonizer> polygonizer_;  ///< a run keeps its copy while a change swaps this one
   PolygonizerParams params_;
-  double max_rate_ = 0.0;
+  double max_rate_ = kDefaultMaxRate;
+  ros::WallTime last_run_;
   sensor_msgs::PointCloud2::ConstPtr pending_, last_cloud_;  ///< the next to run; the newest seen
   size_t last_points_ = 0;
   PolygonizerResult last_;

@@ -3,8 +3,10 @@
 // (HeadTf's joint transforms among them, which the waiting message may need).
 #pragma once
 
+#include <ros/node_handle.h>
 #include <ros/time.h>
 #include <tf2/exceptions.h>
+#include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/buffer.h>
 
 #include <deque>
@@ -44,7 +46,7 @@ class TfWaitQueue {
 
   /// In arrival order: hands every item tf can place now to `ready`; drops one still unplaceable
   /// `timeout` seconds after its stamp. Stops at the first item that may still get its transform.
-  /// Call it periodically too, for transforms that arrive after the last message.
+  /// Call it whenever tf changes (TfWakeListener), and periodically for the timeouts.
   void process() {
     while (!pending_.empty()) {
       const Entry e = pending_.front();
@@ -79,6 +81,46 @@ class TfWaitQueue {
   double timeout_;
   Ready ready_;
   Dropped dropped_;
+};
+
+/// Puts every transform of a /tf or /tf_static message into `buffer`; a bad one is skipped (tf2 logs it).
+inline void feedBuffer(tf2_ros::Buffer& buffer, const tf2_msgs::TFMessage& msg, const std::string& authority,
+                       bool is_static) {
+  for (const auto& t : msg.transforms) {
+    try {
+      buffer.setTransform(t, authority, is_static);
+    } catch (const tf2::TransformException&) {
+    }
+  }
+}
+
+/// Fills `buffer` from /tf and /tf_static as tf2_ros::TransformListener does, then calls `changed`, so a
+/// TfWaitQueue is processed the moment the transform its oldest message waits for arrives, instead of at
+/// the next tick of a polling timer. Callbacks run on `nh`'s queue (the nodelet manager's threads), never block.
+class TfWakeListener {
+ public:
+  TfWakeListener(tf2_ros::Buffer& buffer, ros::NodeHandle nh, std::function<void()> changed)
+      : buffer_(buffer), changed_(std::move(changed)) {
+    tf_sub_ = nh.subscribe("/tf", 100, &TfWakeListener::onTf, this, ros::TransportHints().tcpNoDelay());
+    static_sub_ = nh.subscribe("/tf_static", 100, &TfWakeListener::onTfStatic, this, ros::TransportHints().tcpNoDelay());
+  }
+
+ private:
+  void onTf(const ros::MessageEvent<tf2_msgs::TFMessage const>& e) { feed(e, false); }
+  void onTfStatic(const ros::MessageEvent<tf2_msgs::TFMessage const>& e) { feed(e, true); }
+  void feed(const ros::MessageEvent<tf2_msgs::TFMessage const>& e, bool is_static) {
+    // Time ran backwards (a replayed bag restarted): old transforms would answer for new stamps.
+    const ros::Time now = ros::Time::now();
+    if (now < last_update_) buffer_.clear();
+    last_update_ = now;
+    feedBuffer(buffer_, *e.getConstMessage(), e.getPublisherName(), is_static);
+    changed_();
+  }
+
+  tf2_ros::Buffer& buffer_;
+  std::function<void()> changed_;
+  ros::Subscriber tf_sub_, static_sub_;
+  ros::Time last_update_;
 };
 
 }  // namespace depth_polygon_nav::ros_conv

@@ -4,11 +4,14 @@
 //               (depth_polygon_nav/ViewFootprintStamped, same stamp), paired exactly; in AWR mode the cloud
 //               alone is integrated. polygons (ObstaclePolygonArray): the latest polygons, kept only for ~save.
 //               tf world_frame -> robot_frame at the cloud's stamp: the centre of the window.
+//               scan (sensor_msgs/LaserScan, FRA only): the beams' free space up to ~laser_clear_margin before
+//               their hits forgets the stored points there (tf world_frame -> laser frame at the scan's stamp).
 //   publishes   world_points (PointCloud2, world frame, latched), on every change or at ~publish_rate
 //   services    ~clear (std_srvs/Trigger), ~save (SaveWorld), ~load (LoadWorld)
 //   parameters  ~fixed_frame, ~robot_frame, ~tf_timeout (s), ~publish_rate (Hz, 0 = on change),
-//               ~queue_size, ~expected_rate (Hz, diagnostics);
-//               live (cfg/WorldModel.cfg): ~mode (FRA/AWR), ~resolution, ~window_radius, ~max_points
+//               ~queue_size, ~expected_rate (Hz, diagnostics), ~laser_clear_margin (m, default 0.05);
+//               live (cfg/WorldModel.cfg): ~mode (FRA/AWR), ~resolution, ~window_radius, ~max_points,
+//               ~decay_time (s a stored point in sensed free space survives unconfirmed)
 // A frame waits in a queue (not in a manager thread) until tf knows the robot at its stamp; one still unknown
 // ~tf_timeout after its stamp is integrated around the last known robot position (RobotPosition's answer).
 // Both inputs stay subscribed in either mode, so a live mode change needs no new subscriptions.
@@ -18,6 +21,7 @@
 #include <message_filters/sync_policies/exact_time.h>
 #include <message_filters/synchronizer.h>
 #include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/buffer.h>
@@ -66,6 +70,8 @@ class WorldModelRos {
   void onCloudWithFootprint(const Cloud::ConstPtr& cloud, const Footprint::ConstPtr& footprint);
   void queue(const Cloud& cloud, const ViewFootprint& footprint);  ///< caller holds mutex_
   void integrate(const Frame& frame);                              ///< caller holds mutex_
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& scan);
+  void clearAlongScan(const sensor_msgs::LaserScan& scan, const geometry_msgs::TransformStamped& pose);  ///< holds mutex_
   void onTimer(const ros::TimerEvent&);
   void onPolygons(const ObstaclePolygonArray::ConstPtr& msg);
   void publishIfChanged();  ///< caller holds mutex_
@@ -80,7 +86,7 @@ class WorldModelRos {
 
   ros::NodeHandle nh_, pnh_;
   std::string name_, fixed_frame_, robot_frame_;
-  double tf_timeout_ = 0.05, publish_rate_ = 0.0;
+  double tf_timeout_ = 0.05, publish_rate_ = 0.0, laser_clear_margin_ = 0.05;
   int queue_size_ = 10;
 
   mutable std::mutex mutex_;  // guards everything below that callbacks touch
@@ -91,16 +97,18 @@ class WorldModelRos {
   uint64_t published_revision_ = 0;
   bool published_ = false;
   size_t clouds_received_ = 0, clouds_paired_ = 0, placed_at_last_position_ = 0;
+  size_t scans_used_ = 0, removed_by_laser_ = 0;
 
   StageDiagnostics diagnostics_;
   tf2_ros::Buffer tf_buffer_{ros::Duration(30.0)};
-  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<ros_conv::TfWakeListener> tf_listener_;
   std::unique_ptr<RobotPosition> robot_;
   std::unique_ptr<ros_conv::TfWaitQueue<Frame>> pending_;  ///< frames waiting for the robot pose
+  std::unique_ptr<ros_conv::TfWaitQueue<sensor_msgs::LaserScan::ConstPtr>> pending_scans_;  ///< for the laser pose
   message_filters::Subscriber<Cloud> cloud_sub_;
   message_filters::Subscriber<Footprint> footprint_sub_;
   std::unique_ptr<message_filters::Synchronizer<SyncPolicy>> sync_;
-  ros::Subscriber polygons_sub_;
+  ros::Subscriber polygons_sub_, scan_sub_;
   ros::Publisher world_pub_;
   ros::ServiceServer clear_srv_, save_srv_, load_srv_;
   ros::Timer timer_, publish_timer_;
