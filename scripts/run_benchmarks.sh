@@ -14,3 +14,8 @@ for b in "$bindir"/bench_*; do
 done
 /usr/bin/python3 "$(dirname "$0")/benchmark_report.py" "$out"/*.json | tee "$out/summary.txt"
 /usr/bin/python3 "$(dirname "$0")/scaling_slope.py" "$out"/*.json | tee -a "$out/summary.txt"
+# The running pipeline's latency per stage (median, p95), on one core; skipped with BENCH_LATENCY=0.
+if [[ "${BENCH_LATENCY:-1}" != 0 ]]; then
+  echo "== pipeline latency"
+  /usr/bin/python3 "$(dirname "$0")/measure_latency.py" --out "$out/latency.json" | tee -a "$out/summary.txt"
+fi

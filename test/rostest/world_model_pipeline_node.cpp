@@ -10,6 +10,7 @@
 #include <dynamic_reconfigure/Reconfigure.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/static_transform_broadcaster.h>
@@ -81,6 +82,7 @@ class Pipeline : public ::testing::Test {
  protected:
   void SetUp() override {
     cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("obstacle_points", 10);
+    scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 10);
     footprint_pub_ = nh_.advertise<ViewFootprintStamped>("view_footprint", 10);
     awr_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("awr/obstacle_points", 10);
     world_sub_ = nh_.subscribe<sensor_msgs::PointCloud2>("world_points", 10, [this](const auto& m) {
@@ -150,6 +152,14 @@ class Pipeline : public ::testing::Test {
   }
 
   bool worldAt(const ros::Time& stamp) { return world_.header.stamp == stamp; }
+
+  /// Robot back at the origin, the world cleared and published empty.
+  void restart() {
+    setRobot(0.0, 0.0);
+    std_srvs::Trigger clear;
+    ASSERT_TRUE(ros::service::call("/world_model/clear", clear));
+    ASSERT_TRUE(waitFor([&] { return world_count_ > 0 && ros_conv::fromCloud(world_).empty(); }));
+  }
   Points2 world() {
     std::lock_guard<std::mutex> l(mutex_);
     return ros_conv::fromCloud(world_);
@@ -198,7 +208,7 @@ class Pipeline : public ::testing::Test {
 
   ros::NodeHandle nh_;
   tf2_ros::StaticTransformBroadcaster tf_;
-  ros::Publisher cloud_pub_, footprint_pub_, awr_pub_;
+  ros::Publisher cloud_pub_, footprint_pub_, awr_pub_, scan_pub_;
   ros::Subscriber world_sub_, awr_sub_, polygons_sub_, markers_sub_;
   std::mutex mutex_;
   sensor_msgs::PointCloud2 world_, awr_;
@@ -277,6 +287,70 @@ TEST_F(Pipeline, FraForgetsWhatMovedKeepsWhatIsHiddenAndPolygonizes) {
   };
   EXPECT_EQ(asSet(world()), asSet(fra));
   std::remove(path.c_str());
+}
+
+TEST_F(Pipeline, ALaserScanForgetsWhatItsBeamsCrossAndKeepsWhatTheyHit) {
+  restart();
+  geometry_msgs::TransformStamped laser;  // the laser at the robot, looking ahead
+  laser.header.stamp = ros::Time::now();
+  laser.header.frame_id = "base_footprint";
+  laser.child_frame_id = "laser";
+  laser.transform.rotation.w = 1.0;
+  tf_.sendTransform(laser);
+  const ros::Time t = publishFrame(join({kA, kB, kC}), ViewFootprint{});
+  ASSERT_TRUE(waitFor([&] { return worldAt(t) && ros_conv::fromCloud(world_).size() == 3 * kBoxPoints; }));
+  // A moved away: the beams over +-0.3 rad pass where it was and hit C's front at 2.5 m; B is beside the scan.
+  sensor_msgs::LaserScan scan;
+  scan.header.frame_id = "laser";
+  scan.header.stamp = ros::Time::now();
+  scan.angle_min = -0.3f;
+  scan.angle_increment = 0.01f;
+  scan.angle_max = 0.3f;
+  scan.range_min = 0.05f;
+  scan.range_max = 10.0f;
+  scan.ranges.assign(61, 2.5f);
+  scan_pub_.publish(scan);
+  ASSERT_TRUE(waitFor([&] { return countIn(ros_conv::fromCloud(world_), kA) == 0; })) << "the scan did not clear A";
+  const Points2 w = world();
+  EXPECT_EQ(countIn(w, kB), kBoxPoints) << "B is outside the scan";
+  EXPECT_EQ(countIn(w, kC), kBoxPoints) << "C is at and behind the hits";
+}
+
+TEST_F(Pipeline, AMovingObstacleLeavesNoTrail) {
+  restart();
+  // A 30 cm box walks across the view 1.5 m ahead, 5 cm per frame; each frame sees its front face (as a depth
+  // camera does) and the ground to 3 m except behind the box. Only its last position may remain.
+  auto front = [](const Box& b) {
+    Points2 out;
+    for (int j = 0; j < 16; ++j) out.emplace_back(b.x0 + 0.005, b.y0 + 0.005 + 0.02 * j);
+    return out;
+  };
+  constexpr size_t kFacePoints = 16;
+  Box last{1.5, -0.6};
+  for (int k = 0; k <= 18; ++k) {
+    last = Box{1.5, -0.6 + 0.05 * k};
+    ViewFootprint f = frontView();
+    for (size_t i = 0; i < f.bearings.size(); ++i) {
+      const double lo = std::atan2(last.y0, 1.5), hi = std::atan2(last.y0 + 0.3, 1.5);
+      f.far[i] = f.bearings[i] >= lo - 0.02 && f.bearings[i] <= hi + 0.02 ? 1.55 : 3.0;
+    }
+    const ros::Time t = publishFrame(front(last), f);
+    ASSERT_TRUE(waitFor([&] { return worldAt(t); })) << "no world_points for frame " << k;
+  }
+  const Points2 w = world();
+  size_t trail = 0;
+  for (const auto& p : w) trail += last.holds(p) ? 0 : 1;
+  EXPECT_EQ(trail, 0u) << w.size() << " points stored, " << trail << " of them outside the box's last position";
+  EXPECT_EQ(countIn(w, last), kFacePoints);
+
+  // A long decay_time keeps the unconfirmed points for a while: the next step leaves the old box in place.
+  EXPECT_DOUBLE_EQ(reconfigure("/world_model", "decay_time", 30.0), 30.0);
+  EXPECT_DOUBLE_EQ(reconfigure("/world_model", "decay_time", -1.0), 30.0) << "a negative decay_time was accepted";
+  const Box moved{1.5, last.y0 + 0.4};
+  const ros::Time t = publishFrame(front(moved), frontView());
+  ASSERT_TRUE(waitFor([&] { return worldAt(t); }));
+  EXPECT_EQ(countIn(world(), last), kFacePoints) << "decay_time 30 s forgot a point 0.03 s after it was seen";
+  EXPECT_DOUBLE_EQ(reconfigure("/world_model", "decay_time", 0.0), 0.0);
 }
 
 TEST_F(Pipeline, BadInputKeepsTheWorldAndTheNodeRunning) {

@@ -1,0 +1,21 @@
+<launch>
+  <!-- The running pipeline for scripts/measure_latency.py: the live simulator on the wall clock (stamps are
+       receive-comparable), the Kinect at 30 Hz, odometry and head joints at 100 Hz as on a robot, people
+       crossing the hall so every frame changes the world. -->
+  <arg name="scene" default="$(find depth_polygon_nav)/config/scenes/dynamic.yaml"/>
+  <arg name="depth_rate" default="30.0"/>
+  <arg name="tf_rate" default="100.0"/>
+  <param name="/use_sim_time" value="false"/>
+  <node pkg="depth_polygon_nav" type="scene_simulator" name="scene_simulator" output="log" required="true">
+    <param name="scene" value="$(arg scene)"/>
+    <param name="drive" value="differential"/>
+    <param name="publish_clock" value="false"/>
+    <param name="depth_rate" value="$(arg depth_rate)"/>
+    <param name="pose_rate" value="$(arg tf_rate)"/>
+    <param name="joint_state_rate" value="$(arg tf_rate)"/>
+    <param name="scan_rate" value="10.0"/>
+  </node>
+  <include file="$(find depth_polygon_nav)/launch/pipeline.launch">
+    <arg name="diagnostics" value="false"/>
+  </include>
+</launch>
