@@ -3,6 +3,7 @@
 // (HeadTf's joint transforms among them, which the waiting message may need).
 #pragma once
 
+#include <ros/message_event.h>
 #include <ros/node_handle.h>
 #include <ros/time.h>
 #include <tf2/exceptions.h>
@@ -102,7 +103,8 @@ class TfWakeListener {
   TfWakeListener(tf2_ros::Buffer& buffer, ros::NodeHandle nh, std::function<void()> changed)
       : buffer_(buffer), changed_(std::move(changed)) {
     tf_sub_ = nh.subscribe("/tf", 100, &TfWakeListener::onTf, this, ros::TransportHints().tcpNoDelay());
-    static_sub_ = nh.subscribe("/tf_static", 100, &TfWakeListener::onTfStatic, this, ros::TransportHints().tcpNoDelay());
+    static_sub_ =
+        nh.subscribe("/tf_static", 100, &TfWakeListener::onTfStatic, this, ros::TransportHints().tcpNoDelay());
   }
 
  private:

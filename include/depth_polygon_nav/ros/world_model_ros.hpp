@@ -71,7 +71,8 @@ class WorldModelRos {
   void queue(const Cloud& cloud, const ViewFootprint& footprint);  ///< caller holds mutex_
   void integrate(const Frame& frame);                              ///< caller holds mutex_
   void onScan(const sensor_msgs::LaserScan::ConstPtr& scan);
-  void clearAlongScan(const sensor_msgs::LaserScan& scan, const geometry_msgs::TransformStamped& pose);  ///< holds mutex_
+  /// Forgets the stored points in the scan's free space; caller holds mutex_.
+  void clearAlongScan(const sensor_msgs::LaserScan& scan, const geometry_msgs::TransformStamped& pose);
   void onTimer(const ros::TimerEvent&);
   void onPolygons(const ObstaclePolygonArray::ConstPtr& msg);
   void publishIfChanged();  ///< caller holds mutex_
