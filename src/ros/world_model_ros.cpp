@@ -18,6 +18,7 @@ WorldModelRos::WorldModelRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   pnh_.param("publish_rate", publish_rate_, 0.0);
   queue_size_ = std::max(1, pnh_.param("queue_size", 10));
   pnh_.param("laser_clear_margin", laser_clear_margin_, 0.05);
+  pnh_.param("clear_with_scan", clear_with_scan_, false);
 
   const WorldModelParams defaults;
   using Live = LiveParameters<WorldModelConfig>;
@@ -103,7 +104,8 @@ void WorldModelRos::start() {
 
   world_pub_ = nh_.advertise<Cloud>("world_points", 1, /*latch=*/true);
   polygons_sub_ = nh_.subscribe("polygons", 1, &WorldModelRos::onPolygons, this);
-  scan_sub_ = nh_.subscribe("scan", static_cast<uint32_t>(queue_size_), &WorldModelRos::onScan, this);
+  if (clear_with_scan_)
+    scan_sub_ = nh_.subscribe("scan", static_cast<uint32_t>(queue_size_), &WorldModelRos::onScan, this);
   clear_srv_ = pnh_.advertiseService("clear", &WorldModelRos::onClear, this);
   save_srv_ = pnh_.advertiseService("save", &WorldModelRos::onSave, this);
   load_srv_ = pnh_.advertiseService("load", &WorldModelRos::onLoad, this);

@@ -4,12 +4,13 @@
 //               (depth_polygon_nav/ViewFootprintStamped, same stamp), paired exactly; in AWR mode the cloud
 //               alone is integrated. polygons (ObstaclePolygonArray): the latest polygons, kept only for ~save.
 //               tf world_frame -> robot_frame at the cloud's stamp: the centre of the window.
-//               scan (sensor_msgs/LaserScan, FRA only): the beams' free space up to ~laser_clear_margin before
+//               scan (sensor_msgs/LaserScan, FRA, with ~clear_with_scan): the beams' free space up to ~laser_clear_margin before
 //               their hits forgets the stored points there (tf world_frame -> laser frame at the scan's stamp).
 //   publishes   world_points (PointCloud2, world frame, latched), on every change or at ~publish_rate
 //   services    ~clear (std_srvs/Trigger), ~save (SaveWorld), ~load (LoadWorld)
 //   parameters  ~fixed_frame, ~robot_frame, ~tf_timeout (s), ~publish_rate (Hz, 0 = on change),
-//               ~queue_size, ~expected_rate (Hz, diagnostics), ~laser_clear_margin (m, default 0.05);
+//               ~queue_size, ~expected_rate (Hz, diagnostics), ~laser_clear_margin (m, default 0.05),
+//               ~clear_with_scan (default false: a laser passes under tables and chairs the Kinect sees);
 //               live (cfg/WorldModel.cfg): ~mode (FRA/AWR), ~resolution, ~window_radius, ~max_points,
 //               ~decay_time (s a stored point in sensed free space survives unconfirmed)
 // A frame waits in a queue (not in a manager thread) until tf knows the robot at its stamp; one still unknown
@@ -89,6 +90,7 @@ class WorldModelRos {
   std::string name_, fixed_frame_, robot_frame_;
   double tf_timeout_ = 0.05, publish_rate_ = 0.0, laser_clear_margin_ = 0.05;
   int queue_size_ = 10;
+  bool clear_with_scan_ = false;
 
   mutable std::mutex mutex_;  // guards everything below that callbacks touch
   std::unique_ptr<WorldModel> model_;
