@@ -6,6 +6,7 @@ robot_radius: 0.25       # m, the disc the robot is planned as (Pioneer P3-DX)
 safety_radius: 0.5       # m, safeguard r' of the tangent planner (thesis 4.4.4); <= robot_radius turns it off
 time_budget: 1.0         # s
 path_spacing: 0.05       # m between poses of the published nav_msgs/Path
+max_path_length: 1000.0  # m; a farther goal is invalid_input (bounds the poses of one plan)
 robot_frame: base_footprint
 tf_timeout: 0.2          # s a goal may wait for tf before it counts as dropped (it is still retried)
 expected_rate: 0.0       # Hz of the polygons, judged on /diagnostics; 0: not judged

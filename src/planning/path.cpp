@@ -69,16 +69,28 @@ void Path::addArc(const Arc& arc) {
   if (arc.length() > 1e-12) pieces.emplace_back(arc);
 }
 
-Points2 Path::sample(double spacing) const {
+Points2 Path::sample(double spacing, size_t max_points) const {
   if (!(spacing > 0.0)) throw InputError("Path::sample: spacing must be > 0");
   Points2 out;
   if (pieces.empty()) return out;
+  // Count first, in double: a length over spacing can exceed any integer type.
+  std::vector<size_t> steps(pieces.size());
+  double total = 1.0;
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    const double n = std::max(1.0, std::ceil(pieceLength(pieces[k]) / spacing));
+    total += n;
+    if (!(total <= static_cast<double>(max_points)))
+      throw InputError("Path::sample: a path of " + std::to_string(length()) + " m every " + std::to_string(spacing) +
+                       " m needs more than " + std::to_string(max_points) + " points");
+    steps[k] = static_cast<size_t>(n);
+  }
+  out.reserve(static_cast<size_t>(total));
   out.push_back(start());
-  for (const auto& piece : pieces) {
-    const double len = pieceLength(piece);
-    const int n = std::max(1, static_cast<int>(std::ceil(len / spacing)));
-    for (int i = 1; i <= n; ++i) {
-      const double f = static_cast<double>(i) / n;
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    const auto& piece = pieces[k];
+    const size_t n = steps[k];
+    for (size_t i = 1; i <= n; ++i) {
+      const double f = static_cast<double>(i) / static_cast<double>(n);
       if (const auto* s = std::get_if<Segment>(&piece)) {
         out.push_back(s->from + f * (s->to - s->from));
       } else {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace depth_polygon_nav {
 
@@ -27,10 +28,35 @@ PlanResult makeResult(PlanStatus status, const std::string& message) {
   return r;
 }
 
+namespace {
+bool absurd(const Point2& p) { return std::abs(p.x()) > kMaxCoordinate || std::abs(p.y()) > kMaxCoordinate; }
+
+std::string describe(const char* what, const Point2& p) {
+  std::ostringstream os;
+  os << what << " (" << p.x() << ", " << p.y() << ") is beyond " << kMaxCoordinate << " m";
+  return os.str();
+}
+
+std::string findAbsurdCoordinate(const PlanRequest& request) {
+  if (absurd(request.start)) return describe("start", request.start);
+  if (absurd(request.goal)) return describe("goal", request.goal);
+  if (request.radius > kMaxCoordinate) return "radius is beyond " + std::to_string(kMaxCoordinate) + " m";
+  for (size_t i = 0; i < request.polygons.size(); ++i)
+    for (const Point2& p : request.polygons[i].vertices)
+      if (absurd(p)) return describe(("a vertex of polygon " + std::to_string(i)).c_str(), p);
+  return "";
+}
+}  // namespace
+
 std::optional<PlanResult> rejectInput(const PlanRequest& request) {
   std::string bad = findBadInput(request.polygons, request.start, request.goal, request.radius);
   if (bad.empty() && !(std::isfinite(request.safety_radius))) bad = "safety radius is not finite";
   if (bad.empty() && !(request.time_budget > 0.0)) bad = "time budget must be > 0";
+  if (bad.empty() && !(request.max_path_length > 0.0)) bad = "max_path_length must be > 0";
+  if (bad.empty()) bad = findAbsurdCoordinate(request);
+  if (bad.empty() && (request.goal - request.start).norm() > request.max_path_length)
+    bad = "goal is " + std::to_string((request.goal - request.start).norm()) + " m from the start, beyond " +
+          "max_path_length " + std::to_string(request.max_path_length) + " m";
   if (bad.empty()) return std::nullopt;
   return makeResult(PlanStatus::kInvalidInput, bad);
 }
@@ -45,9 +71,17 @@ std::optional<PlanResult> rejectEndpoints(const PlanRequest& request, const Obst
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-void finishResult(PlanResult& result, const ObstacleField& field, const Point2& start, Clock::time_point t0) {
+void finishResult(PlanResult& result, const ObstacleField& field, const Point2& start, double max_path_length,
+                  Clock::time_point t0) {
   if (result.status == PlanStatus::kOk) {
     result.length = result.path.length();
+    if (!(result.length <= max_path_length)) {
+      result = makeResult(PlanStatus::kNoPath, "the path found is " + std::to_string(result.length) +
+                                                   " m long, beyond max_path_length " +
+                                                   std::to_string(max_path_length) + " m");
+      result.stats["time_ms"] = 1e3 * secondsSince(t0);
+      return;
+    }
     double c = std::numeric_limits<double>::infinity();
     for (const auto& piece : result.path.pieces) c = std::min(c, field.clearance(piece));
     if (result.path.empty()) c = field.clearance(start);

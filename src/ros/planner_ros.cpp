@@ -40,6 +40,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::strin
   Live::seed(pnh_, "safety_radius", defaults.safety_radius);
   Live::seed(pnh_, "time_budget", defaults.time_budget);
   Live::seed(pnh_, "path_spacing", defaults.path_spacing);
+  Live::seed(pnh_, "max_path_length", defaults.max_path_length);
   diagnostics_.setState([this](diagnostic_updater::DiagnosticStatusWrapper& status) {
     std::lock_guard<std::mutex> lock(mutex_);
     status.add("planner", default_planner_);

@@ -13,7 +13,7 @@ namespace {
 
 const char* kUsage =
     "usage: dpn plan --polygons FILE --start X,Y --goal X,Y --radius R --out FILE\n"
-    "                [--safety R2] [--planner NAME] [--time-budget S] [planner options]\n"
+    "                [--safety R2] [--planner NAME] [--time-budget S] [--max-path-length M] [planner options]\n"
     "\n"
     "Plans a collision-free path for a disc robot of radius R among the polygons (as dpn polygonize writes\n"
     "them) and writes {\"status\", \"length\", \"segments\", \"min_clearance\", \"time_ms\"} to --out.\n"
@@ -21,6 +21,8 @@ const char* kUsage =
     "                     depth_polygon_nav/GridAStarPlanner\n"
     "  --safety R2        safeguard radius of the tangent planner (thesis 4.4.4); default: off\n"
     "  --time-budget S    seconds (default 1)\n"
+    "  --max-path-length M  a goal farther from the start is invalid_input (default 1000)\n"
+    "Coordinates beyond 1e5 m are invalid_input with the reason, like non-finite ones.\n"
     "planner options: --ompl-planner RRTstar|PRMstar|BITstar|InformedRRTstar|RRTConnect, --resolution M (grid),\n"
     "  --safeguard true|false (tangent), --simplify true|false (OMPL), --margin M\n"
     "Exit status: 0 when a path was found, 3 when planning ended with another status (the file says which).\n";
@@ -29,7 +31,7 @@ const std::set<std::string> kStrategyKeys{"resolution", "margin", "max_cells", "
 
 int runPlan(const Args& args) {
   std::set<std::string> known{"polygons", "start", "goal", "radius", "out", "safety", "planner", "time-budget",
-                              "ompl-planner"};
+                              "max-path-length", "ompl-planner"};
   known.insert(kStrategyKeys.begin(), kStrategyKeys.end());
   args.allowOnly(known);
   PlanRequest req;
@@ -42,10 +44,11 @@ int runPlan(const Args& args) {
   settings_source.set("robot_radius", args.str("radius"));
   if (args.has("safety")) settings_source.set("safety_radius", args.str("safety"));
   if (args.has("time-budget")) settings_source.set("time_budget", args.str("time-budget"));
+  if (args.has("max-path-length")) settings_source.set("max_path_length", args.str("max-path-length"));
   try {
     PlannerSettings::from(settings_source).applyTo(req);
   } catch (const ParameterError& e) {
-    throw UsageError(std::string(e.what()) + " (--radius, --safety, --time-budget)");
+    throw UsageError(std::string(e.what()) + " (--radius, --safety, --time-budget, --max-path-length)");
   }
   const std::string out = args.str("out");
 

@@ -2,12 +2,16 @@
 // because the safeguard (thesis 4.4.4) grows vertex circles to different radii.
 #pragma once
 
+#include <cstddef>
 #include <variant>
 #include <vector>
 
 #include "depth_polygon_nav/common/geometry.hpp"
 
 namespace depth_polygon_nav {
+
+/// Default cap on the points of Path::sample: 1 km at 1 cm, a few MB.
+constexpr size_t kMaxPathSamples = 100000;
 
 struct Segment {
   Point2 from = Point2::Zero();
@@ -46,7 +50,9 @@ struct Path {
   Point2 start() const;
   Point2 end() const;
   /// Points along the path no farther than `spacing` apart (both ends included). An empty path gives none.
-  Points2 sample(double spacing) const;
+  /// Throws InputError, before allocating, when that takes more than max_points points (or the length is
+  /// not finite).
+  Points2 sample(double spacing, size_t max_points = kMaxPathSamples) const;
   /// Appends a segment, skipping zero-length ones.
   void addSegment(const Point2& a, const Point2& b);
   /// Appends an arc, skipping zero-length ones.

@@ -12,12 +12,18 @@ namespace depth_polygon_nav::planning {
 using Clock = std::chrono::steady_clock;
 
 PlanResult makeResult(PlanStatus status, const std::string& message = "");
-/// invalid_input for non-finite numbers or a negative radius / budget; nullopt when the request is usable.
+/// Coordinates (m) beyond this are absurd for a robot and refused before any geometry is built from them.
+constexpr double kMaxCoordinate = 1e5;
+
+/// invalid_input for non-finite or absurd numbers (beyond kMaxCoordinate), a negative radius / budget, a goal
+/// farther than max_path_length from the start; nullopt when the request is usable.
 std::optional<PlanResult> rejectInput(const PlanRequest& request);
 /// start_in_collision / goal_in_collision, or nullopt.
 std::optional<PlanResult> rejectEndpoints(const PlanRequest& request, const ObstacleField& field);
-/// Sets length, clearance (exact, over every edge) and stats["time_ms"] since t0.
-void finishResult(PlanResult& result, const ObstacleField& field, const Point2& start, Clock::time_point t0);
+/// Sets length, clearance (exact, over every edge) and stats["time_ms"] since t0; an ok path longer than
+/// max_path_length becomes no_path.
+void finishResult(PlanResult& result, const ObstacleField& field, const Point2& start, double max_path_length,
+                  Clock::time_point t0);
 double secondsSince(Clock::time_point t0);
 
 /// The frame of every planner: rejects bad requests and blocked ends with their status, builds the obstacle
@@ -34,7 +40,7 @@ PlanResult runPlanner(const PlanRequest& request, Search&& search) {
     result.status = PlanStatus::kOk;
   else
     search(field, t0, result);
-  finishResult(result, field, request.start, t0);
+  finishResult(result, field, request.start, request.max_path_length, t0);
   return result;
 }
 

@@ -13,12 +13,13 @@ struct PlannerSettings {
   double safety_radius = 0.0;  ///< m, safeguard r' (thesis 4.4.4); <= robot_radius turns it off
   double time_budget = 1.0;    ///< s per request
   double path_spacing = 0.05;  ///< m between poses of a sampled path
+  double max_path_length = 1000.0;  ///< m; farther goals are invalid_input (bounds the poses published)
 
   /// Throws ParameterError naming the first field that is out of range.
   void validate() const;
   /// Keys as the fields; missing keys keep the defaults above. Validated.
   static PlannerSettings from(const ParameterSource& source);
-  /// Copies radius, safety radius and time budget into a request.
+  /// Copies radius, safety radius, time budget and max path length into a request.
   void applyTo(PlanRequest& request) const;
 };
 

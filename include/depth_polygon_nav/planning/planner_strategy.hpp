@@ -25,6 +25,9 @@ struct PlanRequest {
   double radius = 0.0;         ///< robot radius r (m), >= 0
   double safety_radius = 0.0;  ///< safeguard radius r' (thesis 4.4.4); <= radius turns it off
   double time_budget = 1.0;    ///< seconds; planners stop and report timeout after it
+  /// m; a goal farther than this from the start is invalid_input, a longer path found is no_path. Bounds
+  /// the work after planning too (sampled poses, markers), which grows with the length.
+  double max_path_length = 1000.0;
   bool collect_debug = false;  ///< fill PlanResult::circles / explored (for rviz markers)
 };
 
