@@ -29,6 +29,7 @@ void DepthProjectionParams::validate() const {
   if (footprint_columns < 2) throw ParameterError("footprint_columns must be at least 2");
   if (!(std::isfinite(footprint_margin) && footprint_margin >= 0))
     throw ParameterError("footprint_margin must be >= 0");
+  if (max_image_pixels < 1) throw ParameterError("max_image_pixels must be >= 1");
 }
 
 DepthProjectionParams DepthProjectionParams::from(const ParameterSource& source) {
@@ -39,6 +40,7 @@ DepthProjectionParams DepthProjectionParams::from(const ParameterSource& source)
   p.h_max = source.get("h_max", p.h_max);
   p.footprint_columns = source.get("footprint_columns", p.footprint_columns);
   p.footprint_margin = source.get("footprint_margin", p.footprint_margin);
+  p.max_image_pixels = source.get("max_image_pixels", p.max_image_pixels);
   p.validate();
   return p;
 }
@@ -70,11 +72,38 @@ Points2 ViewFootprint::outline() const {
   return out;
 }
 
+namespace {
+/// Newton steps on the distortion model from `ray` until it reprojects onto `target` (px); true when within
+/// DepthProjector::kMaxUndistortionError. OpenCV's fixed-point iteration stalls under strong
+/// rational_polynomial distortion (pixels off at the corners), so its answer is only the start.
+bool refineRay(const CameraModel& camera, const Eigen::Vector2d& target, Eigen::Vector2d& ray) {
+  constexpr double kStep = 1e-7;
+  Eigen::Vector2d error = camera.pixel(ray) - target;
+  for (int it = 0; it < 20 && error.norm() > 1e-4; ++it) {
+    Eigen::Matrix2d J;
+    for (int k = 0; k < 2; ++k) {
+      Eigen::Vector2d h = Eigen::Vector2d::Zero();
+      h[k] = kStep;
+      J.col(k) = (camera.pixel(ray + h) - camera.pixel(ray - h)) / (2 * kStep);
+    }
+    if (!(std::abs(J.determinant()) > 1e-12)) break;  // folded-over model: no local inverse
+    const Eigen::Vector2d step = J.inverse() * error;
+    if (!step.allFinite()) break;
+    ray -= step;
+    error = camera.pixel(ray) - target;
+  }
+  return ray.allFinite() && error.norm() <= DepthProjector::kMaxUndistortionError;
+}
+}  // namespace
+
 DepthProjector::DepthProjector(const CameraModel& camera, const DepthProjectionParams& params)
     : camera_(camera), params_(params) {
   camera_.validate();
   params_.validate();
   const size_t n = static_cast<size_t>(camera_.width) * camera_.height;
+  if (n > static_cast<size_t>(params_.max_image_pixels))
+    throw InputError("camera of " + std::to_string(camera_.width) + "x" + std::to_string(camera_.height) +
+                     " pixels is beyond max_image_pixels " + std::to_string(params_.max_image_pixels));
   ray_x_.resize(n);
   ray_y_.resize(n);
   if (!camera_.distorted()) {
@@ -93,10 +122,21 @@ DepthProjector::DepthProjector(const CameraModel& camera, const DepthProjectionP
   cv::Matx33d K(camera_.fx, 0, camera_.cx, 0, camera_.fy, camera_.cy, 0, 0, 1);
   cv::undistortPoints(pixels, rays, K, camera_.D, cv::noArray(), cv::noArray(),
                       cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 1e-9));
+  ray_ok_.assign(n, 0);
   for (size_t i = 0; i < n; ++i) {
-    ray_x_[i] = rays[i].x;
-    ray_y_[i] = rays[i].y;
+    Eigen::Vector2d ray(rays[i].x, rays[i].y);
+    ray_ok_[i] = refineRay(camera_, Eigen::Vector2d(pixels[i].x, pixels[i].y), ray) ? 1 : 0;
+    if (!ray_ok_[i]) ray = Eigen::Vector2d(rays[i].x, rays[i].y);  // finite for the footprint; never a point
+    ray_x_[i] = static_cast<float>(ray.x());
+    ray_y_[i] = static_cast<float>(ray.y());
   }
+}
+
+bool DepthProjector::ray(int u, int v, Eigen::Vector2d& out) const {
+  if (u < 0 || v < 0 || u >= camera_.width || v >= camera_.height) return false;
+  const size_t i = static_cast<size_t>(v) * camera_.width + u;
+  out = Eigen::Vector2d(ray_x_[i], ray_y_[i]);
+  return ray_ok_.empty() || ray_ok_[i] != 0;
 }
 
 ProjectionResult DepthProjector::project(const DepthView& depth, const Eigen::Isometry3d& world_T_optical) const {
@@ -119,6 +159,8 @@ void DepthProjector::project(const DepthView& depth, const Eigen::Isometry3d& wo
   out.footprint = ViewFootprint();
   out.counts = ProjectionCounts();
   out.counts.pixels = static_cast<size_t>(depth.width) * depth.height;
+  // Storage a much larger earlier frame left behind is given back, so the reused buffer stays bounded.
+  if (out.points.capacity() > 2 * out.counts.pixels) Points2().swap(out.points);
   // Room for every pixel, written through a pointer and cut to size at the end; Eigen's default
   // constructor does nothing, so this costs no pass over the memory, and a reused `out` allocates once.
   out.points.resize(out.counts.pixels);
@@ -163,8 +205,9 @@ void DepthProjector::project(const DepthView& depth, const Eigen::Isometry3d& wo
         } else {
           std::memcpy(&d, row + 4 * u, 4);
         }
-        // Also rejects 0 (no return), NaN and inf: comparisons with NaN are false.
-        if (!(d >= min_r && d <= max_r)) continue;
+        // 0 is no return, whatever min_range says; NaN fails every comparison, inf the upper bound.
+        if (!(d > 0.0f && d >= min_r && d <= max_r)) continue;
+        if (!separable && !ray_ok_[base + u]) continue;
         ++valid;
         const Eigen::Vector3f dir = separable ? Eigen::Vector3f(column_term[u] + row_term)
                                               : Eigen::Vector3f(R * Eigen::Vector3f(ray_x_[base + u], ray_y_[base + u], 1.0f));

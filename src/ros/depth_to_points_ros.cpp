@@ -97,9 +97,14 @@ void DepthToPointsRos::projectFrame(const sensor_msgs::Image& image, const senso
                                     const geometry_msgs::TransformStamped& pose) {
   const auto t0 = std::chrono::steady_clock::now();
   try {
+    // The image is checked against its camera info before the projector allocates anything from the info.
+    const DepthView depth = ros_conv::toDepthView(image);
+    if (image.width != info.width || image.height != info.height)
+      throw InputError("depth image is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                       " but its camera info says " + std::to_string(info.width) + "x" + std::to_string(info.height));
     const DepthProjector& projector = projectorFor(info);
-    ProjectionResult& result = result_;  // reused: no allocation per frame
-    projector.project(ros_conv::toDepthView(image), ros_conv::toEigen(pose.transform), result);
+    ProjectionResult& result = result_;  // reused: no allocation per frame, bounded by the current frame
+    projector.project(depth, ros_conv::toEigen(pose.transform), result);
     if (result.counts.valid == 0) {
       ROS_WARN_THROTTLE(5.0, "%s: no valid depth in the frame (all 0/NaN or outside [%.2f, %.2f] m)", name_.c_str(),
                         params_.min_range, params_.max_range);

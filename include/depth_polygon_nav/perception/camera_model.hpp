@@ -17,9 +17,15 @@ struct CameraModel {
   std::string distortion_model = "plumb_bob";
   std::vector<double> D;
 
+  /// Coefficients beyond this are no lens: refused rather than inverted into nonsense rays.
+  static constexpr double kMaxDistortionCoefficient = 1e3;
+
   bool distorted() const;
-  /// Throws InputError for a zero or non-finite focal length, a non-positive size, an unknown model.
+  /// Throws InputError for a zero or non-finite focal length, a non-positive size, an unknown model,
+  /// a distortion coefficient beyond kMaxDistortionCoefficient.
   void validate() const;
+  /// Pixel (u, v) of the normalized ray (x/z, y/z), through the distortion model (as OpenCV applies it).
+  Eigen::Vector2d pixel(const Eigen::Vector2d& ray) const;
 
   /// Same size, K and distortion: a projector built for one serves the other.
   bool sameIntrinsics(const CameraModel& o) const {

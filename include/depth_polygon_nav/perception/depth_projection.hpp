@@ -31,9 +31,12 @@ struct DepthProjectionParams {
   double h_max = 1.5;      ///< m; points at or above pass over the robot (its height plus the head)
   int footprint_columns = 64;  ///< view footprint resolution: bearings sampled across the image width
   double footprint_margin = 0.05;  ///< m beyond a column's farthest return / nearest obstacle still seen
+  /// Largest camera (width x height) a projector is built for: its per-pixel rays and point buffer are
+  /// allocated from the camera info, so a bigger one is refused before anything is allocated (2048x2048).
+  int max_image_pixels = 4194304;
   void validate() const;  ///< throws ParameterError naming the bad value
-  /// min_range, max_range, h_min, h_max, footprint_columns, footprint_margin; missing keys keep the
-  /// defaults above. Validated.
+  /// min_range, max_range, h_min, h_max, footprint_columns, footprint_margin, max_image_pixels; missing keys
+  /// keep the defaults above. Validated.
   static DepthProjectionParams from(const ParameterSource& source);
 };
 
@@ -70,23 +73,32 @@ struct ProjectionResult {
 
 class DepthProjector {
  public:
-  /// Throws InputError when the camera or the parameters are invalid.
+  /// Throws InputError when the camera or the parameters are invalid, or the camera has more than
+  /// max_image_pixels pixels (checked before any allocation).
   DepthProjector(const CameraModel& camera, const DepthProjectionParams& params = {});
 
   /// world_T_optical: the optical frame (x right, y down, z forward) in the world frame (z up).
   /// Throws InputError when the image size or encoding does not fit the camera.
   ProjectionResult project(const DepthView& depth, const Eigen::Isometry3d& world_T_optical) const;
-  /// The same into `out`, reusing its point storage (no allocation once it is large enough).
+  /// The same into `out`, reusing its point storage (no allocation once it is large enough; storage left by
+  /// a much larger earlier frame is released, so what is kept stays bounded by the current frame).
   void project(const DepthView& depth, const Eigen::Isometry3d& world_T_optical, ProjectionResult& out) const;
 
   const CameraModel& camera() const { return camera_; }
   const DepthProjectionParams& params() const { return params_; }
+  /// The ray (x/z, y/z) of pixel (u, v); false when the distortion could not be inverted there to
+  /// 0.01 px (such pixels are skipped).
+  bool ray(int u, int v, Eigen::Vector2d& out) const;
+
+  /// Largest reprojection error (px) of an undistorted ray that is kept.
+  static constexpr double kMaxUndistortionError = 0.01;
 
  private:
   CameraModel camera_;
   DepthProjectionParams params_;
   /// Per pixel the ray (x/z, y/z) in the optical frame, undistorted once here so project() stays cheap.
   std::vector<float> ray_x_, ray_y_;
+  std::vector<uint8_t> ray_ok_;  ///< per pixel, only for a distorted camera
 };
 
 }  // namespace depth_polygon_nav
