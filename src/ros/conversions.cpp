@@ -146,8 +146,23 @@ ViewFootprint fromMsg(const ViewFootprintStamped& msg) {
   const size_t n = msg.bearings.size();
   if (msg.near.size() != n || msg.far.size() != n)
     throw InputError("view footprint arrays differ in length");
-  for (size_t i = 1; i < n; ++i)
-    if (!(msg.bearings[i] > msg.bearings[i - 1])) throw InputError("view footprint bearings do not increase");
+  if (n > kMaxFootprintBearings)
+    throw InputError("view footprint has " + std::to_string(n) + " bearings, more than " +
+                     std::to_string(kMaxFootprintBearings));
+  if (!(std::isfinite(msg.apex.x) && std::isfinite(msg.apex.y) && std::isfinite(msg.centre_bearing)))
+    throw InputError("view footprint apex or centre bearing is not finite");
+  for (size_t i = 0; i < n; ++i) {
+    if (!(std::abs(msg.bearings[i]) <= M_PI))
+      throw InputError("view footprint bearing " + std::to_string(msg.bearings[i]) + " is outside [-pi, pi]");
+    if (i > 0 && !(msg.bearings[i] > msg.bearings[i - 1]))
+      throw InputError("view footprint bearings do not increase");
+    // near may be inf (the column never reaches the band) and a near beyond far only means nothing seen;
+    // far bounds what the world model forgets, so it must be a real range (or 0: nothing seen).
+    if (!(msg.near[i] >= 0.0)) throw InputError("view footprint near " + std::to_string(msg.near[i]) + " is not >= 0");
+    if (!(msg.far[i] >= 0.0 && msg.far[i] <= kMaxFootprintRange))
+      throw InputError("view footprint far " + std::to_string(msg.far[i]) + " is not in [0, " +
+                       std::to_string(kMaxFootprintRange) + "] m");
+  }
   ViewFootprint fp;
   fp.apex = Point2(msg.apex.x, msg.apex.y);
   fp.centre_bearing = msg.centre_bearing;

@@ -1,10 +1,37 @@
 #include "depth_polygon_nav/ros/grid_conversions.hpp"
 
 #include <cmath>
+#include <string>
+
+#include "depth_polygon_nav/common/errors.hpp"
 
 namespace depth_polygon_nav::ros_conv {
 
+namespace {
+constexpr double kTwoPi = 6.283185307179586;
+constexpr size_t kMaxBeams = 100000;
+
+void requireConsistentAngles(const sensor_msgs::LaserScan& msg) {
+  const double inc = msg.angle_increment, lo = msg.angle_min, hi = msg.angle_max;
+  if (!(std::isfinite(lo) && std::isfinite(hi) && std::isfinite(inc) && inc != 0.0))
+    throw InputError("laser scan angle_min, angle_max and angle_increment must be finite, the increment non-zero");
+  if (msg.ranges.size() > kMaxBeams)
+    throw InputError("laser scan has " + std::to_string(msg.ranges.size()) + " ranges, more than " +
+                     std::to_string(kMaxBeams));
+  if (std::abs(hi - lo) > kTwoPi + std::abs(inc))
+    throw InputError("laser scan spans " + std::to_string(hi - lo) + " rad, more than a turn");
+  if (msg.ranges.empty()) return;
+  // Drivers disagree by one beam on whether angle_max is the last beam's angle; more is not a rounding error.
+  const double last = lo + static_cast<double>(msg.ranges.size() - 1) * inc;
+  if (!(std::abs(last - hi) <= 1.5 * std::abs(inc) + 1e-4))
+    throw InputError("laser scan angles do not match its " + std::to_string(msg.ranges.size()) +
+                     " ranges: angle_min + (n-1) * angle_increment = " + std::to_string(last) +
+                     " but angle_max = " + std::to_string(hi));
+}
+}  // namespace
+
 PlanarScan fromMsg(const sensor_msgs::LaserScan& msg) {
+  requireConsistentAngles(msg);
   PlanarScan s;
   s.angle_min = msg.angle_min;
   s.angle_increment = msg.angle_increment;

@@ -38,7 +38,11 @@ ObstaclePolygonArray toMsg(const Polygons& polygons, const std_msgs::Header& hea
 Polygons fromMsg(const ObstaclePolygonArray& msg);
 
 ViewFootprintStamped toMsg(const ViewFootprint& footprint, const std_msgs::Header& header);
-/// Throws InputError when the arrays differ in length or the bearings do not increase.
+/// Limits of a footprint message: no depth camera sees farther, and more bearings than this are no image.
+constexpr double kMaxFootprintRange = 100.0;  // m
+constexpr size_t kMaxFootprintBearings = 65536;
+/// Throws InputError when the arrays differ in length, the bearings do not increase or leave [-pi, pi],
+/// the apex is not finite, a near range is negative or NaN, or a far range is not in [0, kMaxFootprintRange].
 ViewFootprint fromMsg(const ViewFootprintStamped& msg);
 
 

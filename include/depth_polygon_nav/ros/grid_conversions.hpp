@@ -13,7 +13,9 @@
 
 namespace depth_polygon_nav::ros_conv {
 
-/// Geometry and ranges of a LaserScan (intensities dropped); validate() is left to the caller.
+/// Geometry and ranges of a LaserScan (intensities dropped). Throws InputError when the angles are not
+/// finite, span more than a turn, or do not match the number of ranges (within a beam), or for more than
+/// 100000 ranges; PlanarScan::validate() (ranges) is left to the caller.
 PlanarScan fromMsg(const sensor_msgs::LaserScan& msg);
 /// A LaserScan with `scan`'s geometry and ranges; angle_max is the last beam's angle, no intensities.
 sensor_msgs::LaserScan toMsg(const PlanarScan& scan, const std_msgs::Header& header, double scan_time = 0.0);
