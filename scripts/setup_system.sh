@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Installs the Debian packages listed in system_packages.txt that are not installed yet.
-# Runs apt-get update first only when something is missing (a new machine finds nothing before it).
+# Installs the Debian packages listed in system_packages.txt (or the list file given as $1) that are not
+# installed yet. Runs apt-get update first only when something is missing (a new machine finds nothing before it).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
-mapfile -t wanted < <(grep -v '^\s*#' "$here/system_packages.txt" | grep -v '^\s*$')
+list="${1:-$here/system_packages.txt}"
+mapfile -t wanted < <(grep -v '^\s*#' "$list" | grep -v '^\s*$')
 missing=()
 for p in "${wanted[@]}"; do
   status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
