@@ -26,17 +26,8 @@ std::vector<double> matrixData(const YAML::Node& root, const std::string& key, c
     throw FileError("'" + path + "': '" + key + "' data is not a list of numbers");
   }
 }
-}  // namespace
 
-CameraModel readCameraInfoYaml(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw FileError("cannot open '" + path + "'");
-  } catch (const YAML::Exception& e) {
-    throw FileError("'" + path + "' is not valid YAML: " + e.what());
-  }
+CameraModel cameraFromYaml(const YAML::Node& root, const std::string& path) {
   CameraModel c;
   try {
     c.width = need(root, "image_width", path).as<int>();
@@ -58,6 +49,25 @@ CameraModel readCameraInfoYaml(const std::string& path) {
     throw FileError("'" + path + "': " + e.what());
   }
   return c;
+}
+}  // namespace
+
+CameraModel readCameraInfoYaml(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw FileError("cannot open '" + path + "'");
+  } catch (const YAML::Exception& e) {
+    throw FileError("'" + path + "' is not valid YAML: " + e.what());
+  }
+  // Valid YAML of the wrong shape (a scalar or list at the top, a map where a value belongs) makes yaml-cpp
+  // throw from any lookup or conversion; it is a bad file like any other.
+  try {
+    return cameraFromYaml(root, path);
+  } catch (const YAML::Exception& e) {
+    throw FileError("'" + path + "' is not a camera_info file: " + e.what());
+  }
 }
 
 void writeCameraInfoYaml(const std::string& path, const CameraModel& c, const std::string& name) {
