@@ -84,19 +84,24 @@ DepthProjector::DepthProjector(const CameraModel& camera, const DepthProjectionP
         ray_x_[i] = static_cast<float>((u - camera_.cx) / camera_.fx);  // eq. 3.9 divided by Z
         ray_y_[i] = static_cast<float>((v - camera_.cy) / camera_.fy);  // eq. 3.10 divided by Z
       }
-    return;
+  } else {
+    // Distorted lens: undo the distortion once per pixel, so each frame only scales the rays by depth.
+    std::vector<cv::Point2f> pixels(n), rays;
+    for (int v = 0; v < camera_.height; ++v)
+      for (int u = 0; u < camera_.width; ++u) pixels[static_cast<size_t>(v) * camera_.width + u] = cv::Point2f(u, v);
+    cv::Matx33d K(camera_.fx, 0, camera_.cx, 0, camera_.fy, camera_.cy, 0, 0, 1);
+    cv::undistortPoints(pixels, rays, K, camera_.D, cv::noArray(), cv::noArray(),
+                        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 1e-9));
+    for (size_t i = 0; i < n; ++i) {
+      ray_x_[i] = rays[i].x;
+      ray_y_[i] = rays[i].y;
+    }
   }
-  // Distorted lens: undo the distortion once per pixel, so each frame only scales the rays by depth.
-  std::vector<cv::Point2f> pixels(n), rays;
-  for (int v = 0; v < camera_.height; ++v)
-    for (int u = 0; u < camera_.width; ++u) pixels[static_cast<size_t>(v) * camera_.width + u] = cv::Point2f(u, v);
-  cv::Matx33d K(camera_.fx, 0, camera_.cx, 0, camera_.fy, camera_.cy, 0, 0, 1);
-  cv::undistortPoints(pixels, rays, K, camera_.D, cv::noArray(), cv::noArray(),
-                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 1e-9));
-  for (size_t i = 0; i < n; ++i) {
-    ray_x_[i] = rays[i].x;
-    ray_y_[i] = rays[i].y;
-  }
+  // A valid but extreme K (a focal length of 1e-320 px) or distortion can give rays beyond float's range.
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(ray_x_[i]) || !std::isfinite(ray_y_[i]))
+      throw InputError("camera intrinsics give a non-finite ray at pixel " + std::to_string(i % camera_.width) + "," +
+                       std::to_string(i / camera_.width));
 }
 
 ProjectionResult DepthProjector::project(const DepthView& depth, const Eigen::Isometry3d& world_T_optical) const {
@@ -114,7 +119,9 @@ void DepthProjector::project(const DepthView& depth, const Eigen::Isometry3d& wo
   const size_t pixel_bytes = depth.encoding == DepthView::Encoding::kMillimetres16U ? 2 : 4;
   if (depth.data == nullptr || depth.step < pixel_bytes * depth.width)
     throw InputError("depth image row step " + std::to_string(depth.step) + " is shorter than its width");
-  if (!world_T_optical.matrix().allFinite()) throw InputError("camera pose is not finite");
+  // The loop below works in float: a pose beyond its range would turn into infinite points.
+  if (!world_T_optical.matrix().allFinite() || !world_T_optical.matrix().cast<float>().allFinite())
+    throw InputError("camera pose is not finite");
 
   out.footprint = ViewFootprint();
   out.counts = ProjectionCounts();

@@ -252,3 +252,17 @@ TEST(DepthProjection, BadInputIsRefusedWithAReason) {
   cv::Mat rgb(cam.height, cam.width, CV_8UC3);
   EXPECT_THROW(io::depthView(rgb), InputError);
 }
+
+// Found by fuzz_depth_projection: the projection loop works in float, so finite values beyond its range (a pose
+// translation of 1e300 m, a focal length so small that the pixel rays overflow) gave infinite points.
+TEST(DepthProjection, ValuesBeyondFloatRangeAreRefused) {
+  const CameraModel cam = CameraModel::kinect(64, 48);
+  const DepthProjector projector(cam);
+  cv::Mat ok(cam.height, cam.width, CV_16UC1, cv::Scalar(1000));
+  Eigen::Isometry3d far_pose = Eigen::Isometry3d::Identity();
+  far_pose.translation().x() = 1e300;
+  EXPECT_THROW(projector.project(io::depthView(ok), far_pose), InputError);
+  CameraModel tiny = cam;
+  tiny.fx = std::numeric_limits<double>::denorm_min();
+  EXPECT_THROW(DepthProjector{tiny}, InputError);
+}
