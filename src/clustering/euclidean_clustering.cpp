@@ -5,6 +5,7 @@
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/extract_clusters.h>
 
+#include <cmath>
 #include <string>
 
 #include "depth_polygon_nav/clustering/euclidean_clustering.hpp"
@@ -31,8 +32,10 @@ ClusteringResult EuclideanClustering::cluster(const Points2& points) const {
   auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   std::vector<size_t> index;  // cloud point -> input index
   for (size_t i = 0; i < points.size(); ++i) {
-    if (!isFinite(points[i])) continue;
-    cloud->push_back(pcl::PointXYZ(static_cast<float>(points[i].x()), static_cast<float>(points[i].y()), 0.f));
+    // PCL works in float: a finite point beyond float's range would be infinite there (and PCL asserts).
+    const pcl::PointXYZ p(static_cast<float>(points[i].x()), static_cast<float>(points[i].y()), 0.f);
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+    cloud->push_back(p);
     index.push_back(i);
   }
   if (cloud->empty()) return result;

@@ -6,7 +6,8 @@
 namespace depth_polygon_nav {
 
 /// Plugin depth_polygon_nav/EuclideanClustering: pcl::EuclideanClusterExtraction (kd-tree) on the points
-/// at z = 0. Clusters outside [min_cluster_size, max_cluster_size] are noise (-1).
+/// at z = 0. Clusters outside [min_cluster_size, max_cluster_size] are noise (-1), and so are points that are
+/// not finite in float (PCL's precision).
 /// Parameters: tolerance [m] (default 0.05), min_cluster_size (default 1), max_cluster_size (default 10^9).
 class EuclideanClustering : public ClusteringStrategy {
  public:
