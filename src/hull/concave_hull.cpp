@@ -77,6 +77,14 @@ Points2 concaveHull(const Points2& input, double max_edge) {
   const Points2 points = distinctFinitePoints(input);
   Points2 ring = convexHullWithBoundaryPoints(points);
   if (ring.size() < 3) return ring;
+  // Carving works with squared lengths: points spread wider than a double can square (about 1e154 m) keep
+  // the convex hull, which still holds every point.
+  Point2 lo = points.front(), hi = points.front();
+  for (const Point2& p : points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  if (!std::isfinite((hi - lo).squaredNorm())) return ring;
   std::reverse(ring.begin(), ring.end());  // clockwise, as hullfit works: the interior is right of each edge
 
   const PointBuckets buckets(points, max_edge);

@@ -83,3 +83,12 @@ int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }
+
+// Found by fuzz_hull: points spread so wide that the carving's squared edge lengths overflow (1e300 m apart) made
+// the bucket grid's index computation undefined; the concave hull is the convex hull then.
+TEST(HullProperties, ConcaveHullOfPointsTooFarApartToSquareIsTheConvexHull) {
+  const Points2 pts = {Point2(0, 0), Point2(1e300, 0), Point2(1e300, 1e300), Point2(0, 1e300), Point2(5e299, 1e299)};
+  const Points2 hull = concaveHull(pts, 0.1);
+  EXPECT_EQ(hull, convexHullWithBoundaryPoints(pts));
+  EXPECT_EQ(hull.size(), 4u);
+}
