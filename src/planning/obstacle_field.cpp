@@ -32,14 +32,17 @@ CleanPolygon cleanPolygon(const Polygon& in) {
 }  // namespace
 
 std::string findBadInput(const Polygons& polygons, const Point2& start, const Point2& goal, double radius) {
-  if (!isFinite(start)) return "start is not finite";
-  if (!isFinite(goal)) return "goal is not finite";
-  if (!std::isfinite(radius) || radius < 0.0) return "radius must be finite and >= 0";
+  // Beyond kMaxPlanningCoordinate the obstacle grid's sizes and squared distances would overflow.
+  const auto usable = [](const Point2& p) { return isFinite(p) && p.cwiseAbs().maxCoeff() <= kMaxPlanningCoordinate; };
+  if (!usable(start)) return "start is not finite or out of range";
+  if (!usable(goal)) return "goal is not finite or out of range";
+  if (!std::isfinite(radius) || radius < 0.0 || radius > kMaxPlanningCoordinate)
+    return "radius must be finite, >= 0 and in range";
   for (size_t i = 0; i < polygons.size(); ++i)
     for (const Point2& p : polygons[i].vertices)
-      if (!isFinite(p)) {
+      if (!usable(p)) {
         std::ostringstream os;
-        os << "polygon " << i << " (id " << polygons[i].id << ") has a non-finite vertex";
+        os << "polygon " << i << " (id " << polygons[i].id << ") has a non-finite or out-of-range vertex";
         return os.str();
       }
   return "";

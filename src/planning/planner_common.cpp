@@ -29,7 +29,8 @@ PlanResult makeResult(PlanStatus status, const std::string& message) {
 
 std::optional<PlanResult> rejectInput(const PlanRequest& request) {
   std::string bad = findBadInput(request.polygons, request.start, request.goal, request.radius);
-  if (bad.empty() && !(std::isfinite(request.safety_radius))) bad = "safety radius is not finite";
+  if (bad.empty() && !(std::abs(request.safety_radius) <= kMaxPlanningCoordinate))
+    bad = "safety radius is not finite or out of range";
   if (bad.empty() && !(request.time_budget > 0.0)) bad = "time budget must be > 0";
   if (bad.empty()) return std::nullopt;
   return makeResult(PlanStatus::kInvalidInput, bad);

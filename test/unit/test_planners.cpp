@@ -124,6 +124,19 @@ TEST_P(PlannerConformance, InvalidInput) {
   req = around();
   req.radius = -1.0;
   EXPECT_EQ(run(req).status, PlanStatus::kInvalidInput);
+  // Found by fuzz_planners: finite but huge numbers overflowed the obstacle grid's size (undefined behaviour).
+  req = around();
+  req.radius = std::numeric_limits<double>::max();
+  EXPECT_EQ(run(req).status, PlanStatus::kInvalidInput);
+  req = around();
+  req.goal = Point2(1e300, 0.0);
+  EXPECT_EQ(run(req).status, PlanStatus::kInvalidInput);
+  req = around();
+  req.polygons[0].vertices[0].y() = -1e300;
+  EXPECT_EQ(run(req).status, PlanStatus::kInvalidInput);
+  req = around();
+  req.safety_radius = 1e300;
+  EXPECT_EQ(run(req).status, PlanStatus::kInvalidInput);
 }
 
 TEST_P(PlannerConformance, EnclosedGoalHasNoPath) {

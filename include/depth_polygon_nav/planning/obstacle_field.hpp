@@ -88,7 +88,12 @@ class ObstacleField {
   mutable unsigned query_ = 0;
 };
 
-/// A message naming the first non-finite number or negative radius in the request, or "" when it is fine.
+/// Largest coordinate or radius a request may hold (m): far beyond any world, small enough that the obstacle
+/// grid and squared distances stay finite.
+constexpr double kMaxPlanningCoordinate = 1e9;
+
+/// A message naming the first non-finite or out-of-range number or negative radius in the request, or "" when it
+/// is fine.
 std::string findBadInput(const Polygons& polygons, const Point2& start, const Point2& goal, double radius);
 
 }  // namespace depth_polygon_nav
