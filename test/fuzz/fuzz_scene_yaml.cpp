@@ -9,6 +9,6 @@ using namespace depth_polygon_nav;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  fuzz::allowRefusal([&] { sim::sceneFromYamlText(text, "fuzz"); });
+  fuzz::allowRefusal([&] { io::sceneFromYamlText(text, "fuzz"); });
   return 0;
 }
