@@ -213,3 +213,44 @@ if(CATKIN_ENABLE_TESTING)
       ${DPN_ROSTEST_NODE_TARGETS} ${DPN_NODE_TARGETS})
   endforeach()
 endif()
+
+# ---------------------------------------------------------------------------------------------------
+# Fuzzing and sanitizers (make fuzz, make test-sanitize; test/fuzz/README.md).
+# DPN_SANITIZE: every target of this package with AddressSanitizer + UndefinedBehaviorSanitizer. Set here, at the
+# end, because CMake applies a directory's CMAKE_<LANG>_FLAGS as they are when the directory is done.
+# DPN_FUZZ: the libFuzzer targets of test/fuzz/, a CMake project of its own built with clang++ (make fuzz
+# configures it directly; this option builds it as part of the package, in <build>/fuzz).
+option(DPN_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+option(DPN_FUZZ "Build the libFuzzer targets of test/fuzz/ (clang)" OFF)
+if(DPN_SANITIZE)
+  set(DPN_SANITIZE_FLAGS "-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined")
+  string(APPEND CMAKE_C_FLAGS " ${DPN_SANITIZE_FLAGS}")
+  string(APPEND CMAKE_CXX_FLAGS " ${DPN_SANITIZE_FLAGS}")
+  foreach(kind EXE SHARED MODULE)
+    string(APPEND CMAKE_${kind}_LINKER_FLAGS " -fsanitize=address,undefined")
+  endforeach()
+endif()
+if(DPN_FUZZ)
+  include(ExternalProject)
+  ExternalProject_Add(dpn_fuzz SOURCE_DIR ${PROJECT_SOURCE_DIR}/test/fuzz BINARY_DIR ${CMAKE_CURRENT_BINARY_DIR}/fuzz
+    CMAKE_ARGS -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    BUILD_ALWAYS ON INSTALL_COMMAND "")
+endif()
+# The committed fuzz corpus as a regression test of make test: test_fuzz_corpus runs every harness's entry
+# function (compiled as an ordinary function here) over test/fuzz/corpus/<target>/.
+if(TARGET test_fuzz_corpus)
+  file(GLOB DPN_FUZZ_HARNESSES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/fuzz/fuzz_*.cpp)
+  set(DPN_FUZZ_LIST "")
+  foreach(src ${DPN_FUZZ_HARNESSES})
+    get_filename_component(name ${src} NAME_WE)
+    string(REGEX REPLACE "^fuzz_" "" name ${name})
+    set_source_files_properties(${src} PROPERTIES COMPILE_DEFINITIONS "LLVMFuzzerTestOneInput=dpnFuzz_${name}")
+    string(APPEND DPN_FUZZ_LIST "DPN_FUZZ_TARGET(${name})\n")
+  endforeach()
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus/fuzz_targets.inc CONTENT "${DPN_FUZZ_LIST}")
+  target_sources(test_fuzz_corpus PRIVATE ${DPN_FUZZ_HARNESSES})
+  target_include_directories(test_fuzz_corpus PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus
+    ${PROJECT_SOURCE_DIR}/test/fuzz)
+  target_compile_definitions(test_fuzz_corpus PRIVATE DPN_FUZZ_REGRESSION
+    DPN_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/test/fuzz/corpus")
+endif()
