@@ -4,6 +4,8 @@
 #   make build   build the package
 #   make lint    catkin_lint (part of make test)
 #   make bench   build and run the benchmarks (writes bench_out/)
+#   make fuzz    build the libFuzzer targets with clang and run each for FUZZ_SECONDS (test/fuzz/README.md)
+#   make test-sanitize  every gtest and rostest built with ASan + UBSan in its own workspace
 SHELL := /bin/bash
 ROOT  := $(CURDIR)
 WS    ?= $(ROOT)/.build/ws
@@ -19,7 +21,7 @@ SOURCE := source $(WS)/devel/setup.bash
 # rostest runs its own master on a fixed port: one run at a time per machine.
 ROSTEST_LOCK := /tmp/depth_polygon_nav-rostest.lock
 
-.PHONY: all setup workspace build lint test bench demo clean
+.PHONY: all setup workspace build lint test bench demo clean fuzz test-sanitize
 
 all: build
 
@@ -56,6 +58,19 @@ bench: build
 
 demo: build
 	@$(SOURCE) && scripts/demo.sh demo_out
+
+# Fuzzing: a plain CMake build of the ROS-free libraries and the harnesses of test/fuzz/ (clang, libFuzzer).
+FUZZ_SECONDS ?= 60
+FUZZ_BUILD ?= $(ROOT)/.build/fuzz
+fuzz:
+	@scripts/setup_system.sh scripts/fuzz_packages.txt
+	@scripts/run_fuzz.sh $(ROOT) $(FUZZ_BUILD) $(JOBS) $(FUZZ_SECONDS)
+
+# The whole package with -DDPN_SANITIZE=ON in .build/sanitize/ws (its own workspace, set up like the main one).
+SANITIZE_WS ?= $(ROOT)/.build/sanitize/ws
+test-sanitize: setup
+	@$(MAKE) --no-print-directory workspace WS=$(SANITIZE_WS) ROS_HOME=$(SANITIZE_WS)/ros_home
+	@ROS_HOME=$(SANITIZE_WS)/ros_home scripts/test_sanitize.sh $(ROOT) $(SANITIZE_WS) $(JOBS) $(ROSTEST_LOCK) $(CATKIN_ARGS)
 
 clean:
 	rm -rf $(WS) demo_out bench_out
