@@ -247,10 +247,10 @@ if(TARGET test_fuzz_corpus)
     set_source_files_properties(${src} PROPERTIES COMPILE_DEFINITIONS "LLVMFuzzerTestOneInput=dpnFuzz_${name}")
     string(APPEND DPN_FUZZ_LIST "DPN_FUZZ_TARGET(${name})\n")
   endforeach()
-  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus/fuzz_targets.inc CONTENT "${DPN_FUZZ_LIST}")
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/dpn_fuzz_targets.inc CONTENT "${DPN_FUZZ_LIST}")
   target_sources(test_fuzz_corpus PRIVATE ${DPN_FUZZ_HARNESSES})
-  target_include_directories(test_fuzz_corpus PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus
-    ${PROJECT_SOURCE_DIR}/test/fuzz)
+  target_include_directories(test_fuzz_corpus PRIVATE ${PROJECT_SOURCE_DIR}/test/fuzz)
   target_compile_definitions(test_fuzz_corpus PRIVATE DPN_FUZZ_REGRESSION
+    DPN_FUZZ_TARGETS_INC="${CMAKE_CURRENT_BINARY_DIR}/dpn_fuzz_targets.inc"
     DPN_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/test/fuzz/corpus")
 endif()

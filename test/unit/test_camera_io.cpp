@@ -41,7 +41,7 @@ TEST(CameraInfoYaml, WrongShapesAreFileErrors) {
       "image_width: 64\nimage_height: 48\ncamera_matrix: row\n",
       "- a list\n- at the top\n",
       "just a scalar\n",
-      good + "distortion_model: {a: map}\n",
+      good.substr(0, good.find("distortion_model")) + "distortion_model: {a: map}\n",
       "image_width: 64\nimage_height: 48\ncamera_matrix:\n  data: {not: a list}\n",
   };
   int i = 0;

@@ -1,6 +1,7 @@
 // The committed fuzz corpus as a regression test: every harness of test/fuzz/ (its LLVMFuzzerTestOneInput,
 // compiled here as an ordinary function, see the end of CMakeLists.txt) runs over every file of
 // test/fuzz/corpus/<target>/, so an input that once crashed a stage keeps being tried by make test.
+// DPN_FUZZ_TARGETS_INC is the file CMake writes with one DPN_FUZZ_TARGET(name) line per harness.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -12,7 +13,7 @@
 #include <vector>
 
 #define DPN_FUZZ_TARGET(name) extern "C" int dpnFuzz_##name(const uint8_t* data, size_t size);
-#include "fuzz_targets.inc"
+#include DPN_FUZZ_TARGETS_INC
 #undef DPN_FUZZ_TARGET
 
 namespace {
@@ -27,7 +28,7 @@ struct FuzzTarget {
 const std::vector<FuzzTarget>& targets() {
   static const std::vector<FuzzTarget> all = {
 #define DPN_FUZZ_TARGET(name) {#name, &dpnFuzz_##name},
-#include "fuzz_targets.inc"
+#include DPN_FUZZ_TARGETS_INC
 #undef DPN_FUZZ_TARGET
   };
   return all;

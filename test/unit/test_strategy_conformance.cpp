@@ -110,12 +110,19 @@ TEST_P(ClusteringConformance, NonFinitePointsAreNoise) {
 }
 
 // Found by fuzz_clustering: a finite point beyond float's range (1e300) is infinite in PCL's float cloud, and
-// its kd-tree asserted. Every method keeps one label per point and clusters the ordinary points.
+// its kd-tree asserted. Every method either refuses the extent (InputError, as DBSCAN's estimated eps does) or
+// keeps one label per point and clusters the ordinary points.
 TEST_P(ClusteringConformance, PointsBeyondFloatRangeDoNotBreakTheOthers) {
   auto method = loader_.create(GetParam(), "clustering", NoParameters());
   Points2 pts(30, Point2(1.0, 1.0));
   pts.emplace_back(1e300, -1e300);
-  const ClusteringResult r = method->cluster(pts);
+  ClusteringResult r;
+  try {
+    r = method->cluster(pts);
+  } catch (const InputError& e) {
+    SUCCEED() << "refused: " << e.what();
+    return;
+  }
   ASSERT_EQ(r.labels.size(), pts.size());
   EXPECT_GE(r.labels[0], 0);
   for (int label : r.labels) EXPECT_LT(label, r.clusters);
