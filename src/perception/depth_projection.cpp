@@ -113,6 +113,7 @@ DepthProjector::DepthProjector(const CameraModel& camera, const DepthProjectionP
         ray_x_[i] = static_cast<float>((u - camera_.cx) / camera_.fx);  // eq. 3.9 divided by Z
         ray_y_[i] = static_cast<float>((v - camera_.cy) / camera_.fy);  // eq. 3.10 divided by Z
       }
+    requireFiniteRays();
     return;
   }
   // Distorted lens: undo the distortion once per pixel, so each frame only scales the rays by depth.
@@ -130,6 +131,15 @@ DepthProjector::DepthProjector(const CameraModel& camera, const DepthProjectionP
     ray_x_[i] = static_cast<float>(ray.x());
     ray_y_[i] = static_cast<float>(ray.y());
   }
+  requireFiniteRays();
+}
+
+void DepthProjector::requireFiniteRays() const {
+  // A valid but extreme K (a focal length of 1e-320 px) or distortion can give rays beyond float's range.
+  for (size_t i = 0; i < ray_x_.size(); ++i)
+    if (!std::isfinite(ray_x_[i]) || !std::isfinite(ray_y_[i]))
+      throw InputError("camera intrinsics give a non-finite ray at pixel " + std::to_string(i % camera_.width) + "," +
+                       std::to_string(i / camera_.width));
 }
 
 bool DepthProjector::ray(int u, int v, Eigen::Vector2d& out) const {
@@ -154,7 +164,9 @@ void DepthProjector::project(const DepthView& depth, const Eigen::Isometry3d& wo
   const size_t pixel_bytes = depth.encoding == DepthView::Encoding::kMillimetres16U ? 2 : 4;
   if (depth.data == nullptr || depth.step < pixel_bytes * depth.width)
     throw InputError("depth image row step " + std::to_string(depth.step) + " is shorter than its width");
-  if (!world_T_optical.matrix().allFinite()) throw InputError("camera pose is not finite");
+  // The loop below works in float: a pose beyond its range would turn into infinite points.
+  if (!world_T_optical.matrix().allFinite() || !world_T_optical.matrix().cast<float>().allFinite())
+    throw InputError("camera pose is not finite");
 
   out.footprint = ViewFootprint();
   out.counts = ProjectionCounts();
