@@ -94,6 +94,8 @@ class DepthProjector {
   static constexpr double kMaxUndistortionError = 0.01;
 
  private:
+  void requireFiniteRays() const;  ///< throws InputError naming the first pixel whose ray is not finite
+
   CameraModel camera_;
   DepthProjectionParams params_;
   /// Per pixel the ray (x/z, y/z) in the optical frame, undistorted once here so project() stays cheap.
