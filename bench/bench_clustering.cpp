@@ -131,9 +131,19 @@ BENCHMARK(Cluster24k__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(Cluster24k__pcl_euclidean)->Unit(benchmark::kMillisecond);
 BENCHMARK(Cluster24kLinkage__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(Cluster24kLinkage__pcl_euclidean)->Unit(benchmark::kMillisecond);
-BENCHMARK(ClusterScaling__ours)->Arg(10000)->Arg(40000)->Arg(160000)->Arg(360000)->Arg(1000000)
+BENCHMARK(ClusterScaling__ours)
+    ->Arg(10000)
+    ->Arg(40000)
+    ->Arg(160000)
+    ->Arg(360000)
+    ->Arg(1000000)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(ClusterScaling__pcl_euclidean)->Arg(10000)->Arg(40000)->Arg(160000)->Arg(360000)->Arg(1000000)
+BENCHMARK(ClusterScaling__pcl_euclidean)
+    ->Arg(10000)
+    ->Arg(40000)
+    ->Arg(160000)
+    ->Arg(360000)
+    ->Arg(1000000)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(Polygonize24kConvex__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(Polygonize24kConcave__ours)->Unit(benchmark::kMillisecond);

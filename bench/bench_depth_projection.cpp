@@ -44,12 +44,12 @@ const Frame& frame() {
     for (int v = 0; v < c.height; ++v)
       for (int u = 0; u < c.width; ++u) {
         const Eigen::Vector3d d = f.world_T_optical.linear() * Eigen::Vector3d((u - c.cx) / c.fx, (v - c.cy) / c.fy, 1);
-        double t = d.z() < 0 ? -o.z() / d.z() : 1e9;               // floor
-        if (d.x() > 0) t = std::min(t, (3.0 - o.x()) / d.x());     // wall
-        const double tb = (1.5 - o.x()) / d.x();                   // box front face at x = 1.5
+        double t = d.z() < 0 ? -o.z() / d.z() : 1e9;            // floor
+        if (d.x() > 0) t = std::min(t, (3.0 - o.x()) / d.x());  // wall
+        const double tb = (1.5 - o.x()) / d.x();                // box front face at x = 1.5
         const Eigen::Vector3d pb = o + tb * d;
         if (tb > 0 && std::abs(pb.y() + 0.4) < 0.3 && pb.z() < 0.6) t = std::min(t, tb);
-        const double tt = (0.75 - o.z()) / d.z();                  // table top at 0.75 m
+        const double tt = (0.75 - o.z()) / d.z();  // table top at 0.75 m
         const Eigen::Vector3d pt = o + tt * d;
         if (tt > 0 && pt.x() > 1.8 && pt.x() < 2.6 && pt.y() > 0.1 && pt.y() < 1.0) t = std::min(t, tt);
         px[v * c.width + u] = t < 6.0 ? static_cast<uint16_t>(std::lround(t * 1000)) : 0;

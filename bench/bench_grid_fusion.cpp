@@ -31,9 +31,9 @@ sensor_msgs::LaserScan roomScan() {
   for (int i = 0; i <= 360; ++i) {
     const double a = s.angle_min + i * s.angle_increment;
     const double c = std::cos(a), sn = std::sin(a);
-    double r = c > 1e-9 ? 4.0 / c : 1e9;                    // end wall 4 m ahead
+    double r = c > 1e-9 ? 4.0 / c : 1e9;                           // end wall 4 m ahead
     if (std::abs(sn) > 1e-9) r = std::min(r, 2.0 / std::abs(sn));  // side walls 2 m left and right
-    if (u(rng) < 0.15) r = 1.0 + 2.0 * u(rng);               // clutter
+    if (u(rng) < 0.15) r = 1.0 + 2.0 * u(rng);                     // clutter
     s.ranges.push_back(u(rng) < 0.1 ? std::numeric_limits<float>::infinity() : static_cast<float>(r));
   }
   return s;

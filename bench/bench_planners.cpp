@@ -135,6 +135,13 @@ BENCHMARK(BM_Vertices1000__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Vertices1000__grid_astar)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Vertices1000__ompl_rrtstar)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Vertices1000__ompl_bitstar)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Scaling__ours)->Arg(100)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)->Arg(4000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Scaling__ours)
+    ->Arg(100)
+    ->Arg(250)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Arg(4000)
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -24,7 +24,7 @@ constexpr double kResolution = 0.01;
 constexpr size_t kStored = 25000;
 
 struct Scene {
-  Points2 stored;  ///< kStored distinct grid cells
+  Points2 stored;      ///< kStored distinct grid cells
   Points2 frame;       ///< one frame of the thesis's size (~9.7k points: 30 in-band rows)
   Points2 full_frame;  ///< one full-resolution Kinect frame (~155k points: 480 rows, as DepthToPoints gives)
   ViewFootprint footprint;
@@ -34,10 +34,12 @@ const Scene& scene() {
   static const Scene s = [] {
     Scene sc;
     std::mt19937 rng(3);
-    struct Box { double x0, y0, x1, y1; };
-    const Box boxes[] = {{-5, -5, 5, -4.9}, {-5, 4.9, 5, 5}, {-5, -5, -4.9, 5}, {4.9, -5, 5, 5},  // walls
-                         {1.5, -0.6, 2.0, -0.1}, {2.5, 0.3, 3.0, 0.8},   // two chairs ahead
-                         {-3, 2, -1.5, 2.8}, {-1, -4.5, 1, -3.8}, {3.5, 2, 4.8, 4}};  // desks, bookcase
+    struct Box {
+      double x0, y0, x1, y1;
+    };
+    const Box boxes[] = {{-5, -5, 5, -4.9},      {-5, 4.9, 5, 5},      {-5, -5, -4.9, 5}, {4.9, -5, 5, 5},  // walls
+                         {1.5, -0.6, 2.0, -0.1}, {2.5, 0.3, 3.0, 0.8},                     // two chairs ahead
+                         {-3, 2, -1.5, 2.8},     {-1, -4.5, 1, -3.8},  {3.5, 2, 4.8, 4}};  // desks, bookcase
     std::vector<double> area;
     for (const auto& b : boxes) area.push_back((b.x1 - b.x0) * (b.y1 - b.y0));
     std::discrete_distribution<int> pick(area.begin(), area.end());
@@ -158,9 +160,7 @@ void FraUpdate25k__pcl_erase_voxelgrid(benchmark::State& s) { runPcl(s, WorldUpd
 void AwrUpdate25k__ours(benchmark::State& s) { runOurs(s, WorldUpdateMode::kAWR, scene().frame); }
 void AwrUpdate25k__pcl_voxelgrid(benchmark::State& s) { runPcl(s, WorldUpdateMode::kAWR, scene().frame); }
 void FraFullFrame25k__ours(benchmark::State& s) { runOurs(s, WorldUpdateMode::kFRA, scene().full_frame); }
-void FraFullFrame25k__pcl_erase_voxelgrid(benchmark::State& s) {
-  runPcl(s, WorldUpdateMode::kFRA, scene().full_frame);
-}
+void FraFullFrame25k__pcl_erase_voxelgrid(benchmark::State& s) { runPcl(s, WorldUpdateMode::kFRA, scene().full_frame); }
 
 }  // namespace
 

@@ -5,29 +5,40 @@
 #include <limits>
 
 #include "depth_polygon_nav/common/errors.hpp"
-#include "depth_polygon_nav/polygon/polygon_ops.hpp"   // pointSegmentDistance
+#include "depth_polygon_nav/polygon/polygon_ops.hpp"  // pointSegmentDistance
 
 namespace depth_polygon_nav {
 
 std::string toString(AvoidanceState s) {
   switch (s) {
-    case AvoidanceState::kIdle: return "idle";
-    case AvoidanceState::kFollowing: return "following";
-    case AvoidanceState::kTurning: return "turning";
-    case AvoidanceState::kBlocked: return "blocked";
-    case AvoidanceState::kReplanning: return "replanning";
-    case AvoidanceState::kDone: return "done";
-    case AvoidanceState::kFailed: return "failed";
+    case AvoidanceState::kIdle:
+      return "idle";
+    case AvoidanceState::kFollowing:
+      return "following";
+    case AvoidanceState::kTurning:
+      return "turning";
+    case AvoidanceState::kBlocked:
+      return "blocked";
+    case AvoidanceState::kReplanning:
+      return "replanning";
+    case AvoidanceState::kDone:
+      return "done";
+    case AvoidanceState::kFailed:
+      return "failed";
   }
   return "unknown";
 }
 
 void SupervisorParams::validate() const {
   follower.validate();
-  for (const auto& [value, name] : {std::pair{robot_radius, "robot_radius"}, {margin, "margin"},
-                                    {check_distance, "check_distance"}, {clear_time, "clear_time"},
-                                    {replan_timeout, "replan_timeout"}, {stopped_speed, "stopped_speed"},
-                                    {yaw_goal_tolerance, "yaw_goal_tolerance"}, {wait_time, "wait_time"}}) {
+  for (const auto& [value, name] : {std::pair{robot_radius, "robot_radius"},
+                                    {margin, "margin"},
+                                    {check_distance, "check_distance"},
+                                    {clear_time, "clear_time"},
+                                    {replan_timeout, "replan_timeout"},
+                                    {stopped_speed, "stopped_speed"},
+                                    {yaw_goal_tolerance, "yaw_goal_tolerance"},
+                                    {wait_time, "wait_time"}}) {
     if (!(value >= 0.0) || !std::isfinite(value))
       throw ParameterError(std::string("avoidance supervisor: ") + name + " must be >= 0, got " +
                            std::to_string(value));
@@ -37,17 +48,20 @@ void SupervisorParams::validate() const {
 SupervisorParams SupervisorParams::from(const ParameterSource& src) {
   SupervisorParams p;
   p.follower = FollowerParams::from(src);
-  for (auto [field, name] : {std::pair{&p.robot_radius, "robot_radius"}, {&p.margin, "margin"},
-                             {&p.check_distance, "check_distance"}, {&p.clear_time, "clear_time"},
-                             {&p.replan_timeout, "replan_timeout"}, {&p.stopped_speed, "stopped_speed"},
-                             {&p.yaw_goal_tolerance, "yaw_goal_tolerance"}, {&p.wait_time, "wait_time"}})
+  for (auto [field, name] : {std::pair{&p.robot_radius, "robot_radius"},
+                             {&p.margin, "margin"},
+                             {&p.check_distance, "check_distance"},
+                             {&p.clear_time, "clear_time"},
+                             {&p.replan_timeout, "replan_timeout"},
+                             {&p.stopped_speed, "stopped_speed"},
+                             {&p.yaw_goal_tolerance, "yaw_goal_tolerance"},
+                             {&p.wait_time, "wait_time"}})
     *field = src.get(name, *field);
   p.validate();
   return p;
 }
 
-AvoidanceSupervisor::AvoidanceSupervisor(const SupervisorParams& params)
-    : params_(params), follower_(params.follower) {
+AvoidanceSupervisor::AvoidanceSupervisor(const SupervisorParams& params) : params_(params), follower_(params.follower) {
   params_.validate();
 }
 
@@ -153,7 +167,7 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
         break;
       }
       out.command = std::abs(follower_.lastCommand().linear) > params_.stopped_speed ? follower_.brake(dt)
-                                                                                      : follower_.turnBy(error, dt);
+                                                                                     : follower_.turnBy(error, dt);
       break;
     }
 

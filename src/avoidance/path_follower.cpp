@@ -24,11 +24,15 @@ double clampAbs(double v, double limit) { return std::clamp(v, -limit, limit); }
 
 FollowerParams FollowerParams::from(const ParameterSource& source) {
   FollowerParams f;
-  for (auto [field, name] : {std::pair{&f.lookahead, "lookahead"}, {&f.max_linear, "max_linear"},
-                             {&f.max_angular, "max_angular"}, {&f.max_linear_accel, "max_linear_accel"},
-                             {&f.max_angular_accel, "max_angular_accel"}, {&f.goal_tolerance, "goal_tolerance"},
+  for (auto [field, name] : {std::pair{&f.lookahead, "lookahead"},
+                             {&f.max_linear, "max_linear"},
+                             {&f.max_angular, "max_angular"},
+                             {&f.max_linear_accel, "max_linear_accel"},
+                             {&f.max_angular_accel, "max_angular_accel"},
+                             {&f.goal_tolerance, "goal_tolerance"},
                              {&f.rotate_in_place_angle, "rotate_in_place_angle"},
-                             {&f.sample_spacing, "sample_spacing"}, {&f.search_window, "search_window"}})
+                             {&f.sample_spacing, "sample_spacing"},
+                             {&f.search_window, "search_window"}})
     *field = source.get(name, *field);
   f.goal_tolerance = source.get("xy_goal_tolerance", f.goal_tolerance);
   f.validate();
@@ -129,9 +133,9 @@ VelocityCommand PathFollower::limited(const VelocityCommand& wanted, double dt) 
   VelocityCommand out;
   out.linear = std::clamp(clampAbs(wanted.linear, params_.max_linear), last_.linear - params_.max_linear_accel * dt,
                           last_.linear + params_.max_linear_accel * dt);
-  out.angular = std::clamp(clampAbs(wanted.angular, params_.max_angular),
-                           last_.angular - params_.max_angular_accel * dt,
-                           last_.angular + params_.max_angular_accel * dt);
+  out.angular =
+      std::clamp(clampAbs(wanted.angular, params_.max_angular), last_.angular - params_.max_angular_accel * dt,
+                 last_.angular + params_.max_angular_accel * dt);
   last_ = out;
   return out;
 }
@@ -170,8 +174,7 @@ VelocityCommand PathFollower::update(const PlanarPose& pose, double dt) {
     // Brake so the robot could stop half the tolerance before the end (v^2 = 2 a d), creeping on until arrived.
     const double creep = 0.05;  // m/s
     const double stop_distance = std::max(0.0, to_end - 0.5 * params_.goal_tolerance);
-    double v = std::min(params_.max_linear,
-                        std::max(creep, std::sqrt(2.0 * params_.max_linear_accel * stop_distance)));
+    double v = std::min(params_.max_linear, std::max(creep, std::sqrt(2.0 * params_.max_linear_accel * stop_distance)));
     v = std::min(v, std::max(0.0, std::cos(alpha)) * params_.max_linear + 0.05);
     if (std::abs(curvature) * v > params_.max_angular) v = params_.max_angular / std::abs(curvature);
     // The acceleration limit applies to v; the turn rate follows the limited v to stay on the circle.
@@ -185,8 +188,8 @@ VelocityCommand PathFollower::update(const PlanarPose& pose, double dt) {
 
 VelocityCommand PathFollower::turnBy(double yaw_error, double dt) {
   // The speed from which the turn can still stop on the heading (w^2 = 2 a phi), with a floor so it ends.
-  const double w = std::min(params_.max_angular,
-                            std::max(0.1, std::sqrt(2.0 * params_.max_angular_accel * std::abs(yaw_error))));
+  const double w =
+      std::min(params_.max_angular, std::max(0.1, std::sqrt(2.0 * params_.max_angular_accel * std::abs(yaw_error))));
   VelocityCommand wanted;
   wanted.angular = std::copysign(w, yaw_error);
   return limited(wanted, dt);

@@ -84,8 +84,7 @@ ClusteringResult AffinityPropagationClustering::cluster(const Points2& points) c
       for (size_t i = 0; i < n; ++i)
         if (i != k) positive += std::max(0.0, r[i * n + k]);
       for (size_t i = 0; i < n; ++i) {
-        const double fresh =
-            i == k ? positive : std::min(0.0, r[k * n + k] + positive - std::max(0.0, r[i * n + k]));
+        const double fresh = i == k ? positive : std::min(0.0, r[k * n + k] + positive - std::max(0.0, r[i * n + k]));
         a[i * n + k] = damping_ * a[i * n + k] + (1.0 - damping_) * fresh;
       }
     }

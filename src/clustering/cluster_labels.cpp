@@ -18,8 +18,8 @@ int compactLabels(std::vector<int>& labels) {
     if (l < 0) continue;
     if (static_cast<size_t>(l) >= renumber.size()) renumber.resize(static_cast<size_t>(l) + 1, -1);
     if (renumber[static_cast<size_t>(l)] < 0) {
-      renumber[static_cast<size_t>(l)] = static_cast<int>(std::count_if(renumber.begin(), renumber.end(),
-                                                                         [](int v) { return v >= 0; }));
+      renumber[static_cast<size_t>(l)] =
+          static_cast<int>(std::count_if(renumber.begin(), renumber.end(), [](int v) { return v >= 0; }));
     }
     l = renumber[static_cast<size_t>(l)];
   }

@@ -179,7 +179,7 @@ ClusteringResult dbscan(const Points2& points, double eps, int min_points) {
   const double eps2 = eps * eps;
   const size_t cells = grid.cellCount();
   const auto need = static_cast<uint32_t>(min_points);  // core: more than `need` points in N_eps(p)
-  std::vector<uint32_t> core_end(cells);              // slots [begin, core_end) of a cell are core points
+  std::vector<uint32_t> core_end(cells);                // slots [begin, core_end) of a cell are core points
 
   // 1. Core points. A cell holding more than N_min points is all core (its points are mutual neighbours).
   for (size_t c = 0; c < cells; ++c) {

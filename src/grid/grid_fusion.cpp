@@ -32,8 +32,7 @@ void GridFusion::centreOn(const Point2& p) {
 
 void GridFusion::follow(const Point2& sensor) {
   if (!isFinite(sensor)) return;
-  if (!placed_ || (sensor - window().centrePoint()).cwiseAbs().maxCoeff() > params_.recentre_distance)
-    centreOn(sensor);
+  if (!placed_ || (sensor - window().centrePoint()).cwiseAbs().maxCoeff() > params_.recentre_distance) centreOn(sensor);
 }
 
 KinectUpdateCounts GridFusion::addKinect(const Points2& points, const ViewFootprint& footprint) {
@@ -171,8 +170,7 @@ void GridFusion::virtualScan(const ScanPose& sensor, PlanarScan& scan) const {
     return s == kCellOccupied || (unknown_blocks && s == kCellUnknown);
   };
   for (size_t i = 0; i < scan.ranges.size(); ++i) {
-    const double r =
-        castRay(w, sensor.origin, sensor.bearing(scan.angle(i)), scan.range_min, scan.range_max, blocked);
+    const double r = castRay(w, sensor.origin, sensor.bearing(scan.angle(i)), scan.range_min, scan.range_max, blocked);
     scan.ranges[i] = static_cast<float>(r);
   }
 }

@@ -83,7 +83,8 @@ void VirtualScanParams::validate() const {
   for (const auto& [value, name] : {std::pair{angle_min, "virtual_scan/angle_min"},
                                     {angle_max, "virtual_scan/angle_max"},
                                     {angle_increment, "virtual_scan/angle_increment"},
-                                    {range_min, "virtual_scan/range_min"}, {range_max, "virtual_scan/range_max"}}) {
+                                    {range_min, "virtual_scan/range_min"},
+                                    {range_max, "virtual_scan/range_max"}}) {
     if (std::isinf(value)) throw ParameterError(std::string(name) + " must be finite or unset");
   }
   if (!std::isnan(angle_increment) && !(angle_increment > 0.0))

@@ -10,9 +10,8 @@ namespace depth_polygon_nav {
 double logOdds(double p) { return std::log(p / (1.0 - p)); }
 
 void LogOddsParams::validate() const {
-  const std::pair<const char*, double> all[] = {{"p_hit", p_hit},   {"p_miss", p_miss}, {"p_min", p_min},
-                                                {"p_max", p_max},   {"p_occupied", p_occupied},
-                                                {"p_free", p_free}};
+  const std::pair<const char*, double> all[] = {{"p_hit", p_hit}, {"p_miss", p_miss},         {"p_min", p_min},
+                                                {"p_max", p_max}, {"p_occupied", p_occupied}, {"p_free", p_free}};
   for (const auto& [name, p] : all)
     if (!(p > 0.0 && p < 1.0)) throw InputError(std::string(name) + " = " + std::to_string(p) + " is not in (0, 1)");
   // Each relation of p_min < p_miss < 0.5 < p_hit < p_max, p_min <= p_free <= p_occupied <= p_max, named

@@ -136,8 +136,7 @@ Points2 alphaShapeHull(const Points2& input, double alpha_radius) {
 void AlphaShape::onInitialize(const ParameterSource& params) {
   alpha_radius_ = params.get("alpha_radius", alpha_radius_);
   if (!std::isfinite(alpha_radius_) || alpha_radius_ < 0.0)
-    throw ParameterError("parameter 'alpha_radius' must be >= 0 (0 = automatic), got " +
-                         std::to_string(alpha_radius_));
+    throw ParameterError("parameter 'alpha_radius' must be >= 0 (0 = automatic), got " + std::to_string(alpha_radius_));
 }
 
 Polygon AlphaShape::hull(const Points2& points) const {

@@ -74,13 +74,13 @@ void writeCameraInfoYaml(const std::string& path, const CameraModel& c, const st
   std::ostringstream o;
   o.precision(10);
   o << "image_width: " << c.width << "\nimage_height: " << c.height << "\ncamera_name: " << name
-    << "\ncamera_matrix:\n  rows: 3\n  cols: 3\n  data: [" << c.fx << ", 0, " << c.cx << ", 0, " << c.fy << ", "
-    << c.cy << ", 0, 0, 1]\ndistortion_model: " << c.distortion_model
+    << "\ncamera_matrix:\n  rows: 3\n  cols: 3\n  data: [" << c.fx << ", 0, " << c.cx << ", 0, " << c.fy << ", " << c.cy
+    << ", 0, 0, 1]\ndistortion_model: " << c.distortion_model
     << "\ndistortion_coefficients:\n  rows: 1\n  cols: " << c.D.size() << "\n  data: [";
   for (size_t i = 0; i < c.D.size(); ++i) o << (i ? ", " : "") << c.D[i];
   o << "]\nrectification_matrix:\n  rows: 3\n  cols: 3\n  data: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n"
-    << "projection_matrix:\n  rows: 3\n  cols: 4\n  data: [" << c.fx << ", 0, " << c.cx << ", 0, 0, " << c.fy
-    << ", " << c.cy << ", 0, 0, 0, 1, 0]\n";
+    << "projection_matrix:\n  rows: 3\n  cols: 4\n  data: [" << c.fx << ", 0, " << c.cx << ", 0, 0, " << c.fy << ", "
+    << c.cy << ", 0, 0, 0, 1, 0]\n";
   writeTextAtomically(path, o.str());
 }
 

@@ -62,8 +62,8 @@ Path pathFromJson(const json& segments, const std::string& what) {
     } else if (type == "arc") {
       if (!s.contains("center") || !s.contains("ccw") || !s.at("ccw").is_boolean())
         throw FileError(w + ": an arc needs \"center\", \"radius\" and boolean \"ccw\"");
-      path.pieces.emplace_back(Arc{readXY(s.at("center"), w + ".center"), readNumber(s, "radius", w), from, to,
-                                   s.at("ccw").get<bool>()});
+      path.pieces.emplace_back(
+          Arc{readXY(s.at("center"), w + ".center"), readNumber(s, "radius", w), from, to, s.at("ccw").get<bool>()});
     } else {
       throw FileError(w + ": type must be \"line\" or \"arc\"");
     }
@@ -76,7 +76,8 @@ nlohmann::ordered_json planResultToJson(const PlanResult& r) {
   j["status"] = toString(r.status);
   j["length"] = r.length;
   j["segments"] = pathToJson(r.path);
-  j["min_clearance"] = r.status == PlanStatus::kOk ? nlohmann::ordered_json(r.clearance) : nlohmann::ordered_json(nullptr);
+  j["min_clearance"] =
+      r.status == PlanStatus::kOk ? nlohmann::ordered_json(r.clearance) : nlohmann::ordered_json(nullptr);
   j["time_ms"] = r.stats.count("time_ms") ? r.stats.at("time_ms") : 0.0;
   return j;
 }

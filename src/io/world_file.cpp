@@ -12,8 +12,7 @@ constexpr const char* kFormat = "depth_polygon_nav/world";
 constexpr int kVersion = 1;
 }  // namespace
 
-void saveWorld(const std::string& path, const WorldModel& model, const Polygons& polygons,
-               const std::string& frame) {
+void saveWorld(const std::string& path, const WorldModel& model, const Polygons& polygons, const std::string& frame) {
   nlohmann::json j;
   j["format"] = kFormat;
   j["version"] = kVersion;

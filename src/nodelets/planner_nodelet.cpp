@@ -9,9 +9,7 @@
 namespace depth_polygon_nav {
 
 class PlannerNodelet : public nodelet::Nodelet {
-  void onInit() override {
-    stage_ = std::make_unique<PlannerRos>(getNodeHandle(), getPrivateNodeHandle(), getName());
-  }
+  void onInit() override { stage_ = std::make_unique<PlannerRos>(getNodeHandle(), getPrivateNodeHandle(), getName()); }
   std::unique_ptr<PlannerRos> stage_;
 };
 

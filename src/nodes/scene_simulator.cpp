@@ -31,7 +31,8 @@ class SceneSimulatorNode {
  public:
   SceneSimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
     std::string scene_path;
-    if (!pnh_.getParam("scene", scene_path)) throw std::runtime_error("parameter ~scene (a scene YAML file) is required");
+    if (!pnh_.getParam("scene", scene_path))
+      throw std::runtime_error("parameter ~scene (a scene YAML file) is required");
     sim::SimulatorConfig cfg;
     cfg.robot.drive = sim::driveModeFromString(pnh_.param<std::string>("drive", "differential"));
     cfg.seed = static_cast<uint64_t>(std::max(0, pnh_.param("seed", 1)));

@@ -23,7 +23,7 @@ double wrapAngle(double a) {
 void DepthProjectionParams::validate() const {
   if (!(std::isfinite(min_range) && std::isfinite(max_range) && min_range >= 0 && max_range > min_range))
     throw ParameterError("need 0 <= min_range < max_range, got min_range=" + std::to_string(min_range) +
-                     " max_range=" + std::to_string(max_range));
+                         " max_range=" + std::to_string(max_range));
   if (!(std::isfinite(h_min) && std::isfinite(h_max) && h_max > h_min))
     throw ParameterError("need h_min < h_max, got h_min=" + std::to_string(h_min) + " h_max=" + std::to_string(h_max));
   if (footprint_columns < 2) throw ParameterError("footprint_columns must be at least 2");
@@ -221,8 +221,9 @@ void DepthProjector::project(const DepthView& depth, const Eigen::Isometry3d& wo
         if (!(d > 0.0f && d >= min_r && d <= max_r)) continue;
         if (!separable && !ray_ok_[base + u]) continue;
         ++valid;
-        const Eigen::Vector3f dir = separable ? Eigen::Vector3f(column_term[u] + row_term)
-                                              : Eigen::Vector3f(R * Eigen::Vector3f(ray_x_[base + u], ray_y_[base + u], 1.0f));
+        const Eigen::Vector3f dir =
+            separable ? Eigen::Vector3f(column_term[u] + row_term)
+                      : Eigen::Vector3f(R * Eigen::Vector3f(ray_x_[base + u], ray_y_[base + u], 1.0f));
         const float z = d * dir.z() + t_z;
         const bool in_band = z > h_min && z < h_max;  // eq. 3.14
         if (!in_band && !sample_far) continue;

@@ -72,8 +72,8 @@ PlanResult GridAStarPlanner::plan(const PlanRequest& req) const {
   });
 }
 
-void GridAStarPlanner::search(const PlanRequest& req, const ObstacleField& field, std::chrono::steady_clock::time_point t0,
-                              PlanResult& result) const {
+void GridAStarPlanner::search(const PlanRequest& req, const ObstacleField& field,
+                              std::chrono::steady_clock::time_point t0, PlanResult& result) const {
   Grid g;
   g.h = resolution_;
   const Point2 pad = Point2::Constant(margin_ + req.radius + 2.0 * g.h);
@@ -81,8 +81,9 @@ void GridAStarPlanner::search(const PlanRequest& req, const ObstacleField& field
   const Point2 size = field.bounds().max + pad - g.origin;
   const double cells = std::ceil(size.x() / g.h) * std::ceil(size.y() / g.h);
   if (cells > max_cells_) {
-    result = planning::makeResult(PlanStatus::kInvalidInput,
-                                  "grid of " + std::to_string(static_cast<long long>(cells)) + " cells exceeds max_cells");
+    result =
+        planning::makeResult(PlanStatus::kInvalidInput,
+                             "grid of " + std::to_string(static_cast<long long>(cells)) + " cells exceeds max_cells");
     return;
   }
   g.nx = static_cast<int>(std::ceil(size.x() / g.h));

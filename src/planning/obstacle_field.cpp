@@ -78,8 +78,10 @@ ObstacleField::ObstacleField(const Polygons& polygons, double max_radius, const 
 
   std::vector<int> count(static_cast<size_t>(nx_) * ny_ + 1, 0);
   auto forCells = [&](const Edge& e, auto&& f) {
-    const int i0 = cellX(std::min(e.a.x(), e.b.x()) - max_radius_), i1 = cellX(std::max(e.a.x(), e.b.x()) + max_radius_);
-    const int j0 = cellY(std::min(e.a.y(), e.b.y()) - max_radius_), j1 = cellY(std::max(e.a.y(), e.b.y()) + max_radius_);
+    const int i0 = cellX(std::min(e.a.x(), e.b.x()) - max_radius_),
+              i1 = cellX(std::max(e.a.x(), e.b.x()) + max_radius_);
+    const int j0 = cellY(std::min(e.a.y(), e.b.y()) - max_radius_),
+              j1 = cellY(std::max(e.a.y(), e.b.y()) + max_radius_);
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i) f(j * nx_ + i);
   };
@@ -163,7 +165,8 @@ bool ObstacleField::insideAny(const Point2& p) const {
 }
 
 bool ObstacleField::pointFree(const Point2& p, double r) const {
-  const bool ok = forEdgesInBox(p, p, [&](int e) { return pointSegmentDistance(p, edges_[e].a, edges_[e].b) >= r - kTolerance; });
+  const bool ok =
+      forEdgesInBox(p, p, [&](int e) { return pointSegmentDistance(p, edges_[e].a, edges_[e].b) >= r - kTolerance; });
   return ok && !insideAny(p);
 }
 

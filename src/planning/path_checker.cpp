@@ -112,11 +112,13 @@ double PathChecker::clearance(const PathPiece& piece) const {
   double d = std::numeric_limits<double>::infinity();
   for (const auto& poly : polygons_) {
     if (const auto* s = std::get_if<Segment>(&piece)) {
-      forEachEdge(poly.vertices,
-                  [&](const Point2& c, const Point2& e) { d = std::min(d, segmentSegmentDistance(s->from, s->to, c, e)); });
+      forEachEdge(poly.vertices, [&](const Point2& c, const Point2& e) {
+        d = std::min(d, segmentSegmentDistance(s->from, s->to, c, e));
+      });
     } else {
       const ArcSpan span = ArcSpan::fromArc(std::get<Arc>(piece));
-      forEachEdge(poly.vertices, [&](const Point2& c, const Point2& e) { d = std::min(d, arcSegmentDistance(span, c, e)); });
+      forEachEdge(poly.vertices,
+                  [&](const Point2& c, const Point2& e) { d = std::min(d, arcSegmentDistance(span, c, e)); });
     }
   }
   return d;
@@ -142,7 +144,8 @@ PathCheckReport PathChecker::check(const Path& path, const Point2& start, const 
     if ((start - goal).norm() > join_tol) return fail(-1, "empty path between distinct start and goal");
   } else {
     if ((path.start() - start).norm() > join_tol) return fail(0, "path does not begin at the start");
-    if ((path.end() - goal).norm() > join_tol) return fail(static_cast<int>(path.pieces.size()) - 1, "path does not end at the goal");
+    if ((path.end() - goal).norm() > join_tol)
+      return fail(static_cast<int>(path.pieces.size()) - 1, "path does not end at the goal");
     r.clearance = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < path.pieces.size(); ++i) {
       const auto& piece = path.pieces[i];

@@ -9,12 +9,18 @@ namespace depth_polygon_nav {
 
 std::string toString(PlanStatus s) {
   switch (s) {
-    case PlanStatus::kOk: return "ok";
-    case PlanStatus::kStartInCollision: return "start_in_collision";
-    case PlanStatus::kGoalInCollision: return "goal_in_collision";
-    case PlanStatus::kNoPath: return "no_path";
-    case PlanStatus::kInvalidInput: return "invalid_input";
-    case PlanStatus::kTimeout: return "timeout";
+    case PlanStatus::kOk:
+      return "ok";
+    case PlanStatus::kStartInCollision:
+      return "start_in_collision";
+    case PlanStatus::kGoalInCollision:
+      return "goal_in_collision";
+    case PlanStatus::kNoPath:
+      return "no_path";
+    case PlanStatus::kInvalidInput:
+      return "invalid_input";
+    case PlanStatus::kTimeout:
+      return "timeout";
   }
   return "invalid_input";
 }

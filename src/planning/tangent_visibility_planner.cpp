@@ -20,10 +20,10 @@ constexpr double kTwoPi = 2.0 * M_PI;
 struct VertexCircle {
   Point2 c = Point2::Zero();
   double rho = 0.0;
-  bool full = true;  ///< a point obstacle (or start/goal): every direction
+  bool full = true;                                 ///< a point obstacle (or start/goal): every direction
   Point2 ea = Point2::Zero(), eb = Point2::Zero();  ///< unit directions to the two neighbours
-  double start_angle = 0.0, width = kTwoPi;          ///< the cone, counter-clockwise from start_angle
-  double tol_a = kEps, tol_b = kEps;  ///< how far n may lean towards ea / eb (sine of the angle)
+  double start_angle = 0.0, width = kTwoPi;         ///< the cone, counter-clockwise from start_angle
+  double tol_a = kEps, tol_b = kEps;                ///< how far n may lean towards ea / eb (sine of the angle)
   double max_sweep = kTwoPi;
   int polygon = -1, vertex = -1;  ///< where it came from, to find the neighbours' circles
 
@@ -174,7 +174,8 @@ class TangentSearch {
     expand(0);
     size_t pops = 0;
     while (!open_.empty()) {
-      if ((++pops & 127) == 0 && planning::secondsSince(t0_) > req_.time_budget) return finish(out, PlanStatus::kTimeout);
+      if ((++pops & 127) == 0 && planning::secondsSince(t0_) > req_.time_budget)
+        return finish(out, PlanStatus::kTimeout);
       const Entry e = open_.top();
       open_.pop();
       const Departure& d = lists_[e.dep_list][e.dep_index];

@@ -13,9 +13,7 @@ namespace depth_polygon_nav {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 }  // namespace
 
 void PolygonizerParams::validate() const {
@@ -38,16 +36,15 @@ PolygonizerParams PolygonizerParams::from(const ParameterSource& source) {
   return p;
 }
 
-Polygonizer::Polygonizer(std::shared_ptr<const ClusteringStrategy> clustering,
-                         std::shared_ptr<const HullStrategy> hull, const PolygonizerParams& params)
+Polygonizer::Polygonizer(std::shared_ptr<const ClusteringStrategy> clustering, std::shared_ptr<const HullStrategy> hull,
+                         const PolygonizerParams& params)
     : Polygonizer(std::move(clustering), std::move(hull), params.smoothing, params.min_cluster_size,
                   params.max_polygon_extent) {
   params.validate();
 }
 
-Polygonizer::Polygonizer(std::shared_ptr<const ClusteringStrategy> clustering,
-                         std::shared_ptr<const HullStrategy> hull, SmoothingParams smoothing,
-                         size_t min_cluster_size, double max_extent)
+Polygonizer::Polygonizer(std::shared_ptr<const ClusteringStrategy> clustering, std::shared_ptr<const HullStrategy> hull,
+                         SmoothingParams smoothing, size_t min_cluster_size, double max_extent)
     : clustering_(std::move(clustering)),
       hull_(std::move(hull)),
       smoothing_(smoothing),

@@ -96,9 +96,8 @@ Points2 smoothPolygon(const Points2& vertices, const SmoothingParams& params) {
   const bool was_simple = isSimplePolygon(ring);
   if (params.min_vertex_distance > 0.0) {
     const double d2 = params.min_vertex_distance * params.min_vertex_distance;
-    dropVertices(ring, [d2](const Point2& prev, const Point2& v, const Point2&) {
-      return (v - prev).squaredNorm() < d2;
-    });
+    dropVertices(ring,
+                 [d2](const Point2& prev, const Point2& v, const Point2&) { return (v - prev).squaredNorm() < d2; });
   }
   if (params.collinear_tolerance > 0.0) {
     const double tol = params.collinear_tolerance;

@@ -17,7 +17,7 @@ namespace depth_polygon_nav {
 namespace {
 // A path counts as one to the active goal when it ends this close to it (the Planner places the goal with the
 // transform it had; odometry drift between map and odom moves it a little in between).
-constexpr double kGoalMatch = 0.25;  // m
+constexpr double kGoalMatch = 0.25;     // m
 constexpr double kScanTfTimeout = 0.5;  // s a scan may wait for its transform
 constexpr size_t kScanQueue = 3;
 
@@ -85,8 +85,7 @@ AvoidanceRos::~AvoidanceRos() {
 void AvoidanceRos::applyParameters(const ParameterSource& source) {
   const SupervisorParams next = SupervisorParams::from(source);  // throws ParameterError
   const double rate = source.get("rate", rate_);
-  if (!(rate > 0.0) || !std::isfinite(rate))
-    throw ParameterError("rate must be > 0 Hz, got " + std::to_string(rate));
+  if (!(rate > 0.0) || !std::isfinite(rate)) throw ParameterError("rate must be > 0 Hz, got " + std::to_string(rate));
   const int failures = source.get("max_plan_failures", max_plan_failures_);
   if (failures < 1) throw ParameterError("max_plan_failures must be >= 1, got " + std::to_string(failures));
   const double obstacle_timeout = source.get("obstacle_timeout", obstacle_timeout_);
@@ -175,8 +174,8 @@ void AvoidanceRos::onGoal() {
   const geometry_msgs::PoseStamped goal = server_->acceptNewGoal()->target_pose;  // preempts the old one
   const auto& p = goal.pose.position;
   const auto& q = goal.pose.orientation;
-  if (goal.header.frame_id.empty() || !std::isfinite(p.x) || !std::isfinite(p.y) ||
-      !std::isfinite(tf2::getYaw(q)) || q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w < 1e-12) {
+  if (goal.header.frame_id.empty() || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(tf2::getYaw(q)) ||
+      q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w < 1e-12) {
     diagnostics_.droppedBadInput("goal without a frame, with a non-finite position or no orientation");
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -388,8 +387,7 @@ void AvoidanceRos::onTimer(const ros::TimerEvent&) {
 
 void AvoidanceRos::publishState(AvoidanceState s) {
   if (s == AvoidanceState::kFailed)
-    ROS_WARN("%s: no new plan within ~replan_timeout while blocked: giving up until a new path arrives",
-             name_.c_str());
+    ROS_WARN("%s: no new plan within ~replan_timeout while blocked: giving up until a new path arrives", name_.c_str());
   if (s != state_) ROS_INFO("%s: state %s -> %s", name_.c_str(), toString(state_).c_str(), toString(s).c_str());
   state_ = s;
   std_msgs::String msg;

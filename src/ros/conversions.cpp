@@ -47,8 +47,8 @@ Points2 fromCloud(const sensor_msgs::PointCloud2& cloud) {
 Eigen::Isometry3d toEigen(const geometry_msgs::Transform& t) {
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
   out.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
-  out.linear() = Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z).normalized()
-                     .toRotationMatrix();
+  out.linear() =
+      Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z).normalized().toRotationMatrix();
   return out;
 }
 
@@ -90,9 +90,11 @@ DepthView toDepthView(const sensor_msgs::Image& image) {
     throw InputError("unsupported depth encoding '" + image.encoding + "' (expected 16UC1, mono16 or 32FC1)");
   }
   const bool host_big_endian = false;  // x86/ARM hosts of this package are little-endian
-  if (static_cast<bool>(image.is_bigendian) != host_big_endian) throw InputError("big-endian depth images are not supported");
+  if (static_cast<bool>(image.is_bigendian) != host_big_endian)
+    throw InputError("big-endian depth images are not supported");
   if (image.data.size() < static_cast<size_t>(image.step) * image.height)
-    throw InputError("depth image data (" + std::to_string(image.data.size()) + " bytes) is shorter than step x height");
+    throw InputError("depth image data (" + std::to_string(image.data.size()) +
+                     " bytes) is shorter than step x height");
   v.width = static_cast<int>(image.width);
   v.height = static_cast<int>(image.height);
   v.step = image.step;
@@ -144,8 +146,7 @@ ViewFootprintStamped toMsg(const ViewFootprint& footprint, const std_msgs::Heade
 
 ViewFootprint fromMsg(const ViewFootprintStamped& msg) {
   const size_t n = msg.bearings.size();
-  if (msg.near.size() != n || msg.far.size() != n)
-    throw InputError("view footprint arrays differ in length");
+  if (msg.near.size() != n || msg.far.size() != n) throw InputError("view footprint arrays differ in length");
   if (n > kMaxFootprintBearings)
     throw InputError("view footprint has " + std::to_string(n) + " bearings, more than " +
                      std::to_string(kMaxFootprintBearings));
@@ -154,8 +155,7 @@ ViewFootprint fromMsg(const ViewFootprintStamped& msg) {
   for (size_t i = 0; i < n; ++i) {
     if (!(std::abs(msg.bearings[i]) <= M_PI))
       throw InputError("view footprint bearing " + std::to_string(msg.bearings[i]) + " is outside [-pi, pi]");
-    if (i > 0 && !(msg.bearings[i] > msg.bearings[i - 1]))
-      throw InputError("view footprint bearings do not increase");
+    if (i > 0 && !(msg.bearings[i] > msg.bearings[i - 1])) throw InputError("view footprint bearings do not increase");
     // near may be inf (the column never reaches the band) and a near beyond far only means nothing seen;
     // far bounds what the world model forgets, so it must be a real range (or 0: nothing seen).
     if (!(msg.near[i] >= 0.0)) throw InputError("view footprint near " + std::to_string(msg.near[i]) + " is not >= 0");

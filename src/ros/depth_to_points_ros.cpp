@@ -47,9 +47,9 @@ void DepthToPointsRos::start() {
       [this](const Frame& f, const geometry_msgs::TransformStamped& pose) { projectFrame(*f.first, *f.second, pose); },
       [this](const Frame& f, const std::string& why, bool) { dropFrame(f, why); });
   try {
-    camera_sub_ = it_->subscribeCamera("depth/image_raw", static_cast<uint32_t>(queue_size_),
-                                       &DepthToPointsRos::onDepth, this,
-                                       image_transport::TransportHints(transport_, ros::TransportHints(), pnh_));
+    camera_sub_ =
+        it_->subscribeCamera("depth/image_raw", static_cast<uint32_t>(queue_size_), &DepthToPointsRos::onDepth, this,
+                             image_transport::TransportHints(transport_, ros::TransportHints(), pnh_));
   } catch (const image_transport::TransportLoadException& e) {
     throw ParameterError("image_transport: no image transport '" + transport_ + "' (" + e.what() + ")");
   }

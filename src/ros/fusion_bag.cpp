@@ -101,7 +101,8 @@ FusionBagSummary fuseBag(const std::string& path, const FusionBagOptions& option
   rosbag::Bag bag(path, rosbag::bagmode::Read);
   Poses poses = readPoses(bag, options);
   std::unique_ptr<DepthProjector> projector;
-  if (poses.camera_info) projector = std::make_unique<DepthProjector>(toCameraModel(*poses.camera_info), options.projection);
+  if (poses.camera_info)
+    projector = std::make_unique<DepthProjector>(toCameraModel(*poses.camera_info), options.projection);
 
   FusionBagSummary summary;
   ProjectionResult projected;

@@ -13,10 +13,11 @@ namespace depth_polygon_nav {
 namespace {
 
 // dynamic_reconfigure names cannot hold '/': the cfg's name for each core key it offers.
-const std::pair<const char*, const char*> kCfgNames[] = {
-    {"kinect/p_hit", "kinect_p_hit"},  {"kinect/p_miss", "kinect_p_miss"},
-    {"laser/p_hit", "laser_p_hit"},    {"laser/p_miss", "laser_p_miss"},
-    {"virtual_scan/range_max", "virtual_scan_range_max"}};
+const std::pair<const char*, const char*> kCfgNames[] = {{"kinect/p_hit", "kinect_p_hit"},
+                                                         {"kinect/p_miss", "kinect_p_miss"},
+                                                         {"laser/p_hit", "laser_p_hit"},
+                                                         {"laser/p_miss", "laser_p_miss"},
+                                                         {"virtual_scan/range_max", "virtual_scan_range_max"}};
 constexpr const char* kVirtualRangeMax = "virtual_scan/range_max";
 
 const char* cfgName(const std::string& key) {
@@ -74,8 +75,8 @@ GridFusionRos::GridFusionRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   Live::seed(pnh_, "grid_period", pnh_.param("grid_period", grid_period_));
   Live::seed(pnh_, "laser_max_range", defaults.laser_max_range);
   Live::seed(pnh_, "unknown_is_obstacle", defaults.unknown_is_obstacle);
-  const double fallback[] = {defaults.kinect.p_hit, defaults.kinect.p_miss, defaults.laser.p_hit,
-                             defaults.laser.p_miss, 0.0};
+  const double fallback[] = {defaults.kinect.p_hit, defaults.kinect.p_miss, defaults.laser.p_hit, defaults.laser.p_miss,
+                             0.0};
   for (size_t i = 0; i < std::size(kCfgNames); ++i)
     Live::seed(pnh_, kCfgNames[i].second, pnh_.param(kCfgNames[i].first, fallback[i]));
   diagnostics_.setState([this](diagnostic_updater::DiagnosticStatusWrapper& status) {
@@ -146,11 +147,13 @@ void GridFusionRos::onKinect(const sensor_msgs::PointCloud2ConstPtr& cloud,
   ++frames_;
   if (cloud->header.frame_id != fixed_frame_ || footprint->header.frame_id != fixed_frame_) {
     ++dropped_frames_;
-    diagnostics_.droppedBadInput("Kinect frame in '" + cloud->header.frame_id + "', not fixed_frame '" +
-                                 fixed_frame_ + "'");
-    ROS_ERROR_THROTTLE(5.0, "%s: obstacle points in '%s' and footprint in '%s', not fixed_frame '%s': "
-                       "frame dropped (%zu of %zu so far)", name_.c_str(), cloud->header.frame_id.c_str(),
-                       footprint->header.frame_id.c_str(), fixed_frame_.c_str(), dropped_frames_, frames_);
+    diagnostics_.droppedBadInput("Kinect frame in '" + cloud->header.frame_id + "', not fixed_frame '" + fixed_frame_ +
+                                 "'");
+    ROS_ERROR_THROTTLE(5.0,
+                       "%s: obstacle points in '%s' and footprint in '%s', not fixed_frame '%s': "
+                       "frame dropped (%zu of %zu so far)",
+                       name_.c_str(), cloud->header.frame_id.c_str(), footprint->header.frame_id.c_str(),
+                       fixed_frame_.c_str(), dropped_frames_, frames_);
     return;
   }
   try {

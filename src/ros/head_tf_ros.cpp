@@ -17,8 +17,7 @@ HeadTfRos::HeadTfRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
   try {
     geometry_ = ros_params::readRobotGeometry(pnh_);  // throws ParameterError naming the parameter
   } catch (const std::exception& e) {
-    ROS_ERROR("%s: bad robot geometry parameter (%s); broadcasting nothing until it is fixed", name_.c_str(),
-              e.what());
+    ROS_ERROR("%s: bad robot geometry parameter (%s); broadcasting nothing until it is fixed", name_.c_str(), e.what());
     diagnostics_.setConfigError(e.what());
     diagnostics_.publishNow();
     return;

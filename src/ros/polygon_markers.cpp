@@ -18,12 +18,30 @@ std_msgs::ColorRGBA labelColour(int label) {
   const double x = 1.0 - std::abs(std::fmod(h, 2.0) - 1.0);
   double r = 0, g = 0, b = 0;
   switch (static_cast<int>(h)) {
-    case 0: r = 1; g = x; break;
-    case 1: r = x; g = 1; break;
-    case 2: g = 1; b = x; break;
-    case 3: g = x; b = 1; break;
-    case 4: r = x; b = 1; break;
-    default: r = 1; b = x; break;
+    case 0:
+      r = 1;
+      g = x;
+      break;
+    case 1:
+      r = x;
+      g = 1;
+      break;
+    case 2:
+      g = 1;
+      b = x;
+      break;
+    case 3:
+      g = x;
+      b = 1;
+      break;
+    case 4:
+      r = x;
+      b = 1;
+      break;
+    default:
+      r = 1;
+      b = x;
+      break;
   }
   c.r = static_cast<float>(r);
   c.g = static_cast<float>(g);
@@ -45,8 +63,7 @@ geometry_msgs::Point toPoint(const Point2& p) {
 }  // namespace
 
 visualization_msgs::MarkerArray polygonMarkers(const Points2& points, const PolygonizerResult& result,
-                                               const std_msgs::Header& header, double line_width,
-                                               double point_size) {
+                                               const std_msgs::Header& header, double line_width, double point_size) {
   visualization_msgs::MarkerArray out;
   visualization_msgs::Marker clear;
   clear.header = header;
@@ -60,8 +77,8 @@ visualization_msgs::MarkerArray polygonMarkers(const Points2& points, const Poly
     const int label = labels[i];
     auto it = by_label.find(label);
     if (it == by_label.end()) {
-      auto m = marker(header, label < 0 ? "noise" : "clusters", label < 0 ? 0 : label,
-                      visualization_msgs::Marker::POINTS);
+      auto m =
+          marker(header, label < 0 ? "noise" : "clusters", label < 0 ? 0 : label, visualization_msgs::Marker::POINTS);
       m.scale.x = m.scale.y = point_size;
       m.color = labelColour(label);
       it = by_label.emplace(label, std::move(m)).first;

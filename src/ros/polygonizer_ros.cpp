@@ -106,8 +106,8 @@ void PolygonizerRos::applyParameters(const ParameterSource& source) {
   if (timer_ && max_rate != max_rate_) timer_.setPeriod(ros::Duration(1.0 / max_rate));
   max_rate_ = max_rate;
   if (!pending_) pending_ = last_cloud_;  // the world may not change for a while: show the new settings now
-  ROS_INFO("%s: %s (~%s) -> %s (~%s), at most %.1f Hz", name_.c_str(), clustering_type_.c_str(),
-           clustering_ns_.c_str(), hull_type_.c_str(), hull_ns_.c_str(), max_rate);
+  ROS_INFO("%s: %s (~%s) -> %s (~%s), at most %.1f Hz", name_.c_str(), clustering_type_.c_str(), clustering_ns_.c_str(),
+           hull_type_.c_str(), hull_ns_.c_str(), max_rate);
   start();
 }
 

@@ -5,7 +5,7 @@
 namespace depth_polygon_nav {
 
 namespace {
-constexpr double kRateWindow = 5.0;  // s of arrivals the rate is measured over
+constexpr double kRateWindow = 5.0;    // s of arrivals the rate is measured over
 constexpr size_t kMaxArrivals = 4096;  // bounds the window at any input rate
 }  // namespace
 
@@ -93,8 +93,8 @@ void StageDiagnostics::report(diagnostic_updater::DiagnosticStatusWrapper& statu
   const ros::Time now = ros::Time::now();
   std::unique_lock<std::mutex> lock(mutex_);
   const double rate = rateLocked(now);
-  const bool new_drops = counts_.dropped_tf > reported_.dropped_tf ||
-                         counts_.dropped_bad_input > reported_.dropped_bad_input;
+  const bool new_drops =
+      counts_.dropped_tf > reported_.dropped_tf || counts_.dropped_bad_input > reported_.dropped_bad_input;
   if (!config_error_.empty()) {
     status.summary(DiagnosticStatus::ERROR, "not running: " + config_error_);
   } else if (new_drops) {

@@ -112,8 +112,8 @@ void WorldModelRos::start() {
 
   cloud_sub_.subscribe(nh_, "obstacle_points", static_cast<uint32_t>(queue_size_));
   footprint_sub_.subscribe(nh_, "view_footprint", static_cast<uint32_t>(queue_size_));
-  sync_ = std::make_unique<message_filters::Synchronizer<SyncPolicy>>(SyncPolicy(queue_size_), cloud_sub_,
-                                                                      footprint_sub_);
+  sync_ =
+      std::make_unique<message_filters::Synchronizer<SyncPolicy>>(SyncPolicy(queue_size_), cloud_sub_, footprint_sub_);
   sync_->registerCallback(&WorldModelRos::onCloudWithFootprint, this);
   cloud_sub_.registerCallback(&WorldModelRos::onCloud, this);
   timer_ = nh_.createTimer(ros::Duration(0.02), &WorldModelRos::onTimer, this);

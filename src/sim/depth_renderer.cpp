@@ -56,7 +56,8 @@ inline float cylinderEntry(const Eigen::Vector3f& o, const Eigen::Vector3f& d, f
 Eigen::Isometry3d shapeInWorld(const Shape& s) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = Eigen::Vector3d(s.center.x(), s.center.y(), (s.z_min + s.z_max) / 2);
-  t.linear() = Eigen::AngleAxisd(s.kind == Shape::Kind::kBox ? s.yaw : 0.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  t.linear() =
+      Eigen::AngleAxisd(s.kind == Shape::Kind::kBox ? s.yaw : 0.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return t;
 }
 }  // namespace
@@ -78,7 +79,8 @@ DepthRenderer::DepthRenderer(const CameraModel& camera, double max_depth)
     cv::undistortPoints(pix, rays, k, camera_.D);
   } else {
     for (auto& p : rays)
-      p = cv::Point2f(static_cast<float>((p.x - camera_.cx) / camera_.fx), static_cast<float>((p.y - camera_.cy) / camera_.fy));
+      p = cv::Point2f(static_cast<float>((p.x - camera_.cx) / camera_.fx),
+                      static_cast<float>((p.y - camera_.cy) / camera_.fy));
   }
   for (size_t i = 0; i < n; ++i) {
     ray_x_[i] = rays[i].x;
@@ -146,7 +148,8 @@ void DepthRenderer::render(const Shapes& shapes, const Eigen::Isometry3d& world_
   // Floor: world z of o + t d is floor_z at t = (floor_z - o_z) / (row 2 of R) . d.
   const Eigen::Matrix3d& rot = world_T_optical.linear();
   const float oz = static_cast<float>(world_T_optical.translation().z() - floor_z);
-  const float r0 = static_cast<float>(rot(2, 0)), r1 = static_cast<float>(rot(2, 1)), r2 = static_cast<float>(rot(2, 2));
+  const float r0 = static_cast<float>(rot(2, 0)), r1 = static_cast<float>(rot(2, 1)),
+              r2 = static_cast<float>(rot(2, 2));
   for (size_t i = 0; i < n; ++i) {
     const float dz = r0 * ray_x_[i] + r1 * ray_y_[i] + r2;
     if (dz < -1e-6f) {

@@ -18,8 +18,9 @@ nlohmann::json footprintsAt(const sim::Scene& scene, double t, const sim::Ground
 
 nlohmann::json groundTruthToJson(const sim::Scene& scene, double t, const sim::GroundTruthParams& params,
                                  const std::vector<double>& snapshot_times) {
-  nlohmann::json j = {{"scene", scene.name}, {"time", t},           {"frame", "world"},
-                      {"h_min", params.h_min}, {"h_max", params.h_max}, {"polygons", footprintsAt(scene, t, params)}};
+  nlohmann::json j = {{"scene", scene.name},   {"time", t},
+                      {"frame", "world"},      {"h_min", params.h_min},
+                      {"h_max", params.h_max}, {"polygons", footprintsAt(scene, t, params)}};
   if (scene.hasMovingObjects() && !snapshot_times.empty()) {
     nlohmann::json snaps = nlohmann::json::array();
     for (double ts : snapshot_times) snaps.push_back({{"time", ts}, {"polygons", footprintsAt(scene, ts, params)}});

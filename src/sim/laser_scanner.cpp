@@ -12,8 +12,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }
 
 void LaserParams::validate() const {
-  if (!(angle_increment > 0 && angle_max > angle_min)) throw InputError("laser angles need angle_max > angle_min and a positive increment");
-  if (!(range_min >= 0 && range_max > range_min)) throw InputError("laser range must satisfy 0 <= range_min < range_max");
+  if (!(angle_increment > 0 && angle_max > angle_min))
+    throw InputError("laser angles need angle_max > angle_min and a positive increment");
+  if (!(range_min >= 0 && range_max > range_min))
+    throw InputError("laser range must satisfy 0 <= range_min < range_max");
   if (!(range_sigma >= 0)) throw InputError("laser range_sigma must be >= 0");
 }
 

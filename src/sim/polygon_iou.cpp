@@ -59,8 +59,7 @@ double overlap(const Intervals& a, const Intervals& b) {
 }  // namespace
 
 AreaScore scoreAreas(const Polygons& predicted, const Polygons& truth, double row_spacing) {
-  if (!(row_spacing > 0.0) || !std::isfinite(row_spacing))
-    throw InputError("scoreAreas: row spacing must be > 0");
+  if (!(row_spacing > 0.0) || !std::isfinite(row_spacing)) throw InputError("scoreAreas: row spacing must be > 0");
   double min_y = std::numeric_limits<double>::infinity(), max_y = -min_y;
   for (const Polygons* set : {&predicted, &truth})
     for (const auto& poly : *set)

@@ -18,7 +18,8 @@ Points2 convexShape(std::mt19937& rng, const Point2& c, double size, int n) {
   Points2 out;
   for (double t : a) {
     const Point2 p(sx * std::cos(t), sy * std::sin(t));
-    out.push_back(c + Point2(std::cos(rot) * p.x() - std::sin(rot) * p.y(), std::sin(rot) * p.x() + std::cos(rot) * p.y()));
+    out.push_back(c +
+                  Point2(std::cos(rot) * p.x() - std::sin(rot) * p.y(), std::sin(rot) * p.x() + std::cos(rot) * p.y()));
   }
   return out;
 }
@@ -50,7 +51,8 @@ PlanRequest randomWorld(const RandomWorldOptions& o, std::mt19937& rng) {
     if (o.messy && !req.polygons.empty() && unit(rng) < 0.2) {
       // Touch or overlap a previous polygon: start from one of its vertices.
       const auto& other = req.polygons[std::uniform_int_distribution<size_t>(0, req.polygons.size() - 1)(rng)];
-      if (!other.vertices.empty()) c = other.vertices[std::uniform_int_distribution<size_t>(0, other.vertices.size() - 1)(rng)];
+      if (!other.vertices.empty())
+        c = other.vertices[std::uniform_int_distribution<size_t>(0, other.vertices.size() - 1)(rng)];
     }
     const double s = size(rng);
     if (o.messy && kind < 0.07) {

@@ -14,7 +14,8 @@ DriveMode driveModeFromString(const std::string& s) {
 }
 
 void RobotParams::validate() const {
-  if (!(radius > 0 && max_linear > 0 && max_angular > 0)) throw InputError("robot radius and speed limits must be positive");
+  if (!(radius > 0 && max_linear > 0 && max_angular > 0))
+    throw InputError("robot radius and speed limits must be positive");
 }
 
 RobotModel::RobotModel(const RobotParams& params, const Pose2& start) : params_(params), pose_(start) {

@@ -8,9 +8,12 @@ namespace depth_polygon_nav::sim {
 
 const char* materialName(Material m) {
   switch (m) {
-    case Material::kDark: return "dark";
-    case Material::kBright: return "bright";
-    default: return "normal";
+    case Material::kDark:
+      return "dark";
+    case Material::kBright:
+      return "bright";
+    default:
+      return "normal";
   }
 }
 
@@ -39,8 +42,8 @@ Shape Shape::cylinder(const Point2& center, double radius, double z_min, double 
 void Shape::validate() const {
   bool finite = isFinite(center) && std::isfinite(yaw) && std::isfinite(z_min) && std::isfinite(z_max);
   if (!finite) throw InputError("shape has a non-finite value");
-  if (!(z_max > z_min)) throw InputError("shape top " + std::to_string(z_max) + " is not above its bottom " +
-                                         std::to_string(z_min));
+  if (!(z_max > z_min))
+    throw InputError("shape top " + std::to_string(z_max) + " is not above its bottom " + std::to_string(z_min));
   if (kind == Kind::kBox && !(half_x > 0 && half_y > 0)) throw InputError("box size is not positive");
   if (kind == Kind::kCylinder && !(radius > 0)) throw InputError("cylinder radius is not positive");
 }
@@ -86,7 +89,8 @@ Shapes Scene::shapesAt(double t) const {
     const Point2 origin = o.motion.moving() ? o.motion.positionAt(t) : o.position;
     const double c = std::cos(o.yaw), s = std::sin(o.yaw);
     for (Shape part : o.parts) {
-      part.center = origin + Point2(c * part.center.x() - s * part.center.y(), s * part.center.x() + c * part.center.y());
+      part.center =
+          origin + Point2(c * part.center.x() - s * part.center.y(), s * part.center.x() + c * part.center.y());
       part.yaw += o.yaw;
       part.z_min += floor_height;
       part.z_max += floor_height;

@@ -54,8 +54,7 @@ void Script::validate() const {
     if (!(std::isfinite(s.cmd.vx) && std::isfinite(s.cmd.vy) && std::isfinite(s.cmd.wz)))
       throw InputError(what + ": velocity is not finite");
     if (!std::isfinite(s.depth_rate)) throw InputError(what + ": depth_rate is not finite");
-    if (drive == DriveMode::kDifferential && s.cmd.vy != 0)
-      throw InputError(what + ": vy needs drive: holonomic");
+    if (drive == DriveMode::kDifferential && s.cmd.vy != 0) throw InputError(what + ": vy needs drive: holonomic");
   }
 }
 

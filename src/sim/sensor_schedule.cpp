@@ -10,8 +10,8 @@ void SensorSchedule::addPeriodic(Stream stream, double rate, double phase, doubl
 }
 
 void SensorSchedule::addAt(Stream stream, double time) {
-  auto it = std::upper_bound(once_.begin(), once_.end(), time,
-                             [](double t, const SensorEvent& e) { return t < e.time; });
+  auto it =
+      std::upper_bound(once_.begin(), once_.end(), time, [](double t, const SensorEvent& e) { return t < e.time; });
   once_.insert(it, SensorEvent{time, stream});
 }
 

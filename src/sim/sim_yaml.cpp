@@ -141,7 +141,8 @@ sim::Shapes partsOf(const std::string& type, Entry& e, sim::SceneObject& obj) {
   } else if (type == "cylinder" || type == "person") {
     const double z = e.num("z", 0.0);
     const double r = positive(e, "radius", type == "person" ? 0.22 : std::optional<double>());
-    p.push_back(Shape::cylinder({0, 0}, r, z, z + positive(e, "height", type == "person" ? 1.75 : std::optional<double>())));
+    p.push_back(
+        Shape::cylinder({0, 0}, r, z, z + positive(e, "height", type == "person" ? 1.75 : std::optional<double>())));
   } else if (type == "table") {
     auto s = e.numbers("size", 2);
     const double h = positive(e, "height", 0.75), top = positive(e, "top", 0.04), leg = positive(e, "leg", 0.05);
@@ -164,8 +165,8 @@ sim::Shapes partsOf(const std::string& type, Entry& e, sim::SceneObject& obj) {
     const double board = 0.02;
     const int boards = static_cast<int>(e.num("boards", 5.0));
     if (boards < 2) e.fail("'boards' must be at least 2 (bottom and top)");
-    p.push_back(Shape::box({-s[0] / 2 + board / 2, 0}, board, s[1], 0, s[2]));                 // back
-    p.push_back(Shape::box({0, -s[1] / 2 + board / 2}, s[0], board, 0, s[2]));                 // sides
+    p.push_back(Shape::box({-s[0] / 2 + board / 2, 0}, board, s[1], 0, s[2]));  // back
+    p.push_back(Shape::box({0, -s[1] / 2 + board / 2}, s[0], board, 0, s[2]));  // sides
     p.push_back(Shape::box({0, s[1] / 2 - board / 2}, s[0], board, 0, s[2]));
     for (int i = 0; i < boards; ++i) {
       const double z = (s[2] - board) * i / (boards - 1);
@@ -194,10 +195,14 @@ sim::Motion motionOf(const YAML::Node& node, const std::string& what) {
   m.speed = positive(e, "speed");
   m.start_time = e.num("start_time", 0.0);
   const std::string mode = e.str("mode", "back_and_forth");
-  if (mode == "once") m.mode = sim::Motion::Mode::kOnce;
-  else if (mode == "loop") m.mode = sim::Motion::Mode::kLoop;
-  else if (mode == "back_and_forth") m.mode = sim::Motion::Mode::kBackAndForth;
-  else e.fail("mode '" + mode + "' is not once, loop or back_and_forth");
+  if (mode == "once")
+    m.mode = sim::Motion::Mode::kOnce;
+  else if (mode == "loop")
+    m.mode = sim::Motion::Mode::kLoop;
+  else if (mode == "back_and_forth")
+    m.mode = sim::Motion::Mode::kBackAndForth;
+  else
+    e.fail("mode '" + mode + "' is not once, loop or back_and_forth");
   e.finish();
   return m;
 }
@@ -223,8 +228,8 @@ sim::Scene sceneFromYamlText(const std::string& text, const std::string& what) {
     Entry& named = e;
     if (named.has("motion")) obj.motion = motionOf(named.get("motion"), where);
     if (obj.type != "wall") {
-      obj.position = named.has("center") || obj.motion.waypoints.empty() ? named.point("center")
-                                                                        : obj.motion.waypoints.front();
+      obj.position =
+          named.has("center") || obj.motion.waypoints.empty() ? named.point("center") : obj.motion.waypoints.front();
       obj.yaw = named.num("yaw_deg", 0.0) * kDeg;
     }
     const sim::Material mat = material(named);

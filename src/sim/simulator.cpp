@@ -13,7 +13,6 @@ std::mt19937 seeded(uint64_t seed, uint32_t stream) {
   return std::mt19937(seq);
 }
 
-
 Eigen::Isometry3d planarPose(const Pose2& p, double z) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = Eigen::Vector3d(p.x, p.y, z);
@@ -119,8 +118,7 @@ std::vector<float> Simulator::scan() {
   const Eigen::Isometry3d world_T_laser =
       worldToFootprint() * config_.geometry.baseFootprintToBaseLink() * baseLinkToLaser();
   const Eigen::Vector3d o = world_T_laser.translation();
-  return laser_.scan(shapesNow(), Point2(o.x(), o.y()), robot_.pose().yaw, o.z() - scene_.floor_height,
-                     &laser_rng_);
+  return laser_.scan(shapesNow(), Point2(o.x(), o.y()), robot_.pose().yaw, o.z() - scene_.floor_height, &laser_rng_);
 }
 
 bool Simulator::inCollision() const {

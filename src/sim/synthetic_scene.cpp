@@ -31,17 +31,20 @@ SyntheticScene makeSyntheticScene(const SyntheticSceneParams& params) {
   Polygons furniture{
       Polygon{-1,
               {Point2(0.3, 3.2), Point2(2.3, 3.2), Point2(2.3, 3.9), Point2(1.0, 3.9), Point2(1.0, 4.7),
-               Point2(0.3, 4.7)}},                  // L-shaped desk in the upper-left corner
-      rectangle(4.2, 0.3, 5.7, 1.0),                // desk at the right wall
-      rectangle(2.4, 1.6, 2.9, 2.1),                // chair
-      rectangle(3.3, 2.5, 3.8, 3.0),                // chair behind it, a path between them
-      rectangle(5.3, 2.6, 5.65, 3.8),               // bookcase
-      circle(Point2(1.2, 0.8), 0.15, 16),           // bin
+               Point2(0.3, 4.7)}},         // L-shaped desk in the upper-left corner
+      rectangle(4.2, 0.3, 5.7, 1.0),       // desk at the right wall
+      rectangle(2.4, 1.6, 2.9, 2.1),       // chair
+      rectangle(3.3, 2.5, 3.8, 3.0),       // chair behind it, a path between them
+      rectangle(5.3, 2.6, 5.65, 3.8),      // bookcase
+      circle(Point2(1.2, 0.8), 0.15, 16),  // bin
   };
   std::vector<Segment2> walls;
   if (params.walls) {
-    walls = {{Point2(0, 0), Point2(6, 0)},   {Point2(6, 0), Point2(6, 5)},   {Point2(6, 5), Point2(3.9, 5)},
-             {Point2(3.0, 5), Point2(0, 5)}, {Point2(0, 5), Point2(0, 0)}};  // door gap 3.0..3.9 at the top
+    walls = {{Point2(0, 0), Point2(6, 0)},
+             {Point2(6, 0), Point2(6, 5)},
+             {Point2(6, 5), Point2(3.9, 5)},
+             {Point2(3.0, 5), Point2(0, 5)},
+             {Point2(0, 5), Point2(0, 0)}};  // door gap 3.0..3.9 at the top
   }
   std::vector<Segment2> outline = walls;
   for (const auto& f : furniture)
@@ -66,8 +69,8 @@ SyntheticScene makeSyntheticScene(const SyntheticSceneParams& params) {
       }
       for (size_t k = 0; k < params.points_per_room; ++k) {
         const double s = along(rng);
-        const size_t seg = static_cast<size_t>(std::lower_bound(cumulative.begin(), cumulative.end(), s) -
-                                               cumulative.begin());
+        const size_t seg =
+            static_cast<size_t>(std::lower_bound(cumulative.begin(), cumulative.end(), s) - cumulative.begin());
         const Segment2& g = outline[std::min(seg, outline.size() - 1)];
         const double start = seg == 0 ? 0.0 : cumulative[seg - 1];
         const double len = (g.b - g.a).norm();

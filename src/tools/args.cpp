@@ -73,8 +73,8 @@ std::vector<double> Args::list(const std::string& key, size_t count) const {
   std::string item;
   while (std::getline(ss, item, ',')) out.push_back(parseNumber(key, item));
   if (count > 0 && out.size() != count)
-    throw UsageError("--" + key + ": expected " + std::to_string(count) + " comma-separated numbers, got '" +
-                     text + "'");
+    throw UsageError("--" + key + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text +
+                     "'");
   return out;
 }
 

@@ -27,10 +27,12 @@ const char* kUsage =
     "Runs every planner on every scenario and writes PREFIX.json, PREFIX.csv and PREFIX.png (length, time,\n"
     "clearance, success per planner per scenario). Every path is verified with the independent path checker;\n"
     "a path that fails it counts as a failure.\n"
-    "  --scenarios DIR     *.json scenario files ({\"polygons\", \"start\", \"goal\", \"radius\"[, \"safety_radius\"]})\n"
+    "  --scenarios DIR     *.json scenario files ({\"polygons\", \"start\", \"goal\", \"radius\"[, "
+    "\"safety_radius\"]})\n"
     "  --scenarios random:N  N random worlds (--polygons P, default 25; --radius R, default 0.2; --seed S)\n"
     "  --planners LIST     comma-separated from: ours, grid_astar, ompl_rrtstar, ompl_prmstar, ompl_bitstar,\n"
-    "                      ompl_informedrrtstar, ompl_rrtconnect (default ours,grid_astar,ompl_rrtstar,ompl_rrtconnect)\n"
+    "                      ompl_informedrrtstar, ompl_rrtconnect (default "
+    "ours,grid_astar,ompl_rrtstar,ompl_rrtconnect)\n"
     "  --time-budget S     budget of every planner in seconds (default 1)\n"
     "  --repeat K          timing runs of the deterministic planners, the median is kept (default 5)\n"
     "  --resolution M      grid A* cell size (default 0.05)\n"
@@ -72,7 +74,8 @@ std::vector<io::Scenario> loadScenarios(const Args& args) {
     const std::string count = src.substr(7);
     char* end = nullptr;
     const long n = std::strtol(count.c_str(), &end, 10);
-    if (count.empty() || *end != '\0' || n <= 0) throw UsageError("--scenarios: 'random:N' needs N > 0, got '" + src + "'");
+    if (count.empty() || *end != '\0' || n <= 0)
+      throw UsageError("--scenarios: 'random:N' needs N > 0, got '" + src + "'");
     std::mt19937 rng(static_cast<unsigned>(args.integer("seed", 1)));
     RandomWorldOptions o;
     o.polygons = args.integer("polygons", 25);
@@ -156,8 +159,12 @@ int runBenchmarkPlanners(const Args& args) {
           std::cerr << sc.name << " / " << specs[k].label << ": path rejected by the checker: " << rep.problem << "\n";
         }
       }
-      nlohmann::json row{{"scenario", sc.name}, {"planner", specs[k].label}, {"status", status},
-                         {"success", success},  {"time_ms", t},             {"vertices", vertices},
+      nlohmann::json row{{"scenario", sc.name},
+                         {"planner", specs[k].label},
+                         {"status", status},
+                         {"success", success},
+                         {"time_ms", t},
+                         {"vertices", vertices},
                          {"pieces", res.path.pieces.size()}};
       row["length"] = success ? nlohmann::json(res.length) : nlohmann::json(nullptr);
       row["clearance"] = success ? nlohmann::json(res.clearance) : nlohmann::json(nullptr);
@@ -168,8 +175,8 @@ int runBenchmarkPlanners(const Args& args) {
       if (success) csv << std::setprecision(9) << res.clearance;
       csv << "," << vertices << "," << res.path.pieces.size() << "\n";
       std::cout << std::left << std::setw(24) << sc.name << std::setw(22) << specs[k].label << std::setw(20) << status
-                << std::right << std::fixed << std::setprecision(3) << std::setw(10)
-                << (success ? res.length : 0.0) << " m " << std::setw(10) << t << " ms\n"
+                << std::right << std::fixed << std::setprecision(3) << std::setw(10) << (success ? res.length : 0.0)
+                << " m " << std::setw(10) << t << " ms\n"
                 << std::defaultfloat;
     }
   }
@@ -177,7 +184,9 @@ int runBenchmarkPlanners(const Args& args) {
   if (!parent.empty()) fs::create_directories(parent);
   // Per planner: success rate, median time, and length relative to "ours" where both found a path.
   nlohmann::json summary = nlohmann::json::array();
-  std::cout << "\n" << std::left << std::setw(22) << "planner" << "success  median ms  length/ours\n";
+  std::cout << "\n"
+            << std::left << std::setw(22) << "planner"
+            << "success  median ms  length/ours\n";
   for (const auto& spec : specs) {
     std::vector<double> times, ratios;
     int ok = 0;
@@ -195,11 +204,16 @@ int runBenchmarkPlanners(const Args& args) {
     const double median = times.empty() ? 0.0 : times[times.size() / 2];
     double mean_ratio = 0.0;
     for (double r : ratios) mean_ratio += r / static_cast<double>(ratios.size());
-    summary.push_back({{"planner", spec.label}, {"success", ok}, {"runs", times.size()}, {"median_time_ms", median},
-                       {"mean_length_over_ours", ratios.empty() ? nlohmann::json(nullptr) : nlohmann::json(mean_ratio)}});
+    summary.push_back(
+        {{"planner", spec.label},
+         {"success", ok},
+         {"runs", times.size()},
+         {"median_time_ms", median},
+         {"mean_length_over_ours", ratios.empty() ? nlohmann::json(nullptr) : nlohmann::json(mean_ratio)}});
     std::cout << std::left << std::setw(22) << spec.label << std::right << std::setw(3) << ok << "/" << std::left
               << std::setw(5) << times.size() << std::right << std::fixed << std::setprecision(3) << std::setw(10)
-              << median << std::setw(12) << (ratios.empty() ? 0.0 : mean_ratio) << "\n" << std::defaultfloat;
+              << median << std::setw(12) << (ratios.empty() ? 0.0 : mean_ratio) << "\n"
+              << std::defaultfloat;
   }
   nlohmann::json report{{"time_budget_s", budget}, {"repeat", repeat}, {"results", rows}, {"summary", summary}};
   io::writeJson(out + ".json", report);
@@ -207,7 +221,8 @@ int runBenchmarkPlanners(const Args& args) {
   std::cout << "wrote " << out << ".json, " << out << ".csv\n";
   if (!args.has("no-plot")) {
     const fs::path script = findPlotScript(args);
-    if (script.empty()) throw std::runtime_error("plot script plot_planner_benchmark.py not found (use --plot-script or --no-plot)");
+    if (script.empty())
+      throw std::runtime_error("plot script plot_planner_benchmark.py not found (use --plot-script or --no-plot)");
     const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + out + ".json' '" + out + ".png'";
     if (std::system(cmd.c_str()) != 0) throw std::runtime_error("plotting failed: " + cmd);
     std::cout << "wrote " << out << ".png\n";
@@ -217,7 +232,7 @@ int runBenchmarkPlanners(const Args& args) {
 
 }  // namespace
 
-DPN_COMMAND_WITH_FLAGS("benchmark-planners", "compare planners on scenarios: length, time, clearance, success",
-                       kUsage, runBenchmarkPlanners, {"no-plot"});
+DPN_COMMAND_WITH_FLAGS("benchmark-planners", "compare planners on scenarios: length, time, clearance, success", kUsage,
+                       runBenchmarkPlanners, {"no-plot"});
 
 }  // namespace depth_polygon_nav::tools

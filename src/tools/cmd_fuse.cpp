@@ -67,8 +67,10 @@ int runFuse(const Args& args) {
   nlohmann::json geometry;
   const auto summary = ros_conv::fuseBag(bag, options, *fusion, [&](const ros_conv::FusedScan& s) {
     if (geometry.is_null())
-      geometry = {{"angle_min", s.real.angle_min}, {"angle_increment", s.real.angle_increment},
-                  {"range_min", s.real.range_min}, {"range_max", s.real.range_max}};
+      geometry = {{"angle_min", s.real.angle_min},
+                  {"angle_increment", s.real.angle_increment},
+                  {"range_min", s.real.range_min},
+                  {"range_max", s.real.range_max}};
     if (n++ % every) return;
     scans.push_back({{"stamp", s.stamp},
                      {"laser", {s.laser.origin.x(), s.laser.origin.y(), s.laser.yaw}},
@@ -76,8 +78,8 @@ int runFuse(const Args& args) {
                      {"virtual", rangesJson(s.virtual_scan.ranges)}});
   });
   if (summary.scans == summary.dropped_scans)
-    throw std::runtime_error("no scan of '" + bag + "' could be placed in the world (" +
-                             std::to_string(summary.scans) + " scans)");
+    throw std::runtime_error("no scan of '" + bag + "' could be placed in the world (" + std::to_string(summary.scans) +
+                             " scans)");
 
   if (args.has("out-scan")) {
     nlohmann::json j = geometry;
@@ -100,7 +102,7 @@ int runFuse(const Args& args) {
 
 }  // namespace
 
-DPN_COMMAND_WITH_FLAGS("fuse", "Kinect + laser grid fusion over a bag -> fused grid and virtual scans", kUsage,
-                       runFuse, {"unknown-is-obstacle"});
+DPN_COMMAND_WITH_FLAGS("fuse", "Kinect + laser grid fusion over a bag -> fused grid and virtual scans", kUsage, runFuse,
+                       {"unknown-is-obstacle"});
 
 }  // namespace depth_polygon_nav::tools

@@ -30,8 +30,8 @@ const char* kUsage =
 const std::set<std::string> kStrategyKeys{"resolution", "margin", "max_cells", "simplify", "range", "safeguard"};
 
 int runPlan(const Args& args) {
-  std::set<std::string> known{"polygons", "start", "goal", "radius", "out", "safety", "planner", "time-budget",
-                              "max-path-length", "ompl-planner"};
+  std::set<std::string> known{"polygons", "start",   "goal",        "radius",          "out",
+                              "safety",   "planner", "time-budget", "max-path-length", "ompl-planner"};
   known.insert(kStrategyKeys.begin(), kStrategyKeys.end());
   args.allowOnly(known);
   PlanRequest req;

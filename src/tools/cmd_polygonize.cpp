@@ -32,11 +32,10 @@ int runPolygonize(const Args& args) {
   StrategyLoader<ClusteringStrategy> clustering_loader("depth_polygon_nav::ClusteringStrategy");
   StrategyLoader<HullStrategy> hull_loader("depth_polygon_nav::HullStrategy");
   const auto hull_and_smoothing = strategyParameters(args, hullAndSmoothingOptions());
-  Polygonizer polygonizer(
-      clustering_loader.create(args.str("clustering", "DbscanClustering"), "clustering",
-                               strategyParameters(args, clusteringOptions())),
-      hull_loader.create(args.str("hull", "ConcaveHull"), "hull", hull_and_smoothing),
-      PolygonizerParams::from(LayeredParameterSource(pipeline, hull_and_smoothing)));
+  Polygonizer polygonizer(clustering_loader.create(args.str("clustering", "DbscanClustering"), "clustering",
+                                                   strategyParameters(args, clusteringOptions())),
+                          hull_loader.create(args.str("hull", "ConcaveHull"), "hull", hull_and_smoothing),
+                          PolygonizerParams::from(LayeredParameterSource(pipeline, hull_and_smoothing)));
   const PolygonizerResult result = polygonizer.run(points);
 
   nlohmann::json out{{"frame", input.is_object() ? input.value("frame", "world") : "world"},

@@ -39,8 +39,8 @@ int runProject(const Args& args) {
   const CameraModel camera = io::readCameraInfoYaml(args.str("camera-info"));
   const cv::Mat depth = io::readDepthImage(args.str("depth"));
 
-  const Eigen::Isometry3d world_T_optical = poseFromXyzRpy(pose[0], pose[1], pose[2], pose[3], pose[4], pose[5]) *
-                                            RobotGeometry::cameraLinkToOptical();
+  const Eigen::Isometry3d world_T_optical =
+      poseFromXyzRpy(pose[0], pose[1], pose[2], pose[3], pose[4], pose[5]) * RobotGeometry::cameraLinkToOptical();
   const DepthProjector projector(camera, params);
   const auto t0 = std::chrono::steady_clock::now();
   const ProjectionResult result = projector.project(io::depthView(depth), world_T_optical);

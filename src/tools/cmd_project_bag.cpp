@@ -84,7 +84,8 @@ int runProjectBag(const Args& args) {
     tf.setTransform(t, "head", true);
   ros_conv::PanTilt joints;
   std::map<ros::Time, sensor_msgs::CameraInfo::ConstPtr> infos;
-  for (const rosbag::MessageInstance& m : rosbag::View(in, rosbag::TopicQuery({"/tf", "/tf_static", "/joint_states", info_topic}))) {
+  for (const rosbag::MessageInstance& m :
+       rosbag::View(in, rosbag::TopicQuery({"/tf", "/tf_static", "/joint_states", info_topic}))) {
     if (auto msg = m.instantiate<tf2_msgs::TFMessage>()) {
       for (const auto& t : msg->transforms) tf.setTransform(t, "bag", m.getTopic() == "/tf_static");
     } else if (auto js = m.instantiate<sensor_msgs::JointState>()) {

@@ -37,9 +37,8 @@ int runRender(const Args& args) {
   Eigen::Isometry3d world_T_footprint = Eigen::Isometry3d::Identity();
   world_T_footprint.translation() = Eigen::Vector3d(robot[0], robot[1], 0.0);
   world_T_footprint.linear() = Eigen::AngleAxisd(robot[2] * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const Eigen::Isometry3d world_T_body = world_T_footprint * head.baseFootprintToBaseLink() *
-                                         head.baseLinkToPtuBase() * head.ptuBaseToPtuLink(pan, tilt) *
-                                         head.ptuLinkToCameraLink();
+  const Eigen::Isometry3d world_T_body = world_T_footprint * head.baseFootprintToBaseLink() * head.baseLinkToPtuBase() *
+                                         head.ptuBaseToPtuLink(pan, tilt) * head.ptuLinkToCameraLink();
   const CameraModel camera = CameraModel::kinect();
   const sim::DepthRenderer renderer(camera);
   sim::IdealDepth ideal;
@@ -59,8 +58,8 @@ int runRender(const Args& args) {
   char pose[256];
   std::snprintf(pose, sizeof pose, "%.6f,%.6f,%.6f,%.6f,%.6f,%.6f", t.x(), t.y(), t.z(), roll, pitch, yaw);
   if (args.has("pose-out")) io::writeTextAtomically(args.str("pose-out"), std::string(pose) + "\n");
-  std::cout << "rendered " << camera.width << "x" << camera.height << " frame -> " << depth_path
-            << "; camera pose " << pose << "\n";
+  std::cout << "rendered " << camera.width << "x" << camera.height << " frame -> " << depth_path << "; camera pose "
+            << pose << "\n";
   return 0;
 }
 

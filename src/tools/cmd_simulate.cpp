@@ -27,8 +27,8 @@ sim::FakenectState kinectState(double tilt) {
 }
 
 int runSimulate(const Args& args) {
-  args.allowOnly({"scene", "script", "out", "seed", "ground-truth", "ground-truth-time", "ground-truth-every",
-                  "h-min", "h-max", "compression", "depth-format", "fakenect", "odom-drift", "quiet"});
+  args.allowOnly({"scene", "script", "out", "seed", "ground-truth", "ground-truth-time", "ground-truth-every", "h-min",
+                  "h-max", "compression", "depth-format", "fakenect", "odom-drift", "quiet"});
   const sim::Scene scene = io::loadScene(args.str("scene"));
   const sim::Script script = io::loadScript(args.str("script"));
   const std::string out = args.str("out");

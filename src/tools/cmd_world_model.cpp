@@ -87,8 +87,8 @@ std::vector<Frame> framesFromBag(const std::string& path, const std::string& poi
 }
 
 int runWorldModel(const Args& args) {
-  args.allowOnly({"frames", "mode", "resolution", "window-radius", "max-points", "first",
-                  "points-topic", "footprint-topic", "out", "help"});
+  args.allowOnly({"frames", "mode", "resolution", "window-radius", "max-points", "first", "points-topic",
+                  "footprint-topic", "out", "help"});
   MapParameterSource p;
   p.set("mode", args.str("mode", "FRA"));
   p.set("resolution", std::to_string(args.num("resolution", 0.01)));
@@ -105,11 +105,10 @@ int runWorldModel(const Args& args) {
   if (!std::filesystem::exists(source)) throw UsageError("--frames: '" + source + "' does not exist");
   const int first = args.integer("first", 0);
   if (first < 0) throw UsageError("--first: must be >= 0 (0: every frame), got " + std::to_string(first));
-  std::vector<Frame> frames =
-      std::filesystem::is_directory(source)
-          ? framesFromDirectory(source)
-          : framesFromBag(source, args.str("points-topic", "/obstacle_points"),
-                          args.str("footprint-topic", "/view_footprint"));
+  std::vector<Frame> frames = std::filesystem::is_directory(source)
+                                  ? framesFromDirectory(source)
+                                  : framesFromBag(source, args.str("points-topic", "/obstacle_points"),
+                                                  args.str("footprint-topic", "/view_footprint"));
   if (frames.empty()) throw UsageError("--frames: no *.json frame files in '" + source + "'");
   if (first > 0 && frames.size() > static_cast<size_t>(first)) frames.resize(static_cast<size_t>(first));
 
@@ -153,7 +152,7 @@ int runWorldModel(const Args& args) {
 
 }  // namespace
 
-DPN_COMMAND("world-model", "accumulate frames in the world model (FRA or AWR) and report the point counts",
-            kUsage, runWorldModel);
+DPN_COMMAND("world-model", "accumulate frames in the world model (FRA or AWR) and report the point counts", kUsage,
+            runWorldModel);
 
 }  // namespace depth_polygon_nav::tools

@@ -37,6 +37,6 @@ struct CommandRegistrar {
 /// DPN_COMMAND("project", "one-line summary", "usage text", runProject);
 #define DPN_COMMAND(name, summary, usage, fn) DPN_COMMAND_WITH_FLAGS(name, summary, usage, fn, {})
 /// The same for a command with value-less options: DPN_COMMAND_WITH_FLAGS(..., fn, {"fra", "verbose"}).
-#define DPN_COMMAND_WITH_FLAGS(name, summary, usage, fn, flags)                                   \
-  static const ::depth_polygon_nav::tools::CommandRegistrar DPN_COMMAND_CAT(dpn_cmd_, __LINE__)( \
-      ::depth_polygon_nav::tools::Command{name, summary, usage, fn, std::set<std::string> flags})
+#define DPN_COMMAND_WITH_FLAGS(name, summary, usage, fn, flags)              \
+  static const ::depth_polygon_nav::tools::CommandRegistrar DPN_COMMAND_CAT( \
+      dpn_cmd_, __LINE__)(::depth_polygon_nav::tools::Command{name, summary, usage, fn, std::set<std::string> flags})

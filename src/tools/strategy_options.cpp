@@ -5,10 +5,20 @@
 namespace depth_polygon_nav::tools {
 
 const std::set<std::string>& clusteringOptions() {
-  static const std::set<std::string> names{
-      "eps",  "min-pts",   "min-points",       "min-eps",          "k",          "seed",    "max-iterations",
-      "tolerance", "min-cluster-size", "max-cluster-size", "max-points", "damping", "convergence-iterations",
-      "preference"};
+  static const std::set<std::string> names{"eps",
+                                           "min-pts",
+                                           "min-points",
+                                           "min-eps",
+                                           "k",
+                                           "seed",
+                                           "max-iterations",
+                                           "tolerance",
+                                           "min-cluster-size",
+                                           "max-cluster-size",
+                                           "max-points",
+                                           "damping",
+                                           "convergence-iterations",
+                                           "preference"};
   return names;
 }
 

@@ -6,7 +6,6 @@
 #include <limits>
 #include <numeric>
 
-
 namespace depth_polygon_nav {
 
 WorldUpdateMode worldUpdateModeFromString(const std::string& s) {
@@ -23,8 +22,7 @@ void WorldModelParams::validate() const {
   if (!std::isfinite(resolution) || resolution < 0.0)
     throw ParameterError("resolution: must be >= 0 m (0 disables dedup), got " + std::to_string(resolution));
   if (!(window_radius >= 0.0))  // +inf is allowed and means the same as 0
-    throw ParameterError("window_radius: must be >= 0 m (0 disables the window), got " +
-                         std::to_string(window_radius));
+    throw ParameterError("window_radius: must be >= 0 m (0 disables the window), got " + std::to_string(window_radius));
   if (max_points == 0 || max_points > std::numeric_limits<uint32_t>::max())
     throw ParameterError("max_points: must be in [1, 2^32), got " + std::to_string(max_points));
   if (!std::isfinite(decay_time) || decay_time < 0.0)
@@ -149,8 +147,7 @@ WorldModel::CellKey WorldModel::cellOf(const Point2& p) const {
     const double c = std::floor(v / params_.resolution);
     return static_cast<int32_t>(std::clamp(c, -kLimit, kLimit));
   };
-  return (static_cast<CellKey>(static_cast<uint32_t>(index(p.x()))) << 32) |
-         static_cast<uint32_t>(index(p.y()));
+  return (static_cast<CellKey>(static_cast<uint32_t>(index(p.x()))) << 32) | static_cast<uint32_t>(index(p.y()));
 }
 
 bool WorldModel::insert(const Point2& p, double time, LastCell& last) {

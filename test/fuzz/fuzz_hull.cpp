@@ -16,7 +16,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::unique_ptr<HullStrategy> strategy;
   MapParameterSource params;
   switch (in.byte() % 3) {
-    case 0: strategy = std::make_unique<ConvexHull>(); break;
+    case 0:
+      strategy = std::make_unique<ConvexHull>();
+      break;
     case 1:
       strategy = std::make_unique<ConcaveHull>();
       params.set("max_edge", std::to_string(in.nasty(0, 2)));

@@ -37,10 +37,18 @@ class FuzzInput {
   double real(double lo, double hi) { return lo + (hi - lo) * ((byte() << 8) | byte()) / 65535.0; }
   /// Mostly real(lo, hi); sometimes a value stages must refuse or survive (0, -0, inf, nan, extremes).
   double nasty(double lo, double hi) {
-    static const double kSpecial[] = {0.0, -0.0, std::numeric_limits<double>::infinity(),
-                                      -std::numeric_limits<double>::infinity(), std::nan(""),
-                                      std::numeric_limits<double>::denorm_min(), 1e-300, -1e-300, 1e300, -1e300,
-                                      std::numeric_limits<double>::max(), std::numeric_limits<double>::lowest()};
+    static const double kSpecial[] = {0.0,
+                                      -0.0,
+                                      std::numeric_limits<double>::infinity(),
+                                      -std::numeric_limits<double>::infinity(),
+                                      std::nan(""),
+                                      std::numeric_limits<double>::denorm_min(),
+                                      1e-300,
+                                      -1e-300,
+                                      1e300,
+                                      -1e300,
+                                      std::numeric_limits<double>::max(),
+                                      std::numeric_limits<double>::lowest()};
     const uint8_t pick = byte();
     if (pick < 240) return real(lo, hi);
     return kSpecial[pick % (sizeof(kSpecial) / sizeof(kSpecial[0]))];

@@ -35,9 +35,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   std::shared_ptr<HullStrategy> hull;
   switch (in.byte() % 3) {
-    case 0: hull = std::make_shared<ConvexHull>(); break;
-    case 1: hull = std::make_shared<ConcaveHull>(); break;
-    default: hull = std::make_shared<AlphaShape>(); break;
+    case 0:
+      hull = std::make_shared<ConvexHull>();
+      break;
+    case 1:
+      hull = std::make_shared<ConcaveHull>();
+      break;
+    default:
+      hull = std::make_shared<AlphaShape>();
+      break;
   }
   PolygonizerParams params;
   params.min_cluster_size = in.range(0, 5);

@@ -126,10 +126,12 @@ TEST(AvoidanceRos, FollowsAPathAtTheLoadedSpeedAndStopsForPointsOnIt) {
   header.stamp = ros::Time::now();
   path_pub.publish(ros_conv::toMsg(path, header, path.length(), 1.0));
   ASSERT_TRUE(waitFor([&] { return stage.state() == AvoidanceState::kFollowing; }, 10.0));
-  ASSERT_TRUE(waitFor([&] {
-    const auto v = commands.linear();
-    return !v.empty() && std::abs(v.back() - 0.3) < 1e-9;
-  }, 5.0));
+  ASSERT_TRUE(waitFor(
+      [&] {
+        const auto v = commands.linear();
+        return !v.empty() && std::abs(v.back() - 0.3) < 1e-9;
+      },
+      5.0));
   for (double v : commands.linear()) EXPECT_LE(v, 0.3 + 1e-9);
 
   // Points in another frame are refused and counted; in the fixed frame on the path they stop the robot.
@@ -179,10 +181,12 @@ TEST(GridFusionRos, DropsAndCountsScansWithoutAPoseOrWithBadGeometryAndForeignKi
   ros::Publisher scan_pub = nh.advertise<sensor_msgs::LaserScan>("scan", 10);
   ros::Publisher points_pub = nh.advertise<sensor_msgs::PointCloud2>("obstacle_points", 10);
   ros::Publisher footprint_pub = nh.advertise<ViewFootprintStamped>("view_footprint", 10);
-  ASSERT_TRUE(waitFor([&] {
-    return scan_pub.getNumSubscribers() > 0 && points_pub.getNumSubscribers() > 0 &&
-           footprint_pub.getNumSubscribers() > 0 && virtual_sub.getNumPublishers() > 0;
-  }, 10.0));
+  ASSERT_TRUE(waitFor(
+      [&] {
+        return scan_pub.getNumSubscribers() > 0 && points_pub.getNumSubscribers() > 0 &&
+               footprint_pub.getNumSubscribers() > 0 && virtual_sub.getNumPublishers() > 0;
+      },
+      10.0));
 
   scan_pub.publish(wallScan(1.0, "unplaced_laser"));
   ASSERT_TRUE(waitFor([&] { return stage.diagnostics().counts().dropped_tf >= 1; }, 5.0));

@@ -27,7 +27,7 @@ namespace {
 Polygons world() {
   return {Polygon{0, {Point2(1, -1), Point2(2, -1), Point2(2, 0.5), Point2(1, 0.5)}},
           Polygon{1, {Point2(3, -0.4), Point2(3, 1.5), Point2(4, 1.5), Point2(4, -0.4)}},  // clockwise
-          Polygon{2, {Point2(2.5, -2.5), Point2(2.5, -1.8)}}};                            // a wall segment
+          Polygon{2, {Point2(2.5, -2.5), Point2(2.5, -1.8)}}};                             // a wall segment
 }
 
 class PlannerNodeletTest : public ::testing::Test {
@@ -172,7 +172,7 @@ class PlannerNodeletTest : public ::testing::Test {
 
 TEST_F(PlannerNodeletTest, PublishesACollisionFreePathAndAnswersTheService) {
   publishWorld();
-  ros::WallDuration(0.5).sleep();  // let tf reach the nodelet's buffer
+  ros::WallDuration(0.5).sleep();            // let tf reach the nodelet's buffer
   goal_pub_.publish(pose("map", 4.0, 0.3));  // (5.0, 0.3) in world
   ASSERT_TRUE(waitFor([&] { return segments_count_ > 0 && !segments_.pieces.empty(); }, 20.0));
 
@@ -238,7 +238,6 @@ TEST_F(PlannerNodeletTest, PublishesACollisionFreePathAndAnswersTheService) {
   ASSERT_TRUE(client_.call(srv));
   EXPECT_EQ(srv.response.status, "start_in_collision");
 }
-
 
 TEST_F(PlannerNodeletTest, LiveRobotRadiusReplansAndInvalidChangesAreRefused) {
   publishWorld();

@@ -222,8 +222,10 @@ TEST_F(Pipeline, FraForgetsWhatMovedKeepsWhatIsHiddenAndPolygonizes) {
   const ros::Time t1 = publishFrame(join({kA, kB, kC}), frontView());
   ASSERT_TRUE(waitFor([&] { return worldAt(t1); })) << "no world_points for frame 1";
   EXPECT_EQ(world().size(), 3 * kBoxPoints);
-  ASSERT_TRUE(waitFor([&] { return polygonsMatch(t1, {kA, kB, kC}, {kD}); }))
-      << "expected 3 polygons around A, B, C at frame 1, got " << polygons_.polygons.size();
+  ASSERT_TRUE(waitFor([&] {
+    return polygonsMatch(t1, {kA, kB, kC}, {kD});
+  })) << "expected 3 polygons around A, B, C at frame 1, got "
+      << polygons_.polygons.size();
   // Markers are computed only for a connected subscriber (SetUp waited for it), after the polygons.
   ASSERT_TRUE(waitFor([&] { return !markers_.markers.empty() && markers_.markers.back().header.stamp == t1; }))
       << "no polygon_markers for frame 1";
@@ -248,8 +250,10 @@ TEST_F(Pipeline, FraForgetsWhatMovedKeepsWhatIsHiddenAndPolygonizes) {
   EXPECT_EQ(countIn(fra, kC), kBoxPoints) << "C is hidden behind A: FRA must keep it";
   EXPECT_EQ(countIn(fra, kD), kBoxPoints);
   EXPECT_EQ(fra.size(), 3 * kBoxPoints);
-  EXPECT_TRUE(waitFor([&] { return polygonsMatch(t2, {kA, kC, kD}, {kB}); }))
-      << "expected 3 polygons around A, C, D at frame 2, got " << polygons_.polygons.size();
+  EXPECT_TRUE(waitFor([&] {
+    return polygonsMatch(t2, {kA, kC, kD}, {kB});
+  })) << "expected 3 polygons around A, C, D at frame 2, got "
+      << polygons_.polygons.size();
 
   // AWR got the same clouds without footprints and keeps everything (A twice is deduplicated).
   ASSERT_TRUE(waitFor([&] { return awr_.header.stamp == t2; }));

@@ -107,7 +107,7 @@ TEST(PolygonizerRos, StrategySettingsSeededFromTheirNamespaceAndARefusedChangeKe
   ASSERT_TRUE(reconfigure(pnh.getNamespace(), "max_polygon_extent", 0.7));
   EXPECT_DOUBLE_EQ(stage.params().max_polygon_extent, 0.7);
   ASSERT_TRUE(reconfigure(pnh.getNamespace(), "max_rate", 0.0));  // must be > 0: refused
-  ASSERT_TRUE(reconfigure(pnh.getNamespace(), "max_edge", 0.0));   // ConcaveHull: must be > 0: refused
+  ASSERT_TRUE(reconfigure(pnh.getNamespace(), "max_edge", 0.0));  // ConcaveHull: must be > 0: refused
   EXPECT_DOUBLE_EQ(stage.params().max_polygon_extent, 0.7);
   EXPECT_EQ(stage.params().min_cluster_size, 4u);
   EXPECT_TRUE(pnh.getParam("max_edge", seeded));

@@ -46,7 +46,8 @@ struct FollowRun {
   int steps = 0;
 };
 
-FollowRun follow(PathFollower& f, PlanarPose pose, double settle, double distance_to(const Point2&), int max_steps = 2000) {
+FollowRun follow(PathFollower& f, PlanarPose pose, double settle, double distance_to(const Point2&),
+                 int max_steps = 2000) {
   FollowRun r;
   VelocityCommand prev;
   // Until arrived and stopped.
@@ -109,8 +110,8 @@ TEST(PathFollower, ArcOnlyPathConvergesFromOutside) {
   Path p;
   p.addArc(Arc{{0, 0}, 1.5, {1.5, 0}, {-1.5, 0}, true});  // a half circle ccw
   f.setPath(p);
-  const FollowRun r = follow(f, PlanarPose{{1.9, 0}, M_PI / 2}, 1.5,
-                       [](const Point2& q) { return std::abs(q.norm() - 1.5); });
+  const FollowRun r =
+      follow(f, PlanarPose{{1.9, 0}, M_PI / 2}, 1.5, [](const Point2& q) { return std::abs(q.norm() - 1.5); });
   ASSERT_TRUE(f.goalReached());
   EXPECT_LT(r.max_cross, 0.06);
 }

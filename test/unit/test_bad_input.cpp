@@ -263,10 +263,9 @@ TEST(FootprintMessage, AProjectedFootprintPassesItsOwnCheck) {
   pose.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // optical z forward along world x
   pose.translation().z() = 0.6;
   std::vector<uint16_t> mm(c.width * c.height, 2500);
-  const ProjectionResult r =
-      projector.project(DepthView{DepthView::Encoding::kMillimetres16U, c.width, c.height, mm.data(),
-                                  static_cast<size_t>(c.width) * 2},
-                        pose);
+  const ProjectionResult r = projector.project(
+      DepthView{DepthView::Encoding::kMillimetres16U, c.width, c.height, mm.data(), static_cast<size_t>(c.width) * 2},
+      pose);
   ASSERT_FALSE(r.footprint.empty());
   EXPECT_NO_THROW(ros_conv::fromMsg(ros_conv::toMsg(r.footprint, std_msgs::Header())));
 }

@@ -24,7 +24,9 @@ class CliProject : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  tools::CommandOutput dpn(const std::string& args) const { return tools::runCommand(std::string(DPN_TOOL) + " " + args); }
+  tools::CommandOutput dpn(const std::string& args) const {
+    return tools::runCommand(std::string(DPN_TOOL) + " " + args);
+  }
 
   fs::path dir_;
   CameraModel camera_;

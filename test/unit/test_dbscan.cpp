@@ -21,8 +21,8 @@ struct Reference {
   std::vector<std::vector<size_t>> neighbours;
 };
 
-// The definitions, literally (distances compared squared, as any implementation does): N_eps(p) = {q : d(p, q) < eps}; core iff |N_eps(p)| > N_min; core points
-// connected through chains of core points closer than eps.
+// The definitions, literally (distances compared squared, as any implementation does): N_eps(p) = {q : d(p, q) < eps};
+// core iff |N_eps(p)| > N_min; core points connected through chains of core points closer than eps.
 Reference bruteForce(const Points2& pts, double eps, int min_points) {
   const size_t n = pts.size();
   Reference ref;

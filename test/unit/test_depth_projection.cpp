@@ -23,7 +23,9 @@ Eigen::Isometry3d opticalPose(double x, double y, double z, double pitch = 0, do
   return poseFromXyzRpy(x, y, z, 0, pitch, yaw) * RobotGeometry::cameraLinkToOptical();
 }
 
-cv::Mat constantDepth(const CameraModel& c, float metres) { return cv::Mat(c.height, c.width, CV_32FC1, cv::Scalar(metres)); }
+cv::Mat constantDepth(const CameraModel& c, float metres) {
+  return cv::Mat(c.height, c.width, CV_32FC1, cv::Scalar(metres));
+}
 
 }  // namespace
 

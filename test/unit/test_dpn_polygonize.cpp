@@ -50,7 +50,9 @@ class Dpn : public ::testing::Test {
 }  // namespace
 
 TEST_F(Dpn, ClusterWritesOneLabelPerPoint) {
-  ASSERT_EQ(run("cluster --points " + file("room.json") + " --method DbscanClustering --min-pts 10 --out " + file("l.json")), 0)
+  ASSERT_EQ(
+      run("cluster --points " + file("room.json") + " --method DbscanClustering --min-pts 10 --out " + file("l.json")),
+      0)
       << err();
   const auto j = io::readJson(file("l.json"));
   ASSERT_EQ(j.at("labels").size(), 6000u);
@@ -71,9 +73,9 @@ TEST_F(Dpn, ClusterWritesOneLabelPerPoint) {
 TEST_F(Dpn, PolygonizeAndScore) {
   for (const std::string hull : {"ConvexHull", "ConcaveHull", "depth_polygon_nav/AlphaShape"}) {
     SCOPED_TRACE(hull);
-    ASSERT_EQ(run("polygonize --points " + file("room.json") + " --hull " + hull + " --max-edge 0.1 --out " +
-                  file("p.json")),
-              0)
+    ASSERT_EQ(
+        run("polygonize --points " + file("room.json") + " --hull " + hull + " --max-edge 0.1 --out " + file("p.json")),
+        0)
         << err();
     const auto j = io::readJson(file("p.json"));
     const Polygons polys = io::polygonsFromJson(j);
@@ -83,8 +85,7 @@ TEST_F(Dpn, PolygonizeAndScore) {
       EXPECT_GT(signedArea2(p.vertices), 0.0);
     }
     for (const char* stage : {"cluster", "hull", "smooth"}) EXPECT_GE(j.at("time_ms").at(stage).get<double>(), 0.0);
-    ASSERT_EQ(run("score --polygons " + file("p.json") + " --truth " + file("truth.json") + " --out " +
-                  file("s.json")),
+    ASSERT_EQ(run("score --polygons " + file("p.json") + " --truth " + file("truth.json") + " --out " + file("s.json")),
               0)
         << err();
     const auto s = io::readJson(file("s.json"));
@@ -100,7 +101,9 @@ TEST_F(Dpn, BadInputGetsOneClearLine) {
   EXPECT_NE(err().find("unknown strategy 'depth_polygon_nav/NoSuch'"), std::string::npos) << err();
   EXPECT_EQ(run("cluster --points " + file("room.json") + " --epss 3 --out " + file("x.json")), 2);
   EXPECT_NE(err().find("unknown option --epss"), std::string::npos) << err();
-  EXPECT_EQ(run("cluster --points " + file("room.json") + " --method AffinityPropagationClustering --out " + file("x.json")), 1);
+  EXPECT_EQ(
+      run("cluster --points " + file("room.json") + " --method AffinityPropagationClustering --out " + file("x.json")),
+      1);
   EXPECT_NE(err().find("max_points"), std::string::npos) << err();
   EXPECT_EQ(run("polygonize --points " + file("missing.json") + " --out " + file("x.json")), 1);
   EXPECT_NE(err().find("cannot open"), std::string::npos) << err();

@@ -62,8 +62,8 @@ sim::Scene FusionBag::scene_;
 TEST_F(FusionBag, VirtualScanSeesWhatOnlyTheKinectSees) {
   GridFusion fusion;
   std::vector<ros_conv::FusedScan> scans;
-  const auto summary = ros_conv::fuseBag(path("laser_blind.bag"), {}, fusion,
-                                         [&](const ros_conv::FusedScan& s) { scans.push_back(s); });
+  const auto summary =
+      ros_conv::fuseBag(path("laser_blind.bag"), {}, fusion, [&](const ros_conv::FusedScan& s) { scans.push_back(s); });
   EXPECT_EQ(summary.scans, 100u);
   EXPECT_EQ(summary.dropped_scans, 0u);
   EXPECT_EQ(summary.depth_frames, 51u);
@@ -148,13 +148,17 @@ TEST_F(FusionBag, ScansWithoutAPoseAreDroppedAndCounted) {
   const auto summary = ros_conv::fuseBag(path("no_tf.bag"), {}, fusion);
   EXPECT_EQ(summary.scans, 3u);
   EXPECT_EQ(summary.dropped_scans, 3u);
-  const auto r = tools::runCommand(std::string(DPN_TOOL) + " fuse --bag " + path("no_tf.bag") + " --out-grid " +
-                                   path("x.png"));
+  const auto r =
+      tools::runCommand(std::string(DPN_TOOL) + " fuse --bag " + path("no_tf.bag") + " --out-grid " + path("x.png"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("no scan"), std::string::npos) << r.output;
   EXPECT_EQ(tools::runCommand(std::string(DPN_TOOL) + " fuse --bag " + path("no_tf.bag")).exit_code, 2);
-  EXPECT_EQ(tools::runCommand(std::string(DPN_TOOL) + " fuse --bag " + path("missing.bag") + " --out-grid " +
-                              path("x.png")).exit_code, 1);
+  EXPECT_EQ(
+      tools::runCommand(std::string(DPN_TOOL) + " fuse --bag " + path("missing.bag") + " --out-grid " + path("x.png"))
+          .exit_code,
+      1);
   EXPECT_EQ(tools::runCommand(std::string(DPN_TOOL) + " fuse --bag " + path("no_tf.bag") + " --out-grid " +
-                              path("x.png") + " --resolution -1").exit_code, 2);
+                              path("x.png") + " --resolution -1")
+                .exit_code,
+            2);
 }

@@ -88,8 +88,11 @@ TEST(GridFusionParams, RejectsBadValuesByName) {
 }
 
 TEST(GridFusionParams, ReadFromParameterKeys) {
-  const MapParameterSource src({{"size_x", "6"}, {"resolution", "0.1"}, {"laser/p_hit", "0.8"},
-                                {"kinect/p_free", "0.3"}, {"unknown_is_obstacle", "true"}});
+  const MapParameterSource src({{"size_x", "6"},
+                                {"resolution", "0.1"},
+                                {"laser/p_hit", "0.8"},
+                                {"kinect/p_free", "0.3"},
+                                {"unknown_is_obstacle", "true"}});
   const GridFusionParams p = GridFusionParams::from(src);
   EXPECT_EQ(p.size_x, 6.0);
   EXPECT_EQ(p.size_y, 10.0);
@@ -233,18 +236,18 @@ TEST(KinectGrid, PointsOccupyFootprintClearsAndForgetsWhatIsGone) {
 TEST(Fusion, KinectObstacleWinsOtherwiseTheLaserCell) {
   GridFusion f;
   const ScanPose pose{Point2(0, 0), 0.0};
-  f.addScan(wallScan(pose, 3.02), pose);                              // laser: free to x = 3, wall at 3
+  f.addScan(wallScan(pose, 3.02), pose);                                             // laser: free to x = 3, wall at 3
   f.addKinect(filledRect(1.5, 1.8, -0.3, 0.3), wedge(Point2(0, 0), 0.5, 0.5, 4.0));  // Kinect: the table
   f.fuse();
   EXPECT_EQ(fusedAt(f, Point2(1.6, 0.0)), kCellOccupied);  // Kinect occupied, laser free
   EXPECT_EQ(stateAt(f.laserGrid(), Point2(1.6, 0.0)), kCellFree);
   EXPECT_EQ(fusedAt(f, Point2(3.02, 0.0)), kCellOccupied);  // Kinect free (within its view), laser occupied
   EXPECT_EQ(stateAt(f.kinectGrid(), Point2(3.02, 0.0)), kCellFree);
-  EXPECT_EQ(fusedAt(f, Point2(1.0, 0.0)), kCellFree);        // both free
-  EXPECT_EQ(fusedAt(f, Point2(3.5, 0.0)), kCellUnknown);     // Kinect free, laser unknown: the laser's
+  EXPECT_EQ(fusedAt(f, Point2(1.0, 0.0)), kCellFree);     // both free
+  EXPECT_EQ(fusedAt(f, Point2(3.5, 0.0)), kCellUnknown);  // Kinect free, laser unknown: the laser's
   EXPECT_EQ(stateAt(f.kinectGrid(), Point2(3.5, 0.0)), kCellFree);
   EXPECT_EQ(stateAt(f.kinectGrid(), Point2(1.0, -1.2)), kCellUnknown);
-  EXPECT_EQ(fusedAt(f, Point2(1.0, -1.2)), kCellFree);       // Kinect unknown, laser free
+  EXPECT_EQ(fusedAt(f, Point2(1.0, -1.2)), kCellFree);  // Kinect unknown, laser free
 }
 
 TEST(VirtualScan, ReproducesTheLaserWallAndAddsTheKinectTable) {
@@ -284,7 +287,8 @@ TEST(VirtualScan, ReproducesTheLaserWallAndAddsTheKinectTable) {
     if (std::abs(y_at_table) < 0.28) {
       ++on_table;
       EXPECT_NEAR(virt.ranges[i], (1.5 - pose.origin.x()) / std::cos(b), 1e-4) << "beam " << i;
-    } else if (std::abs(y_at_table) > 0.36 && std::abs(pose.origin.y() + std::tan(b) * (1.85 - pose.origin.x())) > 0.36) {
+    } else if (std::abs(y_at_table) > 0.36 &&
+               std::abs(pose.origin.y() + std::tan(b) * (1.85 - pose.origin.x())) > 0.36) {
       expectWall(i);
     }
   }

@@ -13,7 +13,8 @@ using namespace depth_polygon_nav;
 
 namespace {
 
-geometry_msgs::TransformStamped stamped(const Eigen::Isometry3d& t, const std::string& parent, const std::string& child) {
+geometry_msgs::TransformStamped stamped(const Eigen::Isometry3d& t, const std::string& parent,
+                                        const std::string& child) {
   return ros_conv::stampedTransform(t, parent, child, ros::Time(10.0));
 }
 
@@ -52,11 +53,12 @@ TEST_P(HeadChain, MatchesThesisEquations) {
   const Eigen::Matrix3d R_pc = thesisRotation(M_PI / 2, M_PI / 2, M_PI - g.epsilon).transpose();
   const Eigen::Vector3d T_wr(q.x, q.y, g.base_height);  // eq. 5.9
   const Eigen::Vector3d T_rp = g.ptu_offset, T_pc = g.camera_offset;
-  const Eigen::Matrix3d R_net = R_pc * R_rp * R_wr;                              // eq. 5.6
+  const Eigen::Matrix3d R_net = R_pc * R_rp * R_wr;                                             // eq. 5.6
   const Eigen::Vector3d T_net = -R_pc * R_rp * R_wr * T_wr - R_pc * R_rp * T_rp - R_pc * T_pc;  // eq. 5.7
 
-  EXPECT_LT((camera_T_world.linear() - R_net).cwiseAbs().maxCoeff(), 1e-9) << "\n" << camera_T_world.linear()
-                                                                          << "\nvs\n" << R_net;
+  EXPECT_LT((camera_T_world.linear() - R_net).cwiseAbs().maxCoeff(), 1e-9) << "\n"
+                                                                           << camera_T_world.linear() << "\nvs\n"
+                                                                           << R_net;
   EXPECT_LT((camera_T_world.translation() - T_net).cwiseAbs().maxCoeff(), 1e-9)
       << camera_T_world.translation().transpose() << " vs " << T_net.transpose();
 
@@ -79,6 +81,6 @@ TEST(HeadGeometry, CommandedFortyFiveLooksFiftyThreeDown) {
   EXPECT_NEAR(down, 53.0, 1e-6);
   EXPECT_GT(axis.x(), 0.0);  // still forward
   // Camera height: 0.24 + 1.1 + rotated camera offset.
-  EXPECT_NEAR(opt.translation().z(), 0.24 + 1.1 + (g.ptuBaseToPtuLink(0, 45 * M_PI / 180).linear() * g.camera_offset).z(),
-              1e-12);
+  EXPECT_NEAR(opt.translation().z(),
+              0.24 + 1.1 + (g.ptuBaseToPtuLink(0, 45 * M_PI / 180).linear() * g.camera_offset).z(), 1e-12);
 }

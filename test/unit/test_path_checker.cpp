@@ -56,7 +56,7 @@ TEST(Distance, PointArc) {
   ArcSpan arc{Point2(0, 0), 1.0, 0.0, M_PI / 2, true};  // from (1,0) ccw to (0,1)
   EXPECT_NEAR(pointArcDistance(Point2(2, 2), arc), std::sqrt(8.0) - 1.0, 1e-12);
   EXPECT_NEAR(pointArcDistance(Point2(0, -1), arc), std::sqrt(2.0), 1e-12);  // nearest is the end (1,0)
-  ArcSpan cw{Point2(0, 0), 1.0, 0.0, M_PI / 2, false};  // from (1,0) cw to (0,-1)
+  ArcSpan cw{Point2(0, 0), 1.0, 0.0, M_PI / 2, false};                       // from (1,0) cw to (0,-1)
   EXPECT_NEAR(pointArcDistance(Point2(0, -3), cw), 2.0, 1e-12);
 }
 

@@ -55,7 +55,7 @@ TEST(PlannerConversions, NavPathIsSampledAndHeadsAlongThePath) {
   ASSERT_GT(nav.poses.size(), 10u);
   EXPECT_EQ(nav.header.frame_id, "world");
   for (size_t i = 1; i < nav.poses.size(); ++i) {
-    const auto& a = nav.poses[i - 1].pose, &b = nav.poses[i].pose;
+    const auto &a = nav.poses[i - 1].pose, &b = nav.poses[i].pose;
     EXPECT_LE(std::hypot(b.position.x - a.position.x, b.position.y - a.position.y), 0.05 + 1e-9);
   }
   const auto& first = nav.poses.front().pose.orientation;
@@ -104,7 +104,8 @@ TEST(ScenarioJson, ShippedScenariosParse) {
 
 TEST(DpnPlan, WritesACheckedPathAndStatuses) {
   const std::string out = (fs::temp_directory_path() / "dpn_plan_test.json").string();
-  ASSERT_EQ(run("plan --polygons data/planning/two_boxes.json --start -0.5,0 --goal 5,0.3 --radius 0.2 --out " + out), 0);
+  ASSERT_EQ(run("plan --polygons data/planning/two_boxes.json --start -0.5,0 --goal 5,0.3 --radius 0.2 --out " + out),
+            0);
   const auto j = io::readJson(out);
   EXPECT_EQ(j["status"], "ok");
   const Path p = io::pathFromJson(j["segments"]);
@@ -116,29 +117,42 @@ TEST(DpnPlan, WritesACheckedPathAndStatuses) {
   EXPECT_TRUE(j.contains("time_ms"));
 
   // Start inside a box: the file says so, exit status 3.
-  ASSERT_EQ(run("plan --polygons data/planning/two_boxes.json --start 1.5,0 --goal 5,0.3 --radius 0.2 --out " + out), 3);
+  ASSERT_EQ(run("plan --polygons data/planning/two_boxes.json --start 1.5,0 --goal 5,0.3 --radius 0.2 --out " + out),
+            3);
   EXPECT_EQ(io::readJson(out)["status"], "start_in_collision");
   // Usage errors: exit status 2.
   EXPECT_EQ(run("plan --polygons data/planning/two_boxes.json --start 1.5 --goal 5,0.3 --radius 0.2 --out " + out), 2);
   EXPECT_EQ(run("plan --polygons data/planning/two_boxes.json --start 0,0 --goal 5,0.3 --out " + out), 2);
-  EXPECT_EQ(run("plan --polygons data/planning/two_boxes.json --start 0,0 --goal 5,0.3 --radius 0.2 --colour red --out " + out), 2);
+  EXPECT_EQ(
+      run("plan --polygons data/planning/two_boxes.json --start 0,0 --goal 5,0.3 --radius 0.2 --colour red --out " +
+          out),
+      2);
   // Settings PlannerSettings refuses, as in the nodelet: usage errors too.
   EXPECT_EQ(run("plan --polygons data/planning/two_boxes.json --start 0,0 --goal 5,0.3 --radius -0.1 --out " + out), 2);
   EXPECT_EQ(run("plan --polygons data/planning/two_boxes.json --start 0,0 --goal 5,0.3 --radius 0.2 --time-budget 0 "
-                "--out " + out), 2);
+                "--out " +
+                out),
+            2);
   EXPECT_EQ(run("plan --polygons data/planning/two_boxes.json --start 0,0 --goal 5,0.3 --radius 0.2 --safety -1 "
-                "--out " + out), 2);
+                "--out " +
+                out),
+            2);
   // Another planner by name.
   EXPECT_EQ(run("plan --polygons data/planning/two_boxes.json --start -0.5,0 --goal 5,0.3 --radius 0.2 "
-                "--planner depth_polygon_nav/GridAStarPlanner --resolution 0.05 --out " + out), 0);
+                "--planner depth_polygon_nav/GridAStarPlanner --resolution 0.05 --out " +
+                out),
+            0);
   EXPECT_EQ(run("plan --polygons data/planning/two_boxes.json --start -0.5,0 --goal 5,0.3 --radius 0.2 "
-                "--planner depth_polygon_nav/Nope --out " + out), 1);
+                "--planner depth_polygon_nav/Nope --out " +
+                out),
+            1);
 }
 
 TEST(DpnBenchmarkPlanners, WritesJsonAndCsv) {
   const std::string prefix = (fs::temp_directory_path() / "dpn_bench_test" / "report").string();
   ASSERT_EQ(run("benchmark-planners --scenarios data/planning --planners ours,grid_astar --repeat 1 --no-plot --out " +
-                prefix), 0);
+                prefix),
+            0);
   const auto j = io::readJson(prefix + ".json");
   ASSERT_TRUE(j["results"].is_array());
   int ours_ok = 0;

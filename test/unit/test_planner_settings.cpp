@@ -37,9 +37,9 @@ TEST(PlannerSettings, MissingKeysKeepTheDefaultsAndGivenOnesAreRead) {
 
 TEST(PlannerSettings, EachBadValueIsRefusedNamingItsParameter) {
   const std::pair<const char*, const char*> bad[] = {
-      {"robot_radius", "-0.1"}, {"robot_radius", "nan"},  {"robot_radius", "inf"}, {"safety_radius", "-1"},
-      {"time_budget", "0"},     {"time_budget", "-2"},    {"path_spacing", "0"},   {"path_spacing", "-0.05"},
-      {"robot_radius", "wide"}};
+      {"robot_radius", "-0.1"}, {"robot_radius", "nan"},   {"robot_radius", "inf"},
+      {"safety_radius", "-1"},  {"time_budget", "0"},      {"time_budget", "-2"},
+      {"path_spacing", "0"},    {"path_spacing", "-0.05"}, {"robot_radius", "wide"}};
   for (const auto& [key, value] : bad) {
     const std::string why = refusal(key, value);
     EXPECT_NE(why.find(key), std::string::npos) << key << "=" << value << ": '" << why << "'";

@@ -88,8 +88,9 @@ TEST_P(PlannerConformance, GoesAroundABox) {
 TEST_P(PlannerConformance, ClockwiseConcaveAndDegenerateObstacles) {
   PlanRequest req;
   // A clockwise U opening to the left, a point and a segment obstacle.
-  Polygon u{0, {Point2(1, -1), Point2(1, -0.6), Point2(2, -0.6), Point2(2, 0.6), Point2(1, 0.6), Point2(1, 1),
-                Point2(2.5, 1), Point2(2.5, -1)}};
+  Polygon u{0,
+            {Point2(1, -1), Point2(1, -0.6), Point2(2, -0.6), Point2(2, 0.6), Point2(1, 0.6), Point2(1, 1),
+             Point2(2.5, 1), Point2(2.5, -1)}};
   std::reverse(u.vertices.begin(), u.vertices.end());
   req.polygons = {u, Polygon{1, {Point2(3.5, 0.0)}}, Polygon{2, {Point2(4.5, -1.0), Point2(4.5, 1.0)}}};
   req.start = Point2(1.5, 0.0);  // inside the U's mouth
@@ -142,8 +143,8 @@ TEST_P(PlannerConformance, InvalidInput) {
 TEST_P(PlannerConformance, EnclosedGoalHasNoPath) {
   PlanRequest req;
   // Four touching walls around the goal (segments, some clockwise boxes).
-  req.polygons = {Polygon{0, {Point2(4, -1), Point2(6, -1)}}, box(6, -1, 6.1, 1, 1), Polygon{2, {Point2(6, 1), Point2(4, 1)}},
-                  Polygon{3, {Point2(4, 1), Point2(4, -1)}}};
+  req.polygons = {Polygon{0, {Point2(4, -1), Point2(6, -1)}}, box(6, -1, 6.1, 1, 1),
+                  Polygon{2, {Point2(6, 1), Point2(4, 1)}}, Polygon{3, {Point2(4, 1), Point2(4, -1)}}};
   req.start = Point2(0, 0);
   req.goal = Point2(5, 0);
   req.radius = 0.1;
@@ -184,22 +185,22 @@ TEST_P(PlannerConformance, StartEqualsGoal) {
   EXPECT_NEAR(res.length, 0.0, 1e-9);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Plugins, PlannerConformance,
-    ::testing::Values(PlannerCase{"tangent", kTangent, {}, true, 1.0},
-                      PlannerCase{"grid", kGrid, {{"resolution", "0.02"}}, true, 5.0},
-                      PlannerCase{"rrtstar", kOmpl, {{"planner", "RRTstar"}}, false, 0.2},
-                      PlannerCase{"prmstar", kOmpl, {{"planner", "PRMstar"}}, false, 0.2},
-                      PlannerCase{"bitstar", kOmpl, {{"planner", "BITstar"}}, false, 0.2},
-                      PlannerCase{"informedrrtstar", kOmpl, {{"planner", "InformedRRTstar"}}, false, 0.2},
-                      PlannerCase{"rrtconnect", kOmpl, {{"planner", "RRTConnect"}}, false, 0.2}),
-    [](const auto& info) { return info.param.label; });
+INSTANTIATE_TEST_SUITE_P(Plugins, PlannerConformance,
+                         ::testing::Values(PlannerCase{"tangent", kTangent, {}, true, 1.0},
+                                           PlannerCase{"grid", kGrid, {{"resolution", "0.02"}}, true, 5.0},
+                                           PlannerCase{"rrtstar", kOmpl, {{"planner", "RRTstar"}}, false, 0.2},
+                                           PlannerCase{"prmstar", kOmpl, {{"planner", "PRMstar"}}, false, 0.2},
+                                           PlannerCase{"bitstar", kOmpl, {{"planner", "BITstar"}}, false, 0.2},
+                                           PlannerCase{
+                                               "informedrrtstar", kOmpl, {{"planner", "InformedRRTstar"}}, false, 0.2},
+                                           PlannerCase{"rrtconnect", kOmpl, {{"planner", "RRTConnect"}}, false, 0.2}),
+                         [](const auto& info) { return info.param.label; });
 
 TEST_P(PlannerConformance, AdversarialInputsGiveStatusesNotCrashes) {
   std::vector<PlanRequest> cases;
   PlanRequest base = around();
   PlanRequest r = base;
-  r.polygons.push_back(Polygon{7, {}});  // no vertices
+  r.polygons.push_back(Polygon{7, {}});                                          // no vertices
   r.polygons.push_back(Polygon{8, {Point2(0, 2), Point2(0, 2), Point2(0, 2)}});  // one point, repeated
   cases.push_back(r);
   r = base;  // self-intersecting bow tie
@@ -269,9 +270,14 @@ TEST(TangentProperty, RandomWorldsNeverGiveACollidingPath) {
         break;
       }
       case PlanStatus::kStartInCollision:
-      case PlanStatus::kGoalInCollision: ++blocked_ends; break;
-      case PlanStatus::kNoPath: ++none; break;
-      default: FAIL() << "world " << w << ": unexpected status " << toString(res.status) << " " << res.message;
+      case PlanStatus::kGoalInCollision:
+        ++blocked_ends;
+        break;
+      case PlanStatus::kNoPath:
+        ++none;
+        break;
+      default:
+        FAIL() << "world " << w << ": unexpected status " << toString(res.status) << " " << res.message;
     }
   }
   EXPECT_GT(ok, worlds / 2);

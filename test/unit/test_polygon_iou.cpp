@@ -13,7 +13,8 @@ Polygon square(double x, double y, double side) {
 }
 Polygon disc(const Point2& c, double r, int n) {
   Polygon p;
-  for (int k = 0; k < n; ++k) p.vertices.push_back(c + r * Point2(std::cos(2 * M_PI * k / n), std::sin(2 * M_PI * k / n)));
+  for (int k = 0; k < n; ++k)
+    p.vertices.push_back(c + r * Point2(std::cos(2 * M_PI * k / n), std::sin(2 * M_PI * k / n)));
   return p;
 }
 }  // namespace

@@ -106,9 +106,7 @@ TEST(PolygonizerParams, FromOneSourceAndRefusedByName) {
   EXPECT_TRUE(refusedNaming({{"collinear_tolerance", "-0.1"}}, "collinear_tolerance"));
 }
 
-TEST(Polygonizer, RejectsMissingStrategy) {
-  EXPECT_THROW(Polygonizer(nullptr, make<ConvexHull>()), ParameterError);
-}
+TEST(Polygonizer, RejectsMissingStrategy) { EXPECT_THROW(Polygonizer(nullptr, make<ConvexHull>()), ParameterError); }
 
 TEST(ConcaveHull, FollowsTheLShapedDeskAndBeatsConvexOnIoU) {
   const SyntheticScene scene = furnitureOnly();
@@ -192,14 +190,13 @@ TEST(Polygonizer, TilingKeepsTheRoomInsideTheWallsFree) {
     bool inside = false;
     for (const auto& poly : r.polygons) {
       constexpr double kShaved = 0.011;
-      inside = poly.vertices.size() >= 3 ? containsPoint(poly.vertices, scene.points[i], kShaved)
-                                         : pointSegmentDistance(scene.points[i], poly.vertices.front(),
-                                                                poly.vertices.back()) < kShaved;
+      inside = poly.vertices.size() >= 3
+                   ? containsPoint(poly.vertices, scene.points[i], kShaved)
+                   : pointSegmentDistance(scene.points[i], poly.vertices.front(), poly.vertices.back()) < kShaved;
       if (inside) break;
     }
     outside += inside ? 0 : 1;
   }
   EXPECT_EQ(outside, 0u);
-  EXPECT_THROW(Polygonizer(make<DbscanClustering>(), make<ConvexHull>(), SmoothingParams(), 3, -1.0),
-               ParameterError);
+  EXPECT_THROW(Polygonizer(make<DbscanClustering>(), make<ConvexHull>(), SmoothingParams(), 3, -1.0), ParameterError);
 }

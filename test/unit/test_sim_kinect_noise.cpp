@@ -9,7 +9,6 @@
 using namespace depth_polygon_nav;
 using namespace depth_polygon_nav::sim;
 
-
 TEST(SimKinectNoise, StandardDeviationGrowsWithDepthSquaredAsModelled) {
   KinectErrorModel m;
   std::mt19937 rng(7);

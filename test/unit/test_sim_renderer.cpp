@@ -16,8 +16,9 @@ constexpr double kDeg = M_PI / 180.0;
 Eigen::Isometry3d lookAlongX(const Eigen::Vector3d& pos, double yaw = 0.0, double pitch = 0.0) {
   Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
   body.translation() = pos;
-  body.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
-                      .toRotationMatrix();
+  body.linear() =
+      (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
+          .toRotationMatrix();
   return body * RobotGeometry::cameraLinkToOptical();
 }
 

@@ -68,8 +68,9 @@ TEST(SimScene, BadFilesNameTheProblem) {
   EXPECT_NE(errorOf("objects: [{type: sofa, center: [0, 0]}]").find("unknown type 'sofa'"), std::string::npos);
   EXPECT_NE(errorOf("objects: [{type: box, name: b1, center: [0, 0], size: [1, 1]}]").find("object 'b1'"),
             std::string::npos);
-  EXPECT_NE(errorOf("objects: [{type: box, center: [0, 0], size: [1, 1, 1], colour: red}]").find("unknown key 'colour'"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf("objects: [{type: box, center: [0, 0], size: [1, 1, 1], colour: red}]").find("unknown key 'colour'"),
+      std::string::npos);
   EXPECT_NE(errorOf("objects: [{type: box, center: [0, 0], size: [1, 1, 1], material: glass}]").find("glass"),
             std::string::npos);
   EXPECT_NE(errorOf("objects: [{type: box, center: [0, 0], size: [1, -1, 1]}]").find("not positive"),

@@ -147,10 +147,7 @@ TEST_P(ClusteringConformance, SeparatesTwoDistantGroups) {
 }
 
 TEST_P(ClusteringConformance, RejectsBadParameter) {
-  MapParameterSource bad(Settings{{"eps", "-1"},
-                          {"k", "0"},
-                          {"tolerance", "-0.1"},
-                          {"max_points", "0"}});
+  MapParameterSource bad(Settings{{"eps", "-1"}, {"k", "0"}, {"tolerance", "-0.1"}, {"max_points", "0"}});
   EXPECT_THROW(loader_.create(GetParam(), "clustering", bad), ParameterError);
 }
 

@@ -134,8 +134,8 @@ TEST(WorldModel, FraRemovesExactlyTheStoredPointsTheFootprintContains) {
   for (int trial = 0; trial < 40; ++trial) {
     ViewFootprint f;
     f.apex = Point2(coord(rng) / 3, coord(rng) / 3);
-    f.centre_bearing = coord(rng);                     // any direction, also past +-pi
-    const double half = 0.2 + 2.0 * unit(rng);         // also views wider than a half-turn
+    f.centre_bearing = coord(rng);              // any direction, also past +-pi
+    const double half = 0.2 + 2.0 * unit(rng);  // also views wider than a half-turn
     const int n = 2 + static_cast<int>(unit(rng) * 60);
     for (int i = 0; i < n; ++i) {
       f.bearings.push_back(-half + 2 * half * i / (n - 1));
@@ -233,7 +233,7 @@ TEST(WorldModel, WindowDropsPointsFarFromTheRobot) {
   EXPECT_EQ(s.outside_window, 2u);
 
   s = m.update({{3.5, 0}}, ViewFootprint{}, Point2(2.0, 0.0));  // robot drove 2 m along x
-  EXPECT_EQ(s.removed_outside_window, 1u);                       // (0, 1.9) is 2.76 m away now
+  EXPECT_EQ(s.removed_outside_window, 1u);                      // (0, 1.9) is 2.76 m away now
   EXPECT_EQ(s.added, 1u);
   EXPECT_TRUE(stores(m, Point2(1, 0)));
   EXPECT_TRUE(stores(m, Point2(3.5, 0)));
@@ -244,8 +244,7 @@ TEST(WorldModel, CapacityDropsTheFarthestPoints) {
   WorldModelParams p = params(WorldUpdateMode::kAWR);
   p.max_points = 3;
   WorldModel m(p);
-  const WorldUpdateStats s =
-      m.update({{5, 0}, {1, 0}, {0, 2}, {-4, 0}, {0, -3}}, ViewFootprint{}, Point2::Zero());
+  const WorldUpdateStats s = m.update({{5, 0}, {1, 0}, {0, 2}, {-4, 0}, {0, -3}}, ViewFootprint{}, Point2::Zero());
   EXPECT_EQ(s.removed_over_capacity, 2u);
   EXPECT_EQ(asSet(m.points()), asSet({{1, 0}, {0, 2}, {0, -3}}));
 }
@@ -441,8 +440,8 @@ TEST_F(WorldFileTest, FailedLoadLeavesTheModelUnchanged) {
         "\"polygons\": []}");
   write("no_polygons.json", "{\"format\": \"depth_polygon_nav/world\", \"version\": 1, \"points\": [[1, 2]]}");
   write("future.json", "{\"format\": \"depth_polygon_nav/world\", \"version\": 9, \"points\": [], \"polygons\": []}");
-  for (const char* name : {"missing.json", "garbage.json", "wrong_format.json", "bad_point.json",
-                           "no_polygons.json", "future.json"}) {
+  for (const char* name :
+       {"missing.json", "garbage.json", "wrong_format.json", "bad_point.json", "no_polygons.json", "future.json"}) {
     EXPECT_THROW(io::loadWorld(path(name), m), io::FileError) << name;
     EXPECT_EQ(asSet(m.points()), before) << name;
     EXPECT_EQ(m.revision(), revision) << name;

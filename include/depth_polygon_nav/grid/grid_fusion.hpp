@@ -19,14 +19,14 @@
 namespace depth_polygon_nav {
 
 struct GridFusionParams {
-  double size_x = 10.0;       ///< m, window extent along world x
-  double size_y = 10.0;       ///< m, along world y
-  double resolution = 0.05;   ///< m per cell
+  double size_x = 10.0;      ///< m, window extent along world x
+  double size_y = 10.0;      ///< m, along world y
+  double resolution = 0.05;  ///< m per cell
   /// m; the window is moved to centre on the sensor once it is farther than this from the window centre
   /// (hysteresis, so the grids are not shifted every update).
   double recentre_distance = 1.0;
-  LogOddsParams kinect;       ///< sensor model of the Kinect grid
-  LogOddsParams laser;        ///< sensor model of the laser grid
+  LogOddsParams kinect;  ///< sensor model of the Kinect grid
+  LogOddsParams laser;   ///< sensor model of the laser grid
   /// m; laser readings beyond it (and no-returns) only clear, up to it. 0: the scan's range_max.
   double laser_max_range = 0.0;
   /// Virtual scan: whether an unknown cell stops a beam like an obstacle (a cautious planner) or not.
@@ -42,7 +42,7 @@ struct GridFusionParams {
 /// default the virtual scan has the real one's geometry and can replace it beam for beam.
 struct VirtualScanParams {
   double angle_min = kUnset, angle_max = kUnset, angle_increment = kUnset;  ///< rad
-  double range_min = kUnset, range_max = kUnset;                             ///< m
+  double range_min = kUnset, range_max = kUnset;                            ///< m
   static constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
 
   /// Keys "virtual_scan/angle_min" etc.; absent keys stay unset. Validated.
@@ -107,7 +107,7 @@ class GridFusion {
   std::vector<int8_t> fused_;
   GridWindow fused_window_;
   std::vector<uint8_t> marked_;  ///< per cell, scratch: seen occupied in the current update
-  std::vector<Cell> hits_;  ///< the marked cells, to apply and unmark
+  std::vector<Cell> hits_;       ///< the marked cells, to apply and unmark
   bool placed_ = false;          ///< the window has been centred on a sensor once
 };
 

@@ -50,8 +50,10 @@ double castRay(const GridWindow& window, const Point2& origin, double bearing, d
   // t (metres from origin) at which the ray crosses the next vertical / horizontal cell boundary.
   const double dt_x = std::abs(d.x()) > 1e-12 ? res / std::abs(d.x()) : inf;
   const double dt_y = std::abs(d.y()) > 1e-12 ? res / std::abs(d.y()) : inf;
-  double next_x = dt_x == inf ? inf : t_min + ((step_x > 0 ? c.x() + 1 - p.x() : p.x() - c.x()) * res) / std::abs(d.x());
-  double next_y = dt_y == inf ? inf : t_min + ((step_y > 0 ? c.y() + 1 - p.y() : p.y() - c.y()) * res) / std::abs(d.y());
+  double next_x =
+      dt_x == inf ? inf : t_min + ((step_x > 0 ? c.x() + 1 - p.x() : p.x() - c.x()) * res) / std::abs(d.x());
+  double next_y =
+      dt_y == inf ? inf : t_min + ((step_y > 0 ? c.y() + 1 - p.y() : p.y() - c.y()) * res) / std::abs(d.y());
   double t = t_min;
   while (t <= t_max) {
     if (!window.contains(c)) return inf;

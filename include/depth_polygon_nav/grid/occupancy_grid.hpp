@@ -12,12 +12,12 @@ namespace depth_polygon_nav {
 enum CellState : int8_t { kCellUnknown = -1, kCellFree = 0, kCellOccupied = 100 };
 
 struct LogOddsParams {
-  double p_hit = 0.7;         ///< probability of occupancy after one obstacle observation of a cell
-  double p_miss = 0.4;        ///< after one free observation
-  double p_min = 0.12;        ///< clamping: a cell never gets more certain than this...
-  double p_max = 0.97;        ///< ...or this, so it follows a changing world
-  double p_occupied = 0.6;    ///< above: occupied
-  double p_free = 0.45;       ///< below: free; in between (and never observed): unknown
+  double p_hit = 0.7;       ///< probability of occupancy after one obstacle observation of a cell
+  double p_miss = 0.4;      ///< after one free observation
+  double p_min = 0.12;      ///< clamping: a cell never gets more certain than this...
+  double p_max = 0.97;      ///< ...or this, so it follows a changing world
+  double p_occupied = 0.6;  ///< above: occupied
+  double p_free = 0.45;     ///< below: free; in between (and never observed): unknown
   /// Throws InputError (camera_model.hpp) naming the value when a probability is outside (0, 1) or the
   /// order p_min < p_miss < 0.5 < p_hit < p_max, p_min <= p_free <= p_occupied <= p_max does not hold.
   void validate() const;

@@ -65,7 +65,8 @@ class RollingGrid {
     for (int y = std::max(0, -shift.y()); y < std::min(h, h - shift.y()); ++y) {
       if (x0 >= x1) break;
       const size_t from = static_cast<size_t>(y + shift.y()) * w + x0 + shift.x();
-      std::copy(cells_.begin() + from, cells_.begin() + from + (x1 - x0), scratch_.begin() + static_cast<size_t>(y) * w + x0);
+      std::copy(cells_.begin() + from, cells_.begin() + from + (x1 - x0),
+                scratch_.begin() + static_cast<size_t>(y) * w + x0);
     }
     cells_.swap(scratch_);
     window_.origin = origin;

@@ -5,16 +5,15 @@
 
 namespace depth_polygon_nav {
 
-/// The thesis's hullfit (after P. Wasmeier): start from the convex hull in clockwise order (with the points on its edges as vertices, so a
-/// replacement never lands on the boundary); while an edge
-/// a->b is longer than max_edge, replace it by a->c->b with c the data point not yet on the hull that has
-/// the smallest non-negative clockwise angle from a->b at a and lies closer to a than |ab|. An edge with no
-/// such point, or whose replacement would touch another edge, stays. Returned counter-clockwise.
-/// Promise: simple, and every input point inside or on the boundary (the triangle a-c-b cut away holds no
-/// point, since any point in it would have a smaller angle than c).
-/// Limitation (of the method): a cluster that encloses free space, such as all four walls of a room seen as
-/// one cluster, keeps that space inside, because no point across the opening is nearer than the edge is long;
-/// AlphaShape with an explicit alpha_radius gives such a cluster its thin outline instead.
+/// The thesis's hullfit (after P. Wasmeier): start from the convex hull in clockwise order (with the points on its
+/// edges as vertices, so a replacement never lands on the boundary); while an edge a->b is longer than max_edge,
+/// replace it by a->c->b with c the data point not yet on the hull that has the smallest non-negative clockwise angle
+/// from a->b at a and lies closer to a than |ab|. An edge with no such point, or whose replacement would touch another
+/// edge, stays. Returned counter-clockwise. Promise: simple, and every input point inside or on the boundary (the
+/// triangle a-c-b cut away holds no point, since any point in it would have a smaller angle than c). Limitation (of the
+/// method): a cluster that encloses free space, such as all four walls of a room seen as one cluster, keeps that space
+/// inside, because no point across the opening is nearer than the edge is long; AlphaShape with an explicit
+/// alpha_radius gives such a cluster its thin outline instead.
 Points2 concaveHull(const Points2& points, double max_edge);
 
 /// Plugin depth_polygon_nav/ConcaveHull. Parameter: max_edge [m] (default 0.1).

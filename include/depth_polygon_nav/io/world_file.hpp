@@ -30,14 +30,13 @@ ViewFootprint footprintFromJson(const nlohmann::json& j, const std::string& what
 /// One depth frame for the world model.
 struct FrameFile {
   Points2 points;
-  ViewFootprint footprint;  ///< empty when the file has none
+  ViewFootprint footprint;                   ///< empty when the file has none
   Point2 robot{std::nan(""), std::nan("")};  ///< NaN when neither "robot" nor a footprint is given
 };
 FrameFile readFrameFile(const std::string& path);
 
 /// Throws FileError when the file cannot be written (the previous file, if any, stays as it was).
-void saveWorld(const std::string& path, const WorldModel& model, const Polygons& polygons,
-               const std::string& frame);
+void saveWorld(const std::string& path, const WorldModel& model, const Polygons& polygons, const std::string& frame);
 
 /// Reads and checks the whole file; throws FileError naming the file and the problem.
 WorldFile readWorldFile(const std::string& path);

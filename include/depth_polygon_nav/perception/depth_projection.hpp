@@ -25,11 +25,11 @@ struct DepthView {
 };
 
 struct DepthProjectionParams {
-  double min_range = 0.5;  ///< m; nearer depths are dropped (the Kinect does not measure closer)
-  double max_range = 3.5;  ///< m; the thesis found depths beyond this too inaccurate to keep
-  double h_min = 0.05;     ///< m; points at or below are floor (eq. 3.14)
-  double h_max = 1.5;      ///< m; points at or above pass over the robot (its height plus the head)
-  int footprint_columns = 64;  ///< view footprint resolution: bearings sampled across the image width
+  double min_range = 0.5;          ///< m; nearer depths are dropped (the Kinect does not measure closer)
+  double max_range = 3.5;          ///< m; the thesis found depths beyond this too inaccurate to keep
+  double h_min = 0.05;             ///< m; points at or below are floor (eq. 3.14)
+  double h_max = 1.5;              ///< m; points at or above pass over the robot (its height plus the head)
+  int footprint_columns = 64;      ///< view footprint resolution: bearings sampled across the image width
   double footprint_margin = 0.05;  ///< m beyond a column's farthest return / nearest obstacle still seen
   /// Largest camera (width x height) a projector is built for: its per-pixel rays and point buffer are
   /// allocated from the camera info, so a bigger one is refused before anything is allocated (2048x2048).

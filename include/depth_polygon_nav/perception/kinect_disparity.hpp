@@ -11,9 +11,9 @@
 namespace depth_polygon_nav {
 
 struct KinectDisparityModel {
-  static constexpr double kK0 = 3.3309495161;   ///< 1/m at disparity 0
-  static constexpr double kK1 = -0.0030711016;  ///< 1/m per disparity unit
-  static constexpr uint16_t kNoReturn = 2047;   ///< the disparity a pixel without a return reports
+  static constexpr double kK0 = 3.3309495161;         ///< 1/m at disparity 0
+  static constexpr double kK1 = -0.0030711016;        ///< 1/m per disparity unit
+  static constexpr uint16_t kNoReturn = 2047;         ///< the disparity a pixel without a return reports
   static constexpr uint16_t kMaxMillimetres = 10000;  ///< farther than this is no return (libfreenect's MM limit)
 };
 

@@ -16,10 +16,10 @@
 namespace depth_polygon_nav {
 
 struct RobotGeometry {
-  double base_height = 0.24;                             ///< T_w^r z (eq. 5.9)
-  Eigen::Vector3d ptu_offset{0.156, 0.0, 1.1};           ///< T_r^ptu (eq. 5.9)
-  Eigen::Vector3d camera_offset{0.0, 0.011, 0.117};      ///< T_ptu^c (eq. 5.9)
-  double epsilon = 2.2 * 3.14159265358979323846 / 180.0; ///< mounting roll correction of the Kinect (rad)
+  double base_height = 0.24;                              ///< T_w^r z (eq. 5.9)
+  Eigen::Vector3d ptu_offset{0.156, 0.0, 1.1};            ///< T_r^ptu (eq. 5.9)
+  Eigen::Vector3d camera_offset{0.0, 0.011, 0.117};       ///< T_ptu^c (eq. 5.9)
+  double epsilon = 2.2 * 3.14159265358979323846 / 180.0;  ///< mounting roll correction of the Kinect (rad)
   /// Actual minus reported tilt (rad): commanded 45 degrees down, the head really looks 53 degrees down.
   double tilt_offset = 8.0 * 3.14159265358979323846 / 180.0;
 

@@ -9,10 +9,10 @@
 namespace depth_polygon_nav {
 
 struct PlannerSettings {
-  double robot_radius = 0.2;   ///< m, the disc the robot is planned as
-  double safety_radius = 0.0;  ///< m, safeguard r' (thesis 4.4.4); <= robot_radius turns it off
-  double time_budget = 1.0;    ///< s per request
-  double path_spacing = 0.05;  ///< m between poses of a sampled path
+  double robot_radius = 0.2;        ///< m, the disc the robot is planned as
+  double safety_radius = 0.0;       ///< m, safeguard r' (thesis 4.4.4); <= robot_radius turns it off
+  double time_budget = 1.0;         ///< s per request
+  double path_spacing = 0.05;       ///< m between poses of a sampled path
   double max_path_length = 1000.0;  ///< m; farther goals are invalid_input (bounds the poses published)
 
   /// Throws ParameterError naming the first field that is out of range.

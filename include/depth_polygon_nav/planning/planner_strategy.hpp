@@ -40,11 +40,11 @@ struct PlanResult {
   PlanStatus status = PlanStatus::kInvalidInput;
   Path path;
   double length = 0.0;
-  double clearance = 0.0;  ///< smallest distance from the path to any polygon (m)
-  std::string message;     ///< why, when status is not ok
+  double clearance = 0.0;               ///< smallest distance from the path to any polygon (m)
+  std::string message;                  ///< why, when status is not ok
   std::map<std::string, double> stats;  ///< planner-specific counters (expanded states, time_ms, ...)
-  std::vector<Circle> circles;    ///< with collect_debug: the grown vertex circles (tangent planner)
-  std::vector<Segment> explored;  ///< with collect_debug: collision-free graph edges that were examined
+  std::vector<Circle> circles;          ///< with collect_debug: the grown vertex circles (tangent planner)
+  std::vector<Segment> explored;        ///< with collect_debug: collision-free graph edges that were examined
 };
 
 class PlannerStrategy : public Strategy {

@@ -124,9 +124,9 @@ class AvoidanceRos {
   AvoidanceState state_ = AvoidanceState::kIdle;
   std::array<Obstacles, kSources> obstacles_;
   std::array<std::unique_ptr<ScanQueue>, 2> scan_queues_;  ///< scan, virtual_scan
-  bool action_mode_ = false;     ///< an action goal was sent once: only paths to the active goal count
-  bool active_ = false;          ///< a goal is being driven to
-  unsigned goal_seq_ = 0;        ///< counts accepted goals, so an outcome is reported for its own goal
+  bool action_mode_ = false;  ///< an action goal was sent once: only paths to the active goal count
+  bool active_ = false;       ///< a goal is being driven to
+  unsigned goal_seq_ = 0;     ///< counts accepted goals, so an outcome is reported for its own goal
   geometry_msgs::PoseStamped goal_;
   bool have_goal_path_ = false;  ///< a path to the active goal arrived
   int plan_failures_ = 0;

@@ -45,5 +45,4 @@ constexpr size_t kMaxFootprintBearings = 65536;
 /// the apex is not finite, a near range is negative or NaN, or a far range is not in [0, kMaxFootprintRange].
 ViewFootprint fromMsg(const ViewFootprintStamped& msg);
 
-
 }  // namespace depth_polygon_nav::ros_conv

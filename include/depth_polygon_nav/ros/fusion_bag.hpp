@@ -45,9 +45,9 @@ struct FusedScan {
 
 struct FusionBagSummary {
   std::string laser_frame;
-  size_t scans = 0, dropped_scans = 0;   ///< dropped: no laser pose at the stamp
+  size_t scans = 0, dropped_scans = 0;         ///< dropped: no laser pose at the stamp
   size_t depth_frames = 0, dropped_depth = 0;  ///< dropped: no camera pose or no camera_info
-  double update_seconds = 0.0;  ///< wall time in the grid updates, fusion and virtual scans together
+  double update_seconds = 0.0;                 ///< wall time in the grid updates, fusion and virtual scans together
 };
 
 /// Reads `path` and feeds `fusion`; on_scan (optional) gets every fused scan in stamp order. Throws

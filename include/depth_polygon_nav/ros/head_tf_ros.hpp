@@ -44,7 +44,7 @@ class HeadTfRos {
   bool running_ = false;
   std::mutex mutex_;  // guards joints_ and the counters
   ros_conv::PanTilt joints_;
-  uint64_t other_joints_ = 0;  ///< joint states of another mechanism on the same topic
+  uint64_t other_joints_ = 0;     ///< joint states of another mechanism on the same topic
   StageDiagnostics diagnostics_;  // after what its state callback reads: its timer stops first
   std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_broadcaster_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;

@@ -9,8 +9,7 @@
 namespace depth_polygon_nav::ros_conv {
 
 /// An ADD marker with an identity pose; scale and colour are the caller's.
-inline visualization_msgs::Marker makeMarker(const std_msgs::Header& header, const std::string& ns, int id,
-                                             int type) {
+inline visualization_msgs::Marker makeMarker(const std_msgs::Header& header, const std::string& ns, int id, int type) {
   visualization_msgs::Marker m;
   m.header = header;
   m.ns = ns;

@@ -44,7 +44,7 @@ class PolygonizerRos {
   void start();  ///< subscribes and advertises, once, after the first accepted parameters
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud);
   void onTimer(const ros::TimerEvent&);
-  void run();  ///< polygonizes the pending cloud, if any
+  void run();                                      ///< polygonizes the pending cloud, if any
   static constexpr double kDefaultMaxRate = 30.0;  ///< Hz: the Kinect's frame rate
 
   ros::NodeHandle nh_, pnh_;
@@ -55,7 +55,7 @@ class PolygonizerRos {
   StrategyLoader<HullStrategy> hull_loader_{"depth_polygon_nav::HullStrategy"};
 
   std::mutex run_mutex_;
-  mutable std::mutex mutex_;  // guards everything below that callbacks touch
+  mutable std::mutex mutex_;                        // guards everything below that callbacks touch
   std::shared_ptr<const Polygonizer> polygonizer_;  ///< a run keeps its copy while a change swaps this one
   PolygonizerParams params_;
   double max_rate_ = kDefaultMaxRate;

@@ -32,8 +32,8 @@ class StageDiagnostics {
   /// The stage's own values, added to every report; called on the timer thread.
   void setState(StateFunction state);
 
-  void received();                  ///< one input message arrived
-  void processed(double ms);        ///< one input finished in `ms` milliseconds
+  void received();            ///< one input message arrived
+  void processed(double ms);  ///< one input finished in `ms` milliseconds
   void droppedTf(const std::string& why);
   void droppedBadInput(const std::string& why);
   /// A parameter the stage cannot run with; the status is ERROR until clearConfigError().
@@ -60,7 +60,7 @@ class StageDiagnostics {
   double expected_rate_ = 0.0;
   double stale_after_ = 5.0;
   Counts counts_;
-  Counts reported_;  // counts at the last report, to tell new drops from old
+  Counts reported_;                 // counts at the last report, to tell new drops from old
   std::deque<ros::Time> arrivals_;  // within the rate window
   ros::Time last_arrival_;
   double last_ms_ = -1.0;

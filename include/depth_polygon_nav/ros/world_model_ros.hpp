@@ -4,8 +4,9 @@
 //               (depth_polygon_nav/ViewFootprintStamped, same stamp), paired exactly; in AWR mode the cloud
 //               alone is integrated. polygons (ObstaclePolygonArray): the latest polygons, kept only for ~save.
 //               tf world_frame -> robot_frame at the cloud's stamp: the centre of the window.
-//               scan (sensor_msgs/LaserScan, FRA, with ~clear_with_scan): the beams' free space up to ~laser_clear_margin before
-//               their hits forgets the stored points there (tf world_frame -> laser frame at the scan's stamp).
+//               scan (sensor_msgs/LaserScan, FRA, with ~clear_with_scan): the beams' free space up to
+//               ~laser_clear_margin before their hits forgets the stored points there (tf world_frame -> laser frame at
+//               the scan's stamp).
 //   publishes   world_points (PointCloud2, world frame, latched), on every change or at ~publish_rate
 //   services    ~clear (std_srvs/Trigger), ~save (SaveWorld), ~load (LoadWorld)
 //   parameters  ~fixed_frame, ~robot_frame, ~tf_timeout (s), ~publish_rate (Hz, 0 = on change),

@@ -9,15 +9,15 @@
 namespace depth_polygon_nav::sim {
 
 struct GroundTruthParams {
-  double h_min = 0.05;  ///< m; solids entirely at or below are floor clutter (matches DepthProjectionParams)
-  double h_max = 1.5;   ///< m; solids entirely at or above pass over the robot
+  double h_min = 0.05;    ///< m; solids entirely at or below are floor clutter (matches DepthProjectionParams)
+  double h_max = 1.5;     ///< m; solids entirely at or above pass over the robot
   int circle_sides = 24;  ///< cylinders become circumscribed regular polygons (never smaller than the solid)
 };
 
 struct Footprint {
-  int object = -1;       ///< index into Scene::objects
-  std::string name;      ///< object name
-  Polygon polygon;       ///< polygon.id = object
+  int object = -1;   ///< index into Scene::objects
+  std::string name;  ///< object name
+  Polygon polygon;   ///< polygon.id = object
   Material material = Material::kNormal;
 };
 

@@ -20,13 +20,13 @@
 namespace depth_polygon_nav::sim {
 
 struct KinectErrorParams {
-  double min_range = 0.5;          ///< m
-  double max_range = 6.0;          ///< m
+  double min_range = 0.5;                 ///< m
+  double max_range = 6.0;                 ///< m
   double k0 = KinectDisparityModel::kK0;  ///< 1/m at disparity 0
   double k1 = KinectDisparityModel::kK1;  ///< 1/m per disparity unit
-  double disparity_sigma = 0.5;    ///< Gaussian noise, disparity units; 0 = quantisation only
-  bool quantize = true;            ///< round to whole disparity units (11-bit)
-  void validate() const;           ///< throws InputError
+  double disparity_sigma = 0.5;           ///< Gaussian noise, disparity units; 0 = quantisation only
+  bool quantize = true;                   ///< round to whole disparity units (11-bit)
+  void validate() const;                  ///< throws InputError
 };
 
 class KinectErrorModel {

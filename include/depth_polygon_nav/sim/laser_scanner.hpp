@@ -13,10 +13,10 @@ struct LaserParams {
   double angle_min = -3.14159265358979323846 / 2;  ///< rad, relative to the laser's x axis
   double angle_max = 3.14159265358979323846 / 2;
   double angle_increment = 0.5 * 3.14159265358979323846 / 180;
-  double range_min = 0.02;  ///< m
-  double range_max = 8.0;   ///< m; farther beams report +inf (REP-117)
+  double range_min = 0.02;    ///< m
+  double range_max = 8.0;     ///< m; farther beams report +inf (REP-117)
   double range_sigma = 0.01;  ///< m, Gaussian
-  void validate() const;    ///< throws InputError
+  void validate() const;      ///< throws InputError
   int beams() const;
 };
 

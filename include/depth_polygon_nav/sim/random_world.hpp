@@ -16,7 +16,7 @@ struct RandomWorldOptions {
   int max_vertices = 10;  ///< per polygon (before collinear/duplicate extras)
   double radius = 0.2;
   double safety_radius = 0.0;
-  bool messy = true;  ///< add touching/overlapping pairs, degenerate obstacles, collinear/duplicate vertices
+  bool messy = true;        ///< add touching/overlapping pairs, degenerate obstacles, collinear/duplicate vertices
   int endpoint_tries = 50;  ///< attempts to draw a free start and goal (they may stay in collision)
 };
 

@@ -23,9 +23,9 @@ DriveMode driveModeFromString(const std::string& s);
 
 struct RobotParams {
   DriveMode drive = DriveMode::kDifferential;
-  double radius = 0.25;         ///< m, the P3-DX footprint as a disc
-  double max_linear = 0.75;     ///< m/s (P3-DX top speed is about 1.2 m/s; indoor limit)
-  double max_angular = 1.75;    ///< rad/s
+  double radius = 0.25;       ///< m, the P3-DX footprint as a disc
+  double max_linear = 0.75;   ///< m/s (P3-DX top speed is about 1.2 m/s; indoor limit)
+  double max_angular = 1.75;  ///< rad/s
   void validate() const;
 };
 
@@ -48,9 +48,9 @@ class RobotModel {
 };
 
 struct PanTiltParams {
-  double max_speed = 1.0;  ///< rad/s per joint (a PTU-D46 turns at about 60 deg/s)
-  double pan_min = -2.775, pan_max = 2.775;   ///< rad
-  double tilt_min = -0.5, tilt_max = 0.8;     ///< rad, reported tilt (positive = looking down)
+  double max_speed = 1.0;                    ///< rad/s per joint (a PTU-D46 turns at about 60 deg/s)
+  double pan_min = -2.775, pan_max = 2.775;  ///< rad
+  double tilt_min = -0.5, tilt_max = 0.8;    ///< rad, reported tilt (positive = looking down)
   void validate() const;
 };
 

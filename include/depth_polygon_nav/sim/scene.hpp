@@ -23,12 +23,12 @@ struct Shape {
   enum class Kind { kBox, kCylinder };
   Kind kind = Kind::kBox;
   Point2 center{0, 0};
-  double yaw = 0.0;                     ///< rad, box only
-  double half_x = 0.0, half_y = 0.0;    ///< box half sizes along its own x and y
-  double radius = 0.0;                  ///< cylinder only
-  double z_min = 0.0, z_max = 0.0;      ///< m above the floor
+  double yaw = 0.0;                   ///< rad, box only
+  double half_x = 0.0, half_y = 0.0;  ///< box half sizes along its own x and y
+  double radius = 0.0;                ///< cylinder only
+  double z_min = 0.0, z_max = 0.0;    ///< m above the floor
   Material material = Material::kNormal;
-  int object = -1;                      ///< index of the owning object in Scene::objects
+  int object = -1;  ///< index of the owning object in Scene::objects
 
   static Shape box(const Point2& center, double size_x, double size_y, double z_min, double z_max, double yaw = 0.0);
   static Shape cylinder(const Point2& center, double radius, double z_min, double z_max);
@@ -55,7 +55,7 @@ struct SceneObject {
   std::string type;       ///< the scene file's type ("table", "chair", ...), for messages and ground truth
   Point2 position{0, 0};  ///< reference point when not moving
   double yaw = 0.0;
-  Shapes parts;           ///< in the object frame; Shape::object is filled in by Scene
+  Shapes parts;  ///< in the object frame; Shape::object is filled in by Scene
   Motion motion;
 
   /// A still object of one part centred on `position` (part centre (0, 0) in the object frame).

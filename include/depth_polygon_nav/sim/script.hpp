@@ -57,6 +57,7 @@ void runScript(const Script& script, Simulator& sim, double t);
 
 namespace depth_polygon_nav::sim {
 /// Every message time of a scripted run: joint states from 0 until one period past the end, poses until two
-/// periods past the last joint state (so every sensor stamp has a pose on both sides), scans over the run, depth frames per segment and snapshots.
+/// periods past the last joint state (so every sensor stamp has a pose on both sides), scans over the run, depth frames
+/// per segment and snapshots.
 SensorSchedule scriptSchedule(const Script& script);
 }  // namespace depth_polygon_nav::sim

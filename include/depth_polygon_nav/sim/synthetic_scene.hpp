@@ -11,7 +11,7 @@
 namespace depth_polygon_nav {
 
 struct SyntheticScene {
-  Points2 points;     ///< sampled outline points [m]
+  Points2 points;      ///< sampled outline points [m]
   Polygons furniture;  ///< true footprints of the furniture (counter-clockwise); walls are not included
 };
 

@@ -24,7 +24,7 @@
 namespace depth_polygon_nav::ros_conv {
 
 struct SimFrames {
-  std::string map = "map";    ///< the scene's frame
+  std::string map = "map";  ///< the scene's frame
   std::string odom = "odom";
   std::string base_footprint = "base_footprint";
   std::string base_link = "base_link";

@@ -33,8 +33,7 @@ const char* toString(WorldUpdateMode mode);
 /// saw nothing. `origin`/`yaw`: the laser in the world frame; `angle_min`, `angle_increment` (> 0 or < 0) as
 /// in sensor_msgs/LaserScan. Throws InputError on a zero increment or non-finite pose.
 ViewFootprint laserFreeSpace(const Point2& origin, double yaw, double angle_min, double angle_increment,
-                             const std::vector<float>& ranges, double range_min, double range_max,
-                             double margin);
+                             const std::vector<float>& ranges, double range_min, double range_max, double margin);
 
 /// Throws InputError naming the problem when the footprint's arrays differ in length, a value is not finite
 /// or the bearings do not increase; footprints from messages and files pass through this.
@@ -116,9 +115,9 @@ class WorldModel {
 
   WorldModelParams params_;
   Points2 points_;
-  std::vector<double> confirmed_;             ///< time points_[i] was last seen
-  std::vector<CellKey> keys_;                  ///< cell of points_[i] (empty when dedup is off)
-  struct CellHash {  // keys pack two int32 cell indices; mix them so neighbours spread over buckets
+  std::vector<double> confirmed_;  ///< time points_[i] was last seen
+  std::vector<CellKey> keys_;      ///< cell of points_[i] (empty when dedup is off)
+  struct CellHash {                // keys pack two int32 cell indices; mix them so neighbours spread over buckets
     size_t operator()(CellKey k) const {
       k ^= k >> 33;
       k *= 0xff51afd7ed558ccdULL;

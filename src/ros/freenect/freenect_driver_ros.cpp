@@ -80,8 +80,8 @@ FreenectDriverRos::FreenectDriverRos(ros::NodeHandle nh, ros::NodeHandle pnh, co
     std::lock_guard<std::mutex> lock(state_mutex_);
     status.add("device", device_state_);
     status.add("connected", connected_.load());
-    status.add("depth", converts_disparity_ ? "11-bit disparity, converted with the Kinect model"
-                                            : "libfreenect millimetres");
+    status.add("depth",
+               converts_disparity_ ? "11-bit disparity, converted with the Kinect model" : "libfreenect millimetres");
     status.add("frames", frames_);
     status.add("reconnects", reconnects_);
   });
@@ -171,8 +171,8 @@ bool FreenectDriverRos::open() {
   auto fail = [this](const std::string& why) {
     {
       std::lock_guard<std::mutex> lock(state_mutex_);
-      if (why != device_state_) ROS_WARN_STREAM(name_ << ": " << why << "; retrying every "
-                                                      << params_.reconnect_interval << " s");
+      if (why != device_state_)
+        ROS_WARN_STREAM(name_ << ": " << why << "; retrying every " << params_.reconnect_interval << " s");
       device_state_ = why;
     }
     close();
