@@ -19,7 +19,7 @@ xvfb-run -a -s "-screen 0 1280x800x24" bash -c "
   launch=\$!
   sleep 9
   rostopic pub -1 /move_base_simple/goal geometry_msgs/PoseStamped \
-    '{header: {frame_id: world}, pose: {position: {x: $gx, y: $gy}, orientation: {w: 1.0}}}' > /dev/null 2>&1 || true
+    '{header: {frame_id: map}, pose: {position: {x: $gx, y: $gy}, orientation: {w: 1.0}}}' > /dev/null 2>&1 || true
   sleep \$(( $seconds - 9 ))
   xwd -root -silent | convert xwd:- png:'$png'
   kill -INT \$launch; wait \$launch || true
