@@ -78,12 +78,8 @@ class AvoidanceLiveParameters(unittest.TestCase):
         self.assertTrue(self.settles_at(before["max_linear"]))
 
     def check_load_error(self, name, parameter):
-        def error():
-            s = self.diagnostics.status(name)
-            return s is not None and s.level == DiagnosticStatus.ERROR
-        self.assertTrue(wait_for(error, 15.0), "no ERROR for %s on /diagnostics: %s" %
-                        (name, self.diagnostics.status(name)))
-        status = self.diagnostics.status(name)
+        status = self.diagnostics.wait_error(name)
+        self.assertIsNotNone(status, "no ERROR for %s on /diagnostics: %s" % (name, self.diagnostics.status(name)))
         self.assertIn(parameter, status.message)
         self.assertIn(parameter, self.diagnostics.values(name).get("parameter error", ""))
 

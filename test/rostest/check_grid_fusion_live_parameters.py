@@ -98,12 +98,9 @@ class GridFusionLiveParameters(unittest.TestCase):
         self.assertTrue(self.sees_wall(LASER_RANGE))
 
     def check_load_error(self, name, parameter):
-        def error():
-            s = self.diagnostics.status(name)
-            return s is not None and s.level == DiagnosticStatus.ERROR
-        self.assertTrue(wait_for(error, 15.0), "no ERROR for %s on /diagnostics: %s" %
-                        (name, self.diagnostics.status(name)))
-        self.assertIn(parameter, self.diagnostics.status(name).message)
+        status = self.diagnostics.wait_error(name)
+        self.assertIsNotNone(status, "no ERROR for %s on /diagnostics: %s" % (name, self.diagnostics.status(name)))
+        self.assertIn(parameter, status.message)
 
     def test_3_bad_value_at_load_is_an_error_naming_it(self):
         self.check_load_error("/bad/grid_fusion", "resolution")

@@ -5,6 +5,7 @@ servers `dynparam list` shows, and a live parameter change that takes effect (or
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 import threading
 import time
@@ -18,18 +19,12 @@ from catkin.find_in_workspaces import find_in_workspaces
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from sensor_msgs.msg import PointCloud2
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from live_parameter_checks import wait_for  # noqa: E402
+
 NODELETS = ["head_tf", "depth_to_points", "world_model", "polygonizer", "planner", "avoidance", "grid_fusion"]
 TUNABLE = ["depth_to_points", "polygonizer", "planner", "avoidance"]
 DYNPARAM = "/usr/lib/dynamic_reconfigure/dynparam"
-
-
-def wait_for(condition, timeout):
-    deadline = time.time() + timeout
-    while time.time() < deadline:
-        if condition():
-            return True
-        time.sleep(0.1)
-    return condition()
 
 
 class PipelineDiagnostics(unittest.TestCase):

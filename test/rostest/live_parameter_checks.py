@@ -4,7 +4,7 @@ import threading
 import time
 
 import rospy
-from diagnostic_msgs.msg import DiagnosticArray
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 
 
 def wait_for(condition, timeout, period=0.02):
@@ -37,3 +37,10 @@ class DiagnosticsWatch:
     def values(self, name):
         s = self.status(name)
         return {kv.key: kv.value for kv in s.values} if s else {}
+
+    def wait_error(self, name, timeout=15.0):
+        """The nodelet's status once it is ERROR (a parameter it cannot run with), None after `timeout`."""
+        def error():
+            s = self.status(name)
+            return s is not None and s.level == DiagnosticStatus.ERROR
+        return self.status(name) if wait_for(error, timeout) else None
