@@ -67,6 +67,9 @@ AvoidanceSupervisor::AvoidanceSupervisor(const SupervisorParams& params) : param
 
 void AvoidanceSupervisor::setPath(const Path& path) {
   if (path.empty()) return;  // no path found: keep the previous one (checked before it is driven)
+  // The goal's position is reached: the planner's replans of it (from where the robot stands) would restart
+  // following on every plan and keep interrupting the turn on the spot.
+  if (state_ == AvoidanceState::kTurning) return;
   if (stoppedForBlocker() && last_time_ - state_since_ < params_.wait_time) {
     held_path_ = path;  // the blocker may walk on: the old path gets wait_time to clear first
     return;

@@ -348,6 +348,24 @@ TEST(AvoidanceSupervisor, TurnsToTheGoalYawAfterArriving) {
   EXPECT_EQ(loop.out.command.linear, 0.0);
 }
 
+TEST(AvoidanceSupervisor, ReplansOfTheReachedGoalDoNotInterruptTheTurn) {
+  // The planner replans on every frame, from wherever the robot stands, to the same goal.
+  SupervisorParams params;
+  params.yaw_goal_tolerance = 0.05;
+  Loop loop(params);
+  loop.sup.setPath(line({0, 0}, {2, 0}));
+  loop.sup.setGoalYaw(M_PI / 2);
+  ASSERT_TRUE(loop.until(AvoidanceState::kTurning));
+  bool done = false;
+  for (int i = 0; i < 400 && !done; ++i) {
+    if ((loop.pose.position - Point2(2, 0)).norm() > 1e-6) loop.sup.setPath(line(loop.pose.position, {2, 0}));
+    loop.step();
+    done = loop.out.state == AvoidanceState::kDone;
+  }
+  ASSERT_TRUE(done) << "stuck at yaw " << loop.pose.yaw;
+  EXPECT_LT(std::abs(std::remainder(loop.pose.yaw - M_PI / 2, 2 * M_PI)), params.yaw_goal_tolerance + 0.02);
+}
+
 TEST(AvoidanceSupervisor, WithoutAGoalYawArrivalIsDone) {
   Loop loop;
   loop.sup.setPath(line({0, 0}, {2, 0}));

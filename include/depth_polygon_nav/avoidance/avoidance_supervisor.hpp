@@ -9,7 +9,8 @@
 //                   v    │
 //                blocked ──stopped──> replanning ──replan_timeout──> failed
 //
-// A new non-empty path replaces the old one in every state; while blocked or replanning it, like the old
+// A new non-empty path replaces the old one in every state but turning (the goal's position is reached then,
+// and the planner's replans of the same goal would interrupt the turn); while blocked or replanning it, like the old
 // one, must stay clear for clear_time before the robot drives it (what stands right in front of the sensor
 // is not seen, so a path that only looks clear is not trusted at once). An empty path (the planner found
 // none) is not a new path: the supervisor keeps the one it has. A path around the blocker that comes within
