@@ -45,6 +45,7 @@
     <arg name="start_manager" value="false"/>
     <!-- With avoidance, goals come through its move_base action, which hands them on. -->
     <arg name="goal_topic" value="$(eval '/move_base/current_goal' if arg('avoidance') else '/move_base_simple/goal')"/>
+    <arg name="clear_goal_topic" value="$(eval '/move_base/goal_ended' if arg('avoidance') else 'clear_goal')"/>
   </include>
   <include if="$(arg avoidance)" file="$(find depth_polygon_nav)/launch/avoidance.launch">
     <arg name="manager" value="$(arg manager)"/>

@@ -111,6 +111,7 @@ void AvoidanceRos::start() {
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
   state_pub_ = pnh_.advertise<std_msgs::String>("state", 1, true);
   goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("move_base/current_goal", 1, true);
+  goal_ended_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("move_base/goal_ended", 1);
   action_goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -187,7 +188,8 @@ void AvoidanceRos::onGoal() {
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (active_) endGoalLocked();  // the robot brakes until the plan to the new goal arrives
+    // The robot brakes until the plan to the new goal arrives; the Planner replaces the old goal by itself.
+    if (active_) supervisor_->cancel();
     action_mode_ = active_ = true;
     ++goal_seq_;
     goal_ = goal;
@@ -209,8 +211,13 @@ void AvoidanceRos::onPreempt() {
 }
 
 void AvoidanceRos::endGoalLocked() {
-  active_ = false;
   supervisor_->cancel();
+  goalEndedLocked();
+}
+
+void AvoidanceRos::goalEndedLocked() {
+  active_ = false;
+  goal_ended_pub_.publish(goal_);
 }
 
 std::optional<PlanarPose> AvoidanceRos::goalInFixedFrame(std::string& why) const {
@@ -339,7 +346,7 @@ void AvoidanceRos::onTimer(const ros::TimerEvent&) {
       outcome.goal = goal_seq_;
       if (state_ == AvoidanceState::kDone && have_goal_path_) {
         outcome.kind = Outcome::kSucceeded;
-        active_ = false;  // the supervisor brakes the last of the turn to a stop in done
+        goalEndedLocked();  // the supervisor brakes the last of the turn to a stop in done
       } else if (state_ == AvoidanceState::kFailed) {
         outcome = Outcome{Outcome::kAborted, "timeout: blocked without a new plan for replan_timeout", goal_seq_};
         endGoalLocked();

@@ -59,6 +59,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::strin
 PlannerRos::~PlannerRos() {
   polygons_sub_.shutdown();
   goal_sub_.shutdown();
+  clear_goal_sub_.shutdown();
   service_.shutdown();
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -107,6 +108,7 @@ void PlannerRos::start() {
   thread_ = std::thread(&PlannerRos::planningLoop, this);
   polygons_sub_ = nh_.subscribe("polygons", 1, &PlannerRos::onPolygons, this);
   goal_sub_ = nh_.subscribe("goal", 1, &PlannerRos::onGoal, this);
+  clear_goal_sub_ = nh_.subscribe("clear_goal", 1, &PlannerRos::onClearGoal, this);
   service_ = pnh_.advertiseService("plan", &PlannerRos::onPlan, this);
 }
 
@@ -142,12 +144,36 @@ void PlannerRos::onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
   }
   std::lock_guard<std::mutex> lock(mutex_);
   goal_ = *msg;
+  ++goal_seq_;
   waiting_since_.reset();  // a new goal starts its own wait for tf
   wait_counted_ = false;
   if (have_polygons_)
     wakeLocked();
   else
     ROS_INFO("%s: goal stored; planning starts when polygons arrive", name_.c_str());
+}
+
+void PlannerRos::onClearGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+  std_msgs::Header header;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // Only the goal that ended: the next one may have come in first on its own topic.
+    const auto same = [&](const geometry_msgs::PoseStamped& g) {
+      return g.header.frame_id == msg->header.frame_id && g.header.stamp == msg->header.stamp &&
+             g.pose.position.x == msg->pose.position.x && g.pose.position.y == msg->pose.position.y;
+    };
+    if (!goal_ || (!msg->header.frame_id.empty() && !same(*goal_))) return;
+    goal_.reset();
+    ++goal_seq_;
+    waiting_since_.reset();
+    wait_counted_ = false;
+    header = header_;
+  }
+  std::lock_guard<std::mutex> publish_lock(publish_mutex_);
+  const std_msgs::Header h = outHeader(header);
+  path_pub_.publish(ros_conv::toNavPath(Path{}, h, 1.0));
+  segments_pub_.publish(ros_conv::toMsg(Path{}, h, 0.0, 0.0));
+  ROS_INFO("%s: goal cleared: no more plans until the next goal", name_.c_str());
 }
 
 void PlannerRos::planningLoop() {
@@ -167,10 +193,12 @@ void PlannerRos::planningLoop() {
 bool PlannerRos::planStoredGoal() {
   Inputs in;
   geometry_msgs::PoseStamped goal;
+  uint64_t seq;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     in = Inputs{polygons_, header_, settings_};
     goal = *goal_;
+    seq = goal_seq_;
   }
   const auto t0 = std::chrono::steady_clock::now();
   bool tf_missing = false;
@@ -185,7 +213,14 @@ bool PlannerRos::planStoredGoal() {
     wait_counted_ = false;
   }
   const double ms = msSince(t0);
-  publish(r, in.header, in.settings.path_spacing);
+  {
+    std::lock_guard<std::mutex> publish_lock(publish_mutex_);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (seq != goal_seq_) return false;  // cleared or replaced meanwhile; a new goal woke the loop again
+    }
+    publish(r, in.header, in.settings.path_spacing);
+  }
   if (!tf_missing) diagnostics_.processed(ms);
   {
     std::lock_guard<std::mutex> lock(mutex_);

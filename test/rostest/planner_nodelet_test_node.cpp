@@ -348,6 +348,44 @@ TEST_F(PlannerNodeletTest, ABadParameterAtLoadIsAnErrorOnDiagnosticsAndTheManage
 
 }  // namespace
 
+TEST_F(PlannerNodeletTest, AClearedGoalIsNoLongerReplanned) {
+  ros::Publisher clear = nh_.advertise<geometry_msgs::PoseStamped>("clear_goal", 1);
+  publishWorld();
+  ros::WallDuration(0.5).sleep();
+  geometry_msgs::PoseStamped goal = pose("odom", 5.0, 0.3);
+  goal.header.stamp = ros::Time::now();
+  goal_pub_.publish(goal);
+  ASSERT_TRUE(waitFor([&] { return !segments_.pieces.empty(); }, 20.0));
+  ASSERT_TRUE(waitFor([&] { return clear.getNumSubscribers() > 0; }, 10.0));
+
+  // Another goal's end (it came first on its own topic) leaves this one planned on new polygons.
+  geometry_msgs::PoseStamped other = goal;
+  other.header.stamp += ros::Duration(1.0);
+  clear.publish(other);
+  ros::WallDuration(0.3).sleep();
+  int before;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    before = segments_count_;
+  }
+  publishWorld();
+  ASSERT_TRUE(waitFor([&] { return segments_count_ > before && !segments_.pieces.empty(); }, 10.0));
+
+  // Its own end: one empty path, then nothing more on new polygons.
+  clear.publish(goal);
+  ASSERT_TRUE(waitFor([&] { return segments_.pieces.empty() && path_.poses.empty(); }, 10.0));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    before = segments_count_;
+  }
+  publishWorld();
+  EXPECT_FALSE(waitFor([&] { return segments_count_ > before; }, 1.5));
+
+  // The next goal plans again.
+  goal_pub_.publish(pose("odom", 5.0, 0.3));
+  EXPECT_TRUE(waitFor([&] { return segments_count_ > before && !segments_.pieces.empty(); }, 10.0));
+}
+
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "planner_nodelet_test");

@@ -8,6 +8,8 @@
 // `move_base/goal`, as move_base does, so both go through the same server. An accepted goal is handed to the
 // Planner as a topic, `move_base/current_goal` (PoseStamped, latched; the Planner's `goal` is remapped to it):
 // the Planner keeps its own thread and replans on every new polygons message, and this class calls nothing.
+// When a goal ends (in any way) it is sent again on `move_base/goal_ended` (the Planner's `clear_goal`), so the
+// Planner stops replanning it.
 // A goal ends
 //   SUCCEEDED  within xy_goal_tolerance of the goal and turned on the spot to its yaw (yaw_goal_tolerance),
 //   ABORTED    no path (or start in collision) in ~max_plan_failures plans in a row before a first path; no new
@@ -110,6 +112,8 @@ class AvoidanceRos {
   std::optional<PlanarPose> goalInFixedFrame(std::string& why) const;
   /// Ends the active goal's driving under the lock: the supervisor forgets the path and brakes.
   void endGoalLocked();
+  /// Marks the goal inactive and tells the Planner (move_base/goal_ended).
+  void goalEndedLocked();
   void publishState(AvoidanceState s);
 
   ros::NodeHandle nh_, pnh_;
@@ -134,7 +138,7 @@ class AvoidanceRos {
   bool moving_ = false;  ///< the last published command was not zero: one zero follows when it is
 
   StageDiagnostics diagnostics_;
-  ros::Publisher cmd_pub_, state_pub_, goal_pub_, action_goal_pub_;
+  ros::Publisher cmd_pub_, state_pub_, goal_pub_, goal_ended_pub_, action_goal_pub_;
   ros::Subscriber path_sub_, status_sub_, points_sub_, scan_sub_, virtual_scan_sub_, simple_goal_sub_;
   ros::Timer timer_;
   std::unique_ptr<Server> server_;

@@ -1,6 +1,9 @@
 // The ROS side of the planner (nodelet depth_polygon_nav/Planner), as a class gtest can construct: keeps the
 // newest polygons and goal and plans from the robot's tf pose to the goal on a thread of its own.
-//   subscribes  polygons (ObstaclePolygonArray), goal (geometry_msgs/PoseStamped, e.g. rviz 2D Nav Goal), tf
+//   subscribes  polygons (ObstaclePolygonArray), goal (geometry_msgs/PoseStamped, e.g. rviz 2D Nav Goal),
+//               clear_goal (geometry_msgs/PoseStamped: the goal that ended; when it is the stored one, or has
+//               no frame, the goal is forgotten, replanning stops and an empty path is published; the
+//               Avoidance nodelet sends each move_base goal here when it ends), tf
 //   publishes   plan (nav_msgs/Path), plan_segments (LineArcPath), planner_markers (MarkerArray; computed only
 //               while someone subscribes), plan_status (diagnostic_msgs/KeyValue, latched: key the PlanStatus name
 //               of the last plan of the stored goal, value its message; the Avoidance nodelet's move_base action
@@ -68,6 +71,7 @@ class PlannerRos {
   void start();  ///< subscribes, advertises and starts the planning thread, once
   void onPolygons(const ObstaclePolygonArray::ConstPtr& msg);
   void onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
+  void onClearGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
   bool onPlan(PlanPath::Request& req, PlanPath::Response& res);
   void wakeLocked();
   void planningLoop();
@@ -93,10 +97,11 @@ class PlannerRos {
   tf2_ros::Buffer tf_buffer_{ros::Duration(30.0)};
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher path_pub_, segments_pub_, markers_pub_, status_pub_;
-  ros::Subscriber polygons_sub_, goal_sub_;
+  ros::Subscriber polygons_sub_, goal_sub_, clear_goal_sub_;
   ros::ServiceServer service_;
 
   std::mutex plan_mutex_;  // guards loader_ and planners_; held while a plan runs
+  std::mutex publish_mutex_;  // a stored goal's plan is published whole, and never after its goal was cleared
   StrategyLoader<PlannerStrategy> loader_{"depth_polygon_nav::PlannerStrategy"};
   std::map<std::string, std::shared_ptr<PlannerStrategy>> planners_;
 
@@ -107,6 +112,7 @@ class PlannerRos {
   std_msgs::Header header_;
   bool have_polygons_ = false;
   std::optional<geometry_msgs::PoseStamped> goal_;
+  uint64_t goal_seq_ = 0;  ///< counts goals set and cleared: a plan of an older one is not published
   bool dirty_ = false, stop_ = false, started_ = false;
   std::optional<std::chrono::steady_clock::time_point> waiting_since_;  ///< the stored goal waits for tf
   bool wait_counted_ = false;
