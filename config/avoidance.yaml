@@ -1,6 +1,6 @@
 # Avoidance nodelet (depth_polygon_nav/Avoidance) defaults; load into the nodelet's private namespace.
 # Live (dynamic_reconfigure, cfg/Avoidance.cfg): the speeds, accelerations, lookahead, check_distance, margin,
-# clear_time, replan_timeout, wait_time, xy_goal_tolerance, yaw_goal_tolerance; e.g. /usr/lib/dynamic_reconfigure/dynparam set /avoidance max_linear 0.2.
+# clear_time, replan_timeout, wait_time, prediction_time, xy_goal_tolerance, yaw_goal_tolerance; e.g. /usr/lib/dynamic_reconfigure/dynparam set /avoidance max_linear 0.2.
 # A bad value here is refused: /diagnostics says ERROR naming it and no cmd_vel is published.
 rate: 10.0                  # Hz of cmd_vel
 expected_rate: 0.0          # Hz of obstacle_points for /diagnostics (0: reported, not judged)
@@ -22,6 +22,7 @@ check_distance: 1.2         # m of path ahead of the robot
 clear_time: 1.0             # s the old path must stay clear before it is driven on
 replan_timeout: 15.0        # s stopped without a plan before the state becomes failed (action: ABORTED, timeout)
 wait_time: 2.0              # s after a stop a path around the blocker is held back: someone walking past clears first
+prediction_time: 3.0        # s ahead people who walk are predicted (where they will be, not where they are); 0: off
 obstacle_timeout: 1.0       # s after which a sensor's points (depth, scan, virtual_scan) no longer block
 # move_base action (server /move_base)
 max_plan_failures: 5        # failed plans in a row before a first path: ABORTED (no path / start in collision)

@@ -3,11 +3,20 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_set>
 
 #include "depth_polygon_nav/common/errors.hpp"
 #include "depth_polygon_nav/polygon/polygon_ops.hpp"  // pointSegmentDistance
 
 namespace depth_polygon_nav {
+
+namespace {
+// s: a control step shorter than this still counts as this long when checking one more step ahead.
+constexpr double kMinStep = 0.1;
+// s: someone about to walk into the standing robot this soon is escaped by driving on (when that meets them
+// later); a conflict further ahead is waited out standing, the prediction of it is too uncertain to act on.
+constexpr double kImminent = 1.5;
+}  // namespace
 
 std::string toString(AvoidanceState s) {
   switch (s) {
@@ -38,7 +47,8 @@ void SupervisorParams::validate() const {
                                     {replan_timeout, "replan_timeout"},
                                     {stopped_speed, "stopped_speed"},
                                     {yaw_goal_tolerance, "yaw_goal_tolerance"},
-                                    {wait_time, "wait_time"}}) {
+                                    {wait_time, "wait_time"},
+                                    {prediction_time, "prediction_time"}}) {
     if (!(value >= 0.0) || !std::isfinite(value))
       throw ParameterError(std::string("avoidance supervisor: ") + name + " must be >= 0, got " +
                            std::to_string(value));
@@ -55,7 +65,8 @@ SupervisorParams SupervisorParams::from(const ParameterSource& src) {
                              {&p.replan_timeout, "replan_timeout"},
                              {&p.stopped_speed, "stopped_speed"},
                              {&p.yaw_goal_tolerance, "yaw_goal_tolerance"},
-                             {&p.wait_time, "wait_time"}})
+                             {&p.wait_time, "wait_time"},
+                             {&p.prediction_time, "prediction_time"}})
     *field = src.get(name, *field);
   p.validate();
   return p;
@@ -91,6 +102,42 @@ void AvoidanceSupervisor::cancel() {
   held_path_.reset();
   goal_yaw_.reset();
   state_ = AvoidanceState::kIdle;
+}
+
+void AvoidanceSupervisor::setObstacles(const Points2& points, const Points2& velocities) {
+  obstacles_.clear();
+  moving_.clear();
+  const bool predict = params_.prediction_time > 0.0 && velocities.size() == points.size();
+  // A walking person gives thousands of depth points: one per cell is enough to predict where they go.
+  constexpr double kCell = 0.05;
+  std::unordered_set<int64_t> cells;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (!predict || velocities[i].isZero() || !isFinite(velocities[i])) {
+      obstacles_.push_back(points[i]);
+      continue;
+    }
+    const double cx = std::floor(points[i].x() / kCell), cy = std::floor(points[i].y() / kCell);
+    if (!(std::abs(cx) < 1e9 && std::abs(cy) < 1e9)) continue;  // not finite or absurdly far: cannot reach us
+    if (cells.insert(static_cast<int64_t>(cx) * 2000000001LL + static_cast<int64_t>(cy)).second)
+      moving_.push_back({points[i], velocities[i]});
+  }
+  for (MovingPoint& m : moving_)
+    m.turn_after = turnDistance(m.position, m.velocity, obstacles_, m.velocity.norm() * params_.prediction_time);
+}
+
+double AvoidanceSupervisor::conflictIf(double drive_time) const {
+  if (moving_.empty() || !follower_.hasPath()) return kNoConflict;
+  return firstConflict(follower_.track(), follower_.progress(), follower_.lastCommand().linear, drive_time,
+                       params_.follower, moving_, params_.robot_radius + params_.margin, params_.prediction_time);
+}
+
+bool AvoidanceSupervisor::walkerAllowsStep(double dt) const {
+  return conflictIf(std::max(dt, kMinStep)) == kNoConflict || conflictIf(params_.prediction_time) == kNoConflict;
+}
+
+bool AvoidanceSupervisor::escapes() const {
+  const double stay = conflictIf(0.0);
+  return stay < kImminent && conflictIf(params_.prediction_time) > stay;
 }
 
 bool AvoidanceSupervisor::pathBlocked() const {
@@ -157,6 +204,14 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
         out.command = follower_.brake(dt);
         break;
       }
+      // Someone walking: go on while a stop after the next step would still keep clear of them; else stop,
+      // unless standing still is what meets them sooner (then drive on out of their way).
+      if (!walkerAllowsStep(dt) && !escapes()) {
+        enter(AvoidanceState::kBlocked, now);
+        clear_since_ = now - params_.clear_time;  // the static points were clear: only the walker has to pass
+        out.command = follower_.brake(dt);
+        break;
+      }
       out.command = cmd;
       break;
     }
@@ -192,11 +247,13 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
         out.request_replan = true;
       }
       // A blockage that went away (a person walked past) or a new path around it: drive after clear_time.
+      // Someone walking: drive as soon as one more step is safe, or at once when they would walk into the
+      // standing robot and driving on gets it out of their way.
       if (pathBlocked()) {
         clear_since_ = -1.0;
       } else {
         if (clear_since_ < 0.0) clear_since_ = now;
-        if (now - clear_since_ >= params_.clear_time) {
+        if ((walkerAllowsStep(dt) && now - clear_since_ >= params_.clear_time) || escapes()) {
           held_path_.reset();  // the old path cleared first: resume it
           enter(AvoidanceState::kFollowing, now);
           break;

@@ -57,6 +57,7 @@ AvoidanceRos::AvoidanceRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
   Live::seed(pnh_, "clear_time", defaults.clear_time);
   Live::seed(pnh_, "replan_timeout", defaults.replan_timeout);
   Live::seed(pnh_, "wait_time", defaults.wait_time);
+  Live::seed(pnh_, "prediction_time", defaults.prediction_time);
   Live::seed(pnh_, "xy_goal_tolerance", pnh_.param("goal_tolerance", defaults.follower.goal_tolerance));
   Live::seed(pnh_, "yaw_goal_tolerance", defaults.yaw_goal_tolerance);
   diagnostics_.setState([this](diagnostic_updater::DiagnosticStatusWrapper& status) {
@@ -122,7 +123,7 @@ void AvoidanceRos::start() {
     for (const Source s : {kScan, kVirtualScan}) {
       const auto ready = [this, s](const sensor_msgs::LaserScan::ConstPtr& scan,
                                    const geometry_msgs::TransformStamped& t) {
-        obstacles_[s] = Obstacles{scanPoints(*scan, t), scan->header.stamp};  // called under the lock
+        storeObstacles(s, scanPoints(*scan, t), scan->header.stamp);  // called under the lock
       };
       scan_queues_[s - kScan] =
           std::make_unique<ScanQueue>(tf_buffer_, fixed_frame_, kScanQueue, kScanTfTimeout, ready, dropped);
@@ -276,7 +277,12 @@ void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
     return;
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  obstacles_[kDepth] = Obstacles{std::move(points), msg->header.stamp};
+  storeObstacles(kDepth, std::move(points), msg->header.stamp);
+}
+
+void AvoidanceRos::storeObstacles(Source source, Points2 points, const ros::Time& stamp) {
+  Points2 velocities = trackers_[source].update(points, stamp.toSec());
+  obstacles_[source] = Obstacles{std::move(points), std::move(velocities), stamp};
 }
 
 void AvoidanceRos::onScan(Source source, const sensor_msgs::LaserScan::ConstPtr& msg) {
@@ -322,10 +328,13 @@ void AvoidanceRos::onTimer(const ros::TimerEvent&) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     for (auto& q : scan_queues_) q->process();  // transforms that came after the scan
-    Points2 points;
+    Points2 points, velocities;
     for (const Obstacles& o : obstacles_)
-      if ((now - o.stamp).toSec() <= obstacle_timeout_) points.insert(points.end(), o.points.begin(), o.points.end());
-    supervisor_->setObstacles(points);
+      if ((now - o.stamp).toSec() <= obstacle_timeout_) {
+        points.insert(points.end(), o.points.begin(), o.points.end());
+        velocities.insert(velocities.end(), o.velocities.begin(), o.velocities.end());
+      }
+    supervisor_->setObstacles(points, velocities);
 
     if (active_) {
       std::string why;

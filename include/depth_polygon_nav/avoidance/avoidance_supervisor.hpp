@@ -16,12 +16,21 @@
 // none) is not a new path: the supervisor keeps the one it has. A path around the blocker that comes within
 // wait_time of the stop is held back: a person who walks on clears the old path first and the robot resumes it
 // (table 4.2); only a blocker still there after wait_time is driven around.
+//
+// People who walk: obstacle points that come with a velocity (ObstacleTracker) are not checked where they are
+// but where they will be (motion_prediction.hpp), for prediction_time seconds. The robot drives on while, after
+// one more step, braking or driving on would still keep clear of them; otherwise it stops (blocked, as above)
+// unless they would
+// soon walk into the standing robot and driving on meets them later: then it drives on out of their way, also
+// from a standstill. A stop for someone
+// walking ends as soon as one more step is safe again.
 #pragma once
 
 #include <optional>
 #include <string>
 
 #include "depth_polygon_nav/common/parameters.hpp"
+#include "depth_polygon_nav/avoidance/motion_prediction.hpp"
 #include "depth_polygon_nav/avoidance/path_follower.hpp"
 
 namespace depth_polygon_nav {
@@ -39,6 +48,7 @@ struct SupervisorParams {
   double stopped_speed = 0.02;      ///< m/s (and rad/s) below which the robot counts as stopped
   double yaw_goal_tolerance = 0.1;  ///< rad off the goal's yaw that counts as turned (with a goal yaw)
   double wait_time = 0.0;           ///< s after a stop during which a path around the blocker is held back
+  double prediction_time = 3.0;     ///< s moving obstacles are predicted ahead; 0: they block where they are
   /// Throws ParameterError naming the field for negative or non-finite values (the follower's too).
   void validate() const;
   /// Settings by name (the fields' names; the follower's too, e.g. "lookahead"), defaults for missing ones;
@@ -58,8 +68,9 @@ class AvoidanceSupervisor {
 
   /// A path from the planner (in the pose's frame). Empty: the planner found none (see the header comment).
   void setPath(const Path& path);
-  /// The latest obstacle points the sensor sees (world frame); replaces the previous set.
-  void setObstacles(const Points2& points) { obstacles_ = points; }
+  /// The latest obstacle points the sensors see (world frame) and the velocity of each (m/s; empty: all static);
+  /// replaces the previous set.
+  void setObstacles(const Points2& points, const Points2& velocities = {});
   /// New settings from the next update on; the path, the state and its timers are kept (live tuning).
   /// Throws ParameterError and keeps the old ones when `params` is invalid.
   void setParams(const SupervisorParams& params);
@@ -74,17 +85,25 @@ class AvoidanceSupervisor {
 
   AvoidanceState state() const { return state_; }
   const PathFollower& follower() const { return follower_; }
-  /// True when an obstacle point lies within robot_radius + margin of the path between the robot's progress
-  /// and check_distance further on.
+  /// True when a static obstacle point lies within robot_radius + margin of the path between the robot's
+  /// progress and check_distance further on.
   bool pathBlocked() const;
+  /// The first conflict with a moving obstacle (s from now) if the robot drives on for `drive_time` s and then
+  /// brakes; kNoConflict without one (or without moving obstacles, or with prediction_time 0).
+  double conflictIf(double drive_time) const;
 
  private:
   bool stoppedForBlocker() const;  ///< blocked or replanning
+  /// After one more step of `dt` the robot can still keep clear of everyone walking: by braking or by driving on.
+  bool walkerAllowsStep(double dt) const;
+  /// Someone would soon walk into the standing robot, and driving on meets them later (or not at all).
+  bool escapes() const;
   void enter(AvoidanceState s, double now);
 
   SupervisorParams params_;
   PathFollower follower_;
-  Points2 obstacles_;
+  Points2 obstacles_;     ///< static points
+  MovingPoints moving_;  ///< one per 5 cm cell
   AvoidanceState state_ = AvoidanceState::kIdle;
   bool new_path_ = false;
   std::optional<Path> held_path_;  ///< a path that came within wait_time of the stop

@@ -62,6 +62,7 @@
 #include "depth_polygon_nav/AvoidanceConfig.h"
 #include "depth_polygon_nav/LineArcPath.h"
 #include "depth_polygon_nav/avoidance/avoidance_supervisor.hpp"
+#include "depth_polygon_nav/avoidance/obstacle_tracker.hpp"
 #include "depth_polygon_nav/ros/live_parameters.hpp"
 #include "depth_polygon_nav/ros/stage_diagnostics.hpp"
 #include "depth_polygon_nav/ros/tf_wait_queue.hpp"
@@ -82,12 +83,16 @@ class AvoidanceRos {
 
  private:
   using Server = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>;
-  /// One sensor's obstacle points in the fixed frame and when they were seen.
+  /// One sensor's obstacle points in the fixed frame, their velocities (its ObstacleTracker) and when they
+  /// were seen.
   struct Obstacles {
     Points2 points;
+    Points2 velocities;
     ros::Time stamp;
   };
   enum Source { kDepth, kScan, kVirtualScan, kSources };
+  /// Stores a sensor's points with their velocities; called under the lock.
+  void storeObstacles(Source source, Points2 points, const ros::Time& stamp);
   using ScanQueue = ros_conv::TfWaitQueue<sensor_msgs::LaserScan::ConstPtr>;
   /// How the current goal ends, decided under the lock and reported to the action server after it.
   struct Outcome {
@@ -127,6 +132,7 @@ class AvoidanceRos {
   std::unique_ptr<AvoidanceSupervisor> supervisor_;
   AvoidanceState state_ = AvoidanceState::kIdle;
   std::array<Obstacles, kSources> obstacles_;
+  std::array<ObstacleTracker, kSources> trackers_;  ///< one per sensor: each sees people differently
   std::array<std::unique_ptr<ScanQueue>, 2> scan_queues_;  ///< scan, virtual_scan
   bool action_mode_ = false;  ///< an action goal was sent once: only paths to the active goal count
   bool active_ = false;       ///< a goal is being driven to

@@ -1,0 +1,48 @@
+// Which obstacle points move, and how fast: the points of one sensor, frame after frame, are grouped into
+// objects (occupied cells of a grid joined with their 8 neighbours), objects of a person's size are matched to
+// the nearest object of the frames before, and each one's velocity is the least-squares line through its
+// centroids over the last `history` seconds. Bigger objects (walls, furniture rows) and slow ones are static:
+// a wall's centroid moves as the robot sees more of it, a person's does not stop moving for that.
+#pragma once
+
+#include <deque>
+#include <vector>
+
+#include "depth_polygon_nav/common/geometry.hpp"
+#include "depth_polygon_nav/common/parameters.hpp"
+
+namespace depth_polygon_nav {
+
+struct TrackerParams {
+  double cell_size = 0.1;        ///< m; points in touching cells are one object
+  double max_object_size = 1.0;  ///< m, bounding-box diagonal; bigger objects are static
+  double max_speed = 2.5;        ///< m/s an object may move between frames and still be the same one
+  double min_speed = 0.3;        ///< m/s; slower objects count as static
+  double history = 0.5;          ///< s of centroids fitted for the velocity
+  /// Throws ParameterError naming the field for a non-positive or non-finite value.
+  void validate() const;
+};
+
+class ObstacleTracker {
+ public:
+  explicit ObstacleTracker(const TrackerParams& params = {});
+
+  /// The velocity (m/s, world frame) of every point of `points`, seen at `time` (s, increasing); zero for
+  /// points of static objects. A time earlier than the last one (a replayed bag) starts the tracks afresh.
+  Points2 update(const Points2& points, double time);
+  void reset() { tracks_.clear(); }
+  size_t tracks() const { return tracks_.size(); }
+
+ private:
+  struct Track {
+    std::deque<std::pair<double, Point2>> centroids;  ///< (time, centroid), oldest first
+    Point2 velocity = Point2::Zero();
+  };
+  Point2 fitVelocity(const Track& t) const;
+
+  TrackerParams params_;
+  std::vector<Track> tracks_;
+  double last_time_ = -1.0;
+};
+
+}  // namespace depth_polygon_nav

@@ -1,0 +1,60 @@
+#include "depth_polygon_nav/avoidance/motion_prediction.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace depth_polygon_nav {
+
+namespace {
+constexpr double kTimeStep = 0.05;  // s between the predicted positions compared
+// Someone walking changes speed and heading: the predicted position is trusted less the further ahead it lies.
+constexpr double kGrowth = 0.1;  // m of extra clearance per second ahead
+// People turn around at about arm's length from a wall: their centre ~0.5 m from it, so the side of them that
+// is seen (facing the robot, ~0.2 m behind their centre) ~0.75 m; what lies beside their line within their
+// shoulder width stops them too. Turning early is the cautious guess: they are predicted back sooner.
+constexpr double kTurnBefore = 0.75;  // m between the point seen of them and the obstacle when they turn
+constexpr double kShoulder = 0.3;    // m either side of their line
+}  // namespace
+
+Point2 predictedPosition(const MovingPoint& m, double t) {
+  const double speed = m.velocity.norm();
+  const double walked = speed * t;
+  if (!(walked > m.turn_after)) return m.position + t * m.velocity;
+  return m.position + (2.0 * m.turn_after - walked) / speed * m.velocity;
+}
+
+double turnDistance(const Point2& position, const Point2& velocity, const Points2& obstacles, double reach) {
+  const double speed = velocity.norm();
+  if (!(speed > 0.0)) return std::numeric_limits<double>::infinity();
+  const Point2 u = velocity / speed;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Point2& q : obstacles) {
+    const Point2 d = q - position;
+    const double ahead = d.dot(u);
+    if (ahead <= 0.0 || ahead >= nearest || ahead > reach) continue;
+    if (std::abs(u.x() * d.y() - u.y() * d.x()) < kShoulder) nearest = ahead;
+  }
+  return std::max(0.0, nearest - kTurnBefore);
+}
+
+double firstConflict(const SampledPath& track, double s0, double v0, double drive_time, const FollowerParams& limits,
+                     const MovingPoints& moving, double clearance, double horizon) {
+  if (moving.empty() || track.empty() || !(horizon > 0.0)) return kNoConflict;
+  const double a = limits.max_linear_accel;
+  double s = s0, v = std::max(0.0, v0);
+  const int steps = static_cast<int>(std::ceil(horizon / kTimeStep));
+  for (int k = 0; k <= steps; ++k) {
+    const double t = k * kTimeStep;
+    const Point2 robot = track.at(s);
+    const double reach = clearance + kGrowth * t;
+    for (const MovingPoint& m : moving)
+      if ((predictedPosition(m, t) - robot).squaredNorm() < reach * reach) return t;
+    // The speed over the next step: on towards max_linear while driving, down to zero after.
+    const double v_next = t < drive_time ? std::min(limits.max_linear, v + a * kTimeStep) : std::max(0.0, v - a * kTimeStep);
+    s = std::min(track.length(), s + 0.5 * (v + v_next) * kTimeStep);
+    v = v_next;
+  }
+  return kNoConflict;
+}
+
+}  // namespace depth_polygon_nav

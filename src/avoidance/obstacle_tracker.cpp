@@ -1,0 +1,152 @@
+#include "depth_polygon_nav/avoidance/obstacle_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <unordered_map>
+
+#include "depth_polygon_nav/common/errors.hpp"
+
+namespace depth_polygon_nav {
+
+namespace {
+// Cells beyond this many from the origin do not fit the packed key; such points are left static.
+constexpr int64_t kMaxCell = 1 << 30;
+
+int64_t key(int64_t i, int64_t j) { return (i + kMaxCell) << 32 | (j + kMaxCell); }
+
+struct Object {
+  Point2 sum = Point2::Zero();
+  Point2 lo = Point2::Constant(std::numeric_limits<double>::infinity());
+  Point2 hi = -Point2::Constant(std::numeric_limits<double>::infinity());
+  size_t count = 0;
+  Point2 centroid() const { return sum / static_cast<double>(count); }
+  double size() const { return (hi - lo).norm(); }
+};
+
+size_t findRoot(std::vector<size_t>& parent, size_t i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+}  // namespace
+
+void TrackerParams::validate() const {
+  for (const auto& [value, name] : {std::pair{cell_size, "cell_size"},
+                                    {max_object_size, "max_object_size"},
+                                    {max_speed, "max_speed"},
+                                    {min_speed, "min_speed"},
+                                    {history, "history"}})
+    if (!(value > 0.0) || !std::isfinite(value))
+      throw ParameterError(std::string("obstacle tracker: ") + name + " must be > 0, got " + std::to_string(value));
+}
+
+ObstacleTracker::ObstacleTracker(const TrackerParams& params) : params_(params) { params_.validate(); }
+
+Point2 ObstacleTracker::fitVelocity(const Track& t) const {
+  const auto& c = t.centroids;
+  if (c.size() < 3 || c.back().first - c.front().first < 0.5 * params_.history) return Point2::Zero();
+  double mt = 0.0;
+  Point2 mp = Point2::Zero();
+  for (const auto& [time, p] : c) {
+    mt += time;
+    mp += p;
+  }
+  mt /= static_cast<double>(c.size());
+  mp /= static_cast<double>(c.size());
+  double stt = 0.0;
+  Point2 stp = Point2::Zero();
+  for (const auto& [time, p] : c) {
+    stt += (time - mt) * (time - mt);
+    stp += (time - mt) * (p - mp);
+  }
+  const Point2 v = stp / stt;
+  return v.norm() >= params_.min_speed ? v : Point2::Zero();
+}
+
+Points2 ObstacleTracker::update(const Points2& points, double time) {
+  Points2 velocity(points.size(), Point2::Zero());
+  if (!std::isfinite(time)) return velocity;
+  if (time < last_time_) tracks_.clear();
+  const double dt = last_time_ < 0.0 ? 0.0 : time - last_time_;
+  last_time_ = time;
+
+  // Objects: connected components of the occupied cells.
+  std::unordered_map<int64_t, size_t> cell_of;  // cell key -> cell index
+  std::vector<size_t> point_cell(points.size(), std::numeric_limits<size_t>::max());
+  std::vector<std::pair<int64_t, int64_t>> cells;
+  for (size_t k = 0; k < points.size(); ++k) {
+    const Point2& p = points[k];
+    if (!isFinite(p)) continue;
+    const double ci = std::floor(p.x() / params_.cell_size), cj = std::floor(p.y() / params_.cell_size);
+    if (std::abs(ci) >= kMaxCell || std::abs(cj) >= kMaxCell) continue;
+    const auto [it, added] = cell_of.try_emplace(key(static_cast<int64_t>(ci), static_cast<int64_t>(cj)), cells.size());
+    if (added) cells.emplace_back(static_cast<int64_t>(ci), static_cast<int64_t>(cj));
+    point_cell[k] = it->second;
+  }
+  std::vector<size_t> parent(cells.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (size_t c = 0; c < cells.size(); ++c)
+    for (int di = -1; di <= 1; ++di)
+      for (int dj = -1; dj <= 1; ++dj) {
+        const auto it = cell_of.find(key(cells[c].first + di, cells[c].second + dj));
+        if (it != cell_of.end()) parent[findRoot(parent, it->second)] = findRoot(parent, c);
+      }
+  std::unordered_map<size_t, size_t> object_of_root;
+  std::vector<Object> objects;
+  std::vector<size_t> point_object(points.size(), std::numeric_limits<size_t>::max());
+  for (size_t k = 0; k < points.size(); ++k) {
+    if (point_cell[k] == std::numeric_limits<size_t>::max()) continue;
+    const auto [it, added] = object_of_root.try_emplace(findRoot(parent, point_cell[k]), objects.size());
+    if (added) objects.emplace_back();
+    Object& o = objects[it->second];
+    o.sum += points[k];
+    o.lo = o.lo.cwiseMin(points[k]);
+    o.hi = o.hi.cwiseMax(points[k]);
+    ++o.count;
+    point_object[k] = it->second;
+  }
+
+  // Person-sized objects continue the nearest track that could have moved there, nearest pairs first.
+  struct Pair {
+    double distance;
+    size_t object, track;
+  };
+  std::vector<Pair> pairs;
+  const double gate = params_.max_speed * dt + params_.cell_size * 2.0;
+  for (size_t o = 0; o < objects.size(); ++o) {
+    if (objects[o].size() > params_.max_object_size) continue;
+    for (size_t t = 0; t < tracks_.size(); ++t) {
+      const auto& last = tracks_[t].centroids.back();
+      const Point2 predicted = last.second + tracks_[t].velocity * (time - last.first);
+      const double d = (objects[o].centroid() - predicted).norm();
+      if (d <= gate) pairs.push_back({d, o, t});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.distance < b.distance; });
+  std::vector<long> track_of_object(objects.size(), -1);
+  std::vector<bool> track_taken(tracks_.size(), false);
+  for (const Pair& p : pairs) {
+    if (track_of_object[p.object] >= 0 || track_taken[p.track]) continue;
+    track_of_object[p.object] = static_cast<long>(p.track);
+    track_taken[p.track] = true;
+  }
+  std::vector<Track> next;
+  Points2 object_velocity(objects.size(), Point2::Zero());
+  for (size_t o = 0; o < objects.size(); ++o) {
+    if (objects[o].size() > params_.max_object_size) continue;
+    Track t = track_of_object[o] >= 0 ? std::move(tracks_[static_cast<size_t>(track_of_object[o])]) : Track{};
+    t.centroids.emplace_back(time, objects[o].centroid());
+    while (t.centroids.size() > 1 && time - t.centroids.front().first > params_.history) t.centroids.pop_front();
+    t.velocity = fitVelocity(t);
+    object_velocity[o] = t.velocity;
+    next.push_back(std::move(t));
+  }
+  tracks_ = std::move(next);  // a track not seen in this frame ends: the gate above assumes one frame's motion
+  for (size_t k = 0; k < points.size(); ++k)
+    if (point_object[k] != std::numeric_limits<size_t>::max()) velocity[k] = object_velocity[point_object[k]];
+  return velocity;
+}
+
+}  // namespace depth_polygon_nav

@@ -1,0 +1,180 @@
+// People who walk: the obstacle tracker's velocities, the predicted conflicts, and the supervisor driving across
+// a person's way in every phase of their walk without being walked into.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "depth_polygon_nav/avoidance/avoidance_supervisor.hpp"
+#include "depth_polygon_nav/avoidance/motion_prediction.hpp"
+#include "depth_polygon_nav/avoidance/obstacle_tracker.hpp"
+
+using namespace depth_polygon_nav;
+
+namespace {
+
+constexpr double kPersonRadius = 0.22;
+
+/// The half of a person's outline that faces `viewer`, as a laser sees it (2 cm noise).
+Points2 personPoints(const Point2& center, const Point2& viewer, std::mt19937& rng) {
+  std::normal_distribution<double> noise(0.0, 0.01);
+  const Point2 toward = (viewer - center).normalized();
+  const double a0 = std::atan2(toward.y(), toward.x());
+  Points2 out;
+  for (int i = -10; i <= 10; ++i) {
+    const double a = a0 + i * (M_PI / 2) / 10;
+    out.push_back(center + (kPersonRadius + noise(rng)) * Point2(std::cos(a), std::sin(a)));
+  }
+  return out;
+}
+
+Points2 wallPoints(const Point2& a, const Point2& b, std::mt19937& rng) {
+  std::normal_distribution<double> noise(0.0, 0.01);
+  Points2 out;
+  const int n = static_cast<int>((b - a).norm() / 0.03);
+  for (int i = 0; i <= n; ++i) out.push_back(a + (b - a) * i / n + Point2(noise(rng), noise(rng)));
+  return out;
+}
+
+/// Back and forth between y = -2 and y = 2 at x = 2.5, 0.9 m/s; `phase` s into the walk.
+Point2 walker(double t, double phase) {
+  const double period = 8.0 / 0.9;
+  const double u = std::fmod(t + phase, period) * 0.9;  // m walked in this period
+  return {2.5, u < 4.0 ? 2.0 - u : -2.0 + (u - 4.0)};
+}
+
+void drive(PlanarPose& p, const VelocityCommand& c, double dt) {
+  if (std::abs(c.angular) < 1e-9) {
+    p.position += c.linear * dt * Point2(std::cos(p.yaw), std::sin(p.yaw));
+  } else {
+    const double r = c.linear / c.angular, y1 = p.yaw + c.angular * dt;
+    p.position += r * Point2(std::sin(y1) - std::sin(p.yaw), std::cos(p.yaw) - std::cos(y1));
+    p.yaw = y1;
+  }
+}
+
+}  // namespace
+
+TEST(ObstacleTracker, AWalkingPersonGetsItsVelocityAndWallsAndBoxesStayStatic) {
+  std::mt19937 rng(1);
+  ObstacleTracker tracker;
+  const Point2 viewer(0, 0);
+  Points2 velocity;
+  size_t person_points = 0;
+  for (int k = 0; k <= 30; ++k) {  // one second at 30 Hz
+    const double t = k / 30.0;
+    Points2 pts = personPoints({2.5, 2.0 - 0.9 * t}, viewer, rng);
+    person_points = pts.size();
+    for (const auto& p : wallPoints({4, -3}, {4, 3}, rng)) pts.push_back(p);
+    for (const auto& p : personPoints({1.5, -1.0}, viewer, rng)) pts.push_back(p);  // someone standing
+    velocity = tracker.update(pts, 100.0 + t);
+  }
+  for (size_t i = 0; i < person_points; ++i) {
+    EXPECT_NEAR(velocity[i].x(), 0.0, 0.1);
+    EXPECT_NEAR(velocity[i].y(), -0.9, 0.1);
+  }
+  for (size_t i = person_points; i < velocity.size(); ++i) EXPECT_TRUE(velocity[i].isZero()) << i;
+}
+
+TEST(ObstacleTracker, ABigObjectIsStaticEvenWhenItMovesAndTimeGoingBackStartsAfresh) {
+  std::mt19937 rng(2);
+  ObstacleTracker tracker;
+  Points2 v;
+  for (int k = 0; k <= 30; ++k) v = tracker.update(wallPoints({3, -1 + 0.03 * k}, {3, 1 + 0.03 * k}, rng), k / 30.0);
+  for (const auto& p : v) EXPECT_TRUE(p.isZero());
+
+  for (int k = 0; k <= 30; ++k) v = tracker.update(personPoints({2, 0.03 * k}, {0, 0}, rng), 10 + k / 30.0);
+  ASSERT_GT(v.front().norm(), 0.5);
+  v = tracker.update(personPoints({2, 0.9}, {0, 0}, rng), 5.0);  // a replayed bag
+  EXPECT_TRUE(v.front().isZero());
+  EXPECT_EQ(tracker.tracks(), 1u);
+  EXPECT_THROW(ObstacleTracker(TrackerParams{0.1, 1.0, 2.5, 0.3, 0.0}), ParameterError);
+  // Points that cannot be placed are static, and nothing is grouped from them.
+  v = tracker.update({Point2(std::nan(""), 0), Point2(1e300, 0)}, 6.0);
+  EXPECT_TRUE(v[0].isZero() && v[1].isZero());
+}
+
+TEST(MotionPrediction, ConflictsOnlyWhereTheRobotAndTheWalkerMeet) {
+  Path path;
+  path.addSegment({0, 0}, {5, 0});
+  const SampledPath track(path, 0.02);
+  FollowerParams limits;
+  limits.max_linear = 0.4;
+  limits.max_linear_accel = 1.0;
+  // Someone 1.5 m to the side of x = 1.2, walking at the path at 0.9 m/s: there in 1.67 s, when the robot
+  // driving on at 0.4 m/s is there too.
+  const MovingPoints coming{{Point2(1.2, 1.5), Point2(0, -0.9)}};
+  const double drive_on = firstConflict(track, 0.5, 0.4, 3.0, limits, coming, 0.3, 3.0);
+  EXPECT_GT(drive_on, 1.0);
+  EXPECT_LT(drive_on, 1.8);
+  // Braking now, the robot stands 0.58 m short of their line: they pass in front.
+  EXPECT_EQ(firstConflict(track, 0.5, 0.4, 0.0, limits, coming, 0.3, 3.0), kNoConflict);
+  // Walking away: no conflict whatever the robot does; a walker beyond the horizon neither.
+  const MovingPoints going{{Point2(1.2, 0.5), Point2(0, 0.9)}};
+  EXPECT_EQ(firstConflict(track, 0.5, 0.4, 3.0, limits, going, 0.3, 3.0), kNoConflict);
+  EXPECT_EQ(firstConflict(track, 0.5, 0.4, 3.0, limits, coming, 0.3, 1.0), kNoConflict);
+  // Standing in their way: they arrive in about (1.5 - 0.22 - 0.3) / 0.9 s.
+  const MovingPoints at_robot{{Point2(0.5, 1.5), Point2(0, -0.9)}};
+  EXPECT_NEAR(firstConflict(track, 0.5, 0.0, 0.0, limits, at_robot, 0.3, 3.0), 1.2 / 0.9, 0.15);
+  EXPECT_EQ(firstConflict(track, 0.5, 0.4, 3.0, limits, {}, 0.3, 3.0), kNoConflict);
+}
+
+namespace {
+
+struct Crossing {
+  bool reached = false;
+  double closest = 1e9;  ///< m between the robot's and the walker's centres
+};
+
+/// The robot (radius 0.25) drives (0,0) -> (5,0) through a hall 5 m wide while the walker crosses; the laser's
+/// points go through the tracker into the supervisor, as in the Avoidance nodelet.
+Crossing cross(double phase, double prediction_time) {
+  std::mt19937 rng(static_cast<unsigned>(phase * 100));
+  SupervisorParams params;
+  params.follower.max_linear = 0.4;
+  params.follower.max_linear_accel = 1.0;
+  params.margin = 0.05;
+  params.check_distance = 1.2;
+  params.clear_time = 1.0;
+  params.prediction_time = prediction_time;
+  AvoidanceSupervisor sup(params);
+  ObstacleTracker tracker;
+  Path path;
+  path.addSegment({0, 0}, {5, 0});
+  sup.setPath(path);
+  PlanarPose pose;
+  Crossing c;
+  const double dt = 0.1;  // control at 10 Hz, the laser at 10 Hz
+  for (double t = 0; t < 60.0; t += dt) {
+    const Point2 person = walker(t, phase);
+    c.closest = std::min(c.closest, (person - pose.position).norm());
+    Points2 seen = personPoints(person, pose.position, rng);
+    for (const double y : {-2.5, 2.5})  // the hall's side walls, where the walker turns
+      for (const auto& p : wallPoints({pose.position.x() - 1.0, y}, {pose.position.x() + 3.0, y}, rng)) seen.push_back(p);
+    const Points2 vel = tracker.update(seen, t);
+    sup.setObstacles(seen, vel);
+    const SupervisorOutput out = sup.update(pose, t);
+    if (out.state == AvoidanceState::kDone) {
+      c.reached = true;
+      break;
+    }
+    drive(pose, out.command, dt);
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST(AvoidanceSupervisor, CrossesAWalkersWayInEveryPhaseWithoutBeingWalkedInto) {
+  const double contact = 0.25 + kPersonRadius;
+  int touched_without_prediction = 0;
+  for (int k = 0; k < 16; ++k) {
+    const double phase = k * (8.0 / 0.9) / 16;
+    const Crossing c = cross(phase, 3.0);
+    EXPECT_TRUE(c.reached) << "phase " << phase;
+    EXPECT_GT(c.closest, contact) << "phase " << phase;
+    touched_without_prediction += cross(phase, 0.0).closest <= contact;
+  }
+  // Where people are only seen where they are, the robot stops in their way and is walked into.
+  EXPECT_GT(touched_without_prediction, 0);
+}
