@@ -8,6 +8,7 @@ world_model:
   max_points: 200000     # beyond it the points farthest from the robot are dropped
   decay_time: 0.3        # s a stored point in sensed free space (Kinect view, laser beams) survives unconfirmed
   clear_with_scan: false # true: the laser's beams forget stored points; it passes under tables the Kinect sees
+  ignore_moving: true    # people seen walking are not stored (no trail, no detour); the avoidance predicts them
   laser_clear_margin: 0.05  # m short of a laser hit where its beam stops freeing space
   # fixed_frame: the launch files\' fixed_frame arg (default odom, REP-105)
   robot_frame: base_footprint

@@ -247,13 +247,15 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
         out.request_replan = true;
       }
       // A blockage that went away (a person walked past) or a new path around it: drive after clear_time.
-      // Someone walking: drive as soon as one more step is safe, or at once when they would walk into the
-      // standing robot and driving on gets it out of their way.
+      // Someone walking: drive as soon as driving on keeps clear of them, or at once when they would walk into
+      // the standing robot and driving on gets it out of their way.
       if (pathBlocked()) {
         clear_since_ = -1.0;
       } else {
         if (clear_since_ < 0.0) clear_since_ = now;
-        if ((walkerAllowsStep(dt) && now - clear_since_ >= params_.clear_time) || escapes()) {
+        // From a standstill only a way through counts: edging forward while they pass closes in on their lane.
+        const bool walkers_let_through = conflictIf(params_.prediction_time) == kNoConflict;
+        if ((walkers_let_through && now - clear_since_ >= params_.clear_time) || escapes()) {
           held_path_.reset();  // the old path cleared first: resume it
           enter(AvoidanceState::kFollowing, now);
           break;

@@ -67,6 +67,7 @@ Point2 ObstacleTracker::fitVelocity(const Track& t) const {
 
 Points2 ObstacleTracker::update(const Points2& points, double time) {
   Points2 velocity(points.size(), Point2::Zero());
+  settled_.assign(points.size(), false);
   if (!std::isfinite(time)) return velocity;
   if (time < last_time_) tracks_.clear();
   const double dt = last_time_ < 0.0 ? 0.0 : time - last_time_;
@@ -134,18 +135,23 @@ Points2 ObstacleTracker::update(const Points2& points, double time) {
   }
   std::vector<Track> next;
   Points2 object_velocity(objects.size(), Point2::Zero());
+  std::vector<bool> object_settled(objects.size(), true);
   for (size_t o = 0; o < objects.size(); ++o) {
     if (objects[o].size() > params_.max_object_size) continue;
-    Track t = track_of_object[o] >= 0 ? std::move(tracks_[static_cast<size_t>(track_of_object[o])]) : Track{};
+    Track t = track_of_object[o] >= 0 ? std::move(tracks_[static_cast<size_t>(track_of_object[o])]) : Track{{}, {}, time};
     t.centroids.emplace_back(time, objects[o].centroid());
     while (t.centroids.size() > 1 && time - t.centroids.front().first > params_.history) t.centroids.pop_front();
     t.velocity = fitVelocity(t);
     object_velocity[o] = t.velocity;
+    object_settled[o] = t.velocity.isZero() && time - t.first_seen >= params_.history;
     next.push_back(std::move(t));
   }
   tracks_ = std::move(next);  // a track not seen in this frame ends: the gate above assumes one frame's motion
   for (size_t k = 0; k < points.size(); ++k)
-    if (point_object[k] != std::numeric_limits<size_t>::max()) velocity[k] = object_velocity[point_object[k]];
+    if (point_object[k] != std::numeric_limits<size_t>::max()) {
+      velocity[k] = object_velocity[point_object[k]];
+      settled_[k] = object_settled[point_object[k]];
+    }
   return velocity;
 }
 

@@ -349,7 +349,13 @@ void AvoidanceRos::onTimer(const ros::TimerEvent&) {
       if (out.request_replan)
         ROS_INFO("%s: path blocked at (%.2f, %.2f): stopped, waiting for the planner's next plan", name_.c_str(),
                  pose->position.x(), pose->position.y());
-      if (out.state != state_) publishState(out.state);
+      if (out.state != state_) {
+        publishState(out.state);
+        ROS_DEBUG("%s: at (%.2f, %.2f): static obstacle on the path %d; walker conflict in %.2f s braking, %.2f s "
+                  "driving on",
+                  name_.c_str(), pose->position.x(), pose->position.y(), supervisor_->pathBlocked(),
+                  supervisor_->conflictIf(0.0), supervisor_->conflictIf(supervisor_->params().prediction_time));
+      }
     }
     if (active_) {
       outcome.goal = goal_seq_;

@@ -19,6 +19,7 @@ WorldModelRos::WorldModelRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   queue_size_ = std::max(1, pnh_.param("queue_size", 10));
   pnh_.param("laser_clear_margin", laser_clear_margin_, 0.05);
   pnh_.param("clear_with_scan", clear_with_scan_, false);
+  pnh_.param("ignore_moving", ignore_moving_, true);
 
   const WorldModelParams defaults;
   using Live = LiveParameters<WorldModelConfig>;
@@ -183,7 +184,15 @@ void WorldModelRos::queue(const Cloud& cloud, const ViewFootprint& footprint) {
 void WorldModelRos::integrate(const Frame& frame) {
   const auto t0 = std::chrono::steady_clock::now();
   const Point2 robot = robot_->at(frame.stamp);  // tf knows it now, or the last known position
-  const WorldUpdateStats s = model_->update(frame.points, frame.footprint, robot, frame.stamp.toSec());
+  Points2 points;
+  if (ignore_moving_) {
+    tracker_.update(frame.points, frame.stamp.toSec());
+    points.reserve(frame.points.size());
+    for (size_t i = 0; i < frame.points.size(); ++i)
+      if (tracker_.settled()[i]) points.push_back(frame.points[i]);
+  }
+  const WorldUpdateStats s =
+      model_->update(ignore_moving_ ? points : frame.points, frame.footprint, robot, frame.stamp.toSec());
   last_stamp_ = frame.stamp;
   last_update_ = ros::WallTime::now();
   ROS_DEBUG("%s: frame %.3f: %zu in, %zu added, %zu dedup, %zu removed in view, %zu left window, total %zu",

@@ -74,6 +74,15 @@ TEST(ObstacleTracker, AWalkingPersonGetsItsVelocityAndWallsAndBoxesStayStatic) {
     EXPECT_NEAR(velocity[i].y(), -0.9, 0.1);
   }
   for (size_t i = person_points; i < velocity.size(); ++i) EXPECT_TRUE(velocity[i].isZero()) << i;
+  // Only the wall and the one standing (tracked for a second) are known to stand still.
+  for (size_t i = 0; i < velocity.size(); ++i) EXPECT_EQ(tracker.settled()[i], i >= person_points) << i;
+  // Someone just appeared: not yet settled, though not yet seen moving either; the wall is settled at once.
+  ObstacleTracker fresh;
+  Points2 pts = personPoints({1.0, 1.0}, viewer, rng);
+  const size_t n = pts.size();
+  for (const auto& p : wallPoints({4, -3}, {4, 3}, rng)) pts.push_back(p);
+  fresh.update(pts, 0.0);
+  for (size_t i = 0; i < pts.size(); ++i) EXPECT_EQ(fresh.settled()[i], i >= n) << i;
 }
 
 TEST(ObstacleTracker, ABigObjectIsStaticEvenWhenItMovesAndTimeGoingBackStartsAfresh) {

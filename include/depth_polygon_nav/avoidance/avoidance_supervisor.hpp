@@ -23,7 +23,8 @@
 // unless they would
 // soon walk into the standing robot and driving on meets them later: then it drives on out of their way, also
 // from a standstill. A stop for someone
-// walking ends as soon as one more step is safe again.
+// walking ends as soon as driving on keeps clear of them (not merely one more step: edging forward while they
+// pass would close in on their way).
 #pragma once
 
 #include <optional>

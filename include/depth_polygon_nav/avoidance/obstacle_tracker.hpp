@@ -30,6 +30,10 @@ class ObstacleTracker {
   /// The velocity (m/s, world frame) of every point of `points`, seen at `time` (s, increasing); zero for
   /// points of static objects. A time earlier than the last one (a replayed bag) starts the tracks afresh.
   Points2 update(const Points2& points, double time);
+  /// For each point of the last update: is it known to stand still? Points of big objects are; those of a
+  /// person-sized object once it has been tracked for `history` seconds without moving. A map that stores only
+  /// these keeps no trace of someone who walks by, not even of the frames before their speed was known.
+  const std::vector<bool>& settled() const { return settled_; }
   void reset() { tracks_.clear(); }
   size_t tracks() const { return tracks_.size(); }
 
@@ -37,12 +41,14 @@ class ObstacleTracker {
   struct Track {
     std::deque<std::pair<double, Point2>> centroids;  ///< (time, centroid), oldest first
     Point2 velocity = Point2::Zero();
+    double first_seen = 0.0;
   };
   Point2 fitVelocity(const Track& t) const;
 
   TrackerParams params_;
   std::vector<Track> tracks_;
   double last_time_ = -1.0;
+  std::vector<bool> settled_;
 };
 
 }  // namespace depth_polygon_nav

@@ -11,7 +11,10 @@
 //   services    ~clear (std_srvs/Trigger), ~save (SaveWorld), ~load (LoadWorld)
 //   parameters  ~fixed_frame, ~robot_frame, ~tf_timeout (s), ~publish_rate (Hz, 0 = on change),
 //               ~queue_size, ~expected_rate (Hz, diagnostics), ~laser_clear_margin (m, default 0.05),
-//               ~clear_with_scan (default false: a laser passes under tables and chairs the Kinect sees);
+//               ~clear_with_scan (default false: a laser passes under tables and chairs the Kinect sees),
+//               ~ignore_moving (default true: only points the ObstacleTracker knows to stand still are stored,
+//               so a person leaves no trail and the planner no detour around where they were; a new small
+//               object joins the map after the tracker's history; the Avoidance nodelet predicts walkers);
 //               live (cfg/WorldModel.cfg): ~mode (FRA/AWR), ~resolution, ~window_radius, ~max_points,
 //               ~decay_time (s a stored point in sensed free space survives unconfirmed)
 // A frame waits in a queue (not in a manager thread) until tf knows the robot at its stamp; one still unknown
@@ -42,6 +45,7 @@
 #include "depth_polygon_nav/ros/robot_position.hpp"
 #include "depth_polygon_nav/ros/stage_diagnostics.hpp"
 #include "depth_polygon_nav/ros/tf_wait_queue.hpp"
+#include "depth_polygon_nav/avoidance/obstacle_tracker.hpp"
 #include "depth_polygon_nav/world/world_model.hpp"
 
 namespace depth_polygon_nav {
@@ -92,6 +96,8 @@ class WorldModelRos {
   double tf_timeout_ = 0.05, publish_rate_ = 0.0, laser_clear_margin_ = 0.05;
   int queue_size_ = 10;
   bool clear_with_scan_ = false;
+  bool ignore_moving_ = true;
+  ObstacleTracker tracker_;  ///< which frame points walk (ignore_moving)
 
   mutable std::mutex mutex_;  // guards everything below that callbacks touch
   std::unique_ptr<WorldModel> model_;
