@@ -140,8 +140,10 @@ bool AvoidanceSupervisor::escapes() const {
   return stay < kImminent && conflictIf(params_.prediction_time) > stay;
 }
 
-bool AvoidanceSupervisor::pathBlocked() const {
-  if (!follower_.hasPath() || obstacles_.empty()) return false;
+bool AvoidanceSupervisor::pathBlocked() const { return pathBlockedBy(obstacles_); }
+
+bool AvoidanceSupervisor::pathBlockedBy(const Points2& obstacles) const {
+  if (!follower_.hasPath() || obstacles.empty()) return false;
   const double s0 = follower_.progress();
   const Points2 ahead = follower_.track().slice(s0, s0 + params_.check_distance);
   const double r = params_.robot_radius + params_.margin;
@@ -153,7 +155,7 @@ bool AvoidanceSupervisor::pathBlocked() const {
   }
   lo.array() -= r;
   hi.array() += r;
-  for (const auto& q : obstacles_) {
+  for (const auto& q : obstacles) {
     if (!isFinite(q) || (q.array() < lo.array()).any() || (q.array() > hi.array()).any()) continue;
     for (size_t i = 0; i + 1 < ahead.size(); ++i)  // slice() gives at least two points
       if (pointSegmentDistance(q, ahead[i], ahead[i + 1]) < r) return true;

@@ -276,8 +276,14 @@ void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
     ROS_WARN_THROTTLE(5.0, "%s: ignoring obstacle points: %s", name_.c_str(), e.what());
     return;
   }
-  std::lock_guard<std::mutex> lock(mutex_);
-  storeObstacles(kDepth, std::move(points), msg->header.stamp);
+  bool react;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // A frame that puts something on the path is decided on at once, not at the next control tick.
+    react = state_ == AvoidanceState::kFollowing && supervisor_->pathBlockedBy(points);
+    storeObstacles(kDepth, std::move(points), msg->header.stamp);
+  }
+  if (react) controlStep();
 }
 
 void AvoidanceRos::storeObstacles(Source source, Points2 points, const ros::Time& stamp) {
@@ -317,7 +323,10 @@ std::optional<PlanarPose> AvoidanceRos::robotPose() {
   return std::nullopt;
 }
 
-void AvoidanceRos::onTimer(const ros::TimerEvent&) {
+void AvoidanceRos::onTimer(const ros::TimerEvent&) { controlStep(); }
+
+void AvoidanceRos::controlStep() {
+  std::lock_guard<std::mutex> step_lock(step_mutex_);  // the timer's and a frame's step, one after the other
   const auto t0 = std::chrono::steady_clock::now();
   const std::optional<PlanarPose> pose = robotPose();
   const ros::Time now = ros::Time::now();

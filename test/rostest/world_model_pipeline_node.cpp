@@ -357,6 +357,46 @@ TEST_F(Pipeline, AMovingObstacleLeavesNoTrail) {
   EXPECT_DOUBLE_EQ(reconfigure("/world_model", "decay_time", 0.0), 0.0);
 }
 
+TEST_F(Pipeline, WhatWalksIsNotStoredWhatStandsIsOnceTheTrackerKnows) {
+  ros::Publisher cloud = nh_.advertise<sensor_msgs::PointCloud2>("tracking/obstacle_points", 10);
+  ros::Publisher footprint = nh_.advertise<ViewFootprintStamped>("tracking/view_footprint", 10);
+  sensor_msgs::PointCloud2 latest;
+  ros::Subscriber sub = nh_.subscribe<sensor_msgs::PointCloud2>(
+      "tracking/world_points", 10, [&](const sensor_msgs::PointCloud2::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(mutex_);
+        latest = *m;
+      });
+  ASSERT_TRUE(waitFor([&] { return cloud.getNumSubscribers() > 0 && footprint.getNumSubscribers() > 0; }));
+  // 30 Hz frames; the view ends at 3 m, so nothing of the walk is hidden.
+  auto frame = [&](const Points2& points) {
+    std_msgs::Header h;
+    h.stamp = ros::Time::now();
+    h.frame_id = "odom";
+    ViewFootprint f = frontView();
+    std::fill(f.far.begin(), f.far.end(), 3.0);
+    footprint.publish(ros_conv::toMsg(f, h));
+    cloud.publish(ros_conv::toCloud(points, h));
+    ros::WallDuration(1.0 / 30).sleep();
+    return h.stamp;
+  };
+  auto storedAt = [&](const ros::Time& t) {
+    return waitFor([&] { return latest.header.stamp == t; });
+  };
+  // A person-sized box walks across at 0.9 m/s for 1.2 s: nothing of it is stored, not even its first frames.
+  ros::Time t;
+  Box walker{1.5, -0.6};
+  for (int k = 0; k < 36; ++k) {
+    walker = Box{1.5, -0.6 + 0.03 * k};
+    t = frame(walker.points());
+  }
+  ASSERT_TRUE(storedAt(t));
+  EXPECT_EQ(ros_conv::fromCloud(latest).size(), 0u) << "a walking box left points in the map";
+  // It stops: after the tracker's history (0.5 s) it is stored, and stays.
+  for (int k = 0; k < 30; ++k) t = frame(walker.points());
+  ASSERT_TRUE(storedAt(t));
+  EXPECT_EQ(countIn(ros_conv::fromCloud(latest), walker), walker.points().size());
+}
+
 TEST_F(Pipeline, BadInputKeepsTheWorldAndTheNodeRunning) {
   std_srvs::Trigger clear;
   ASSERT_TRUE(ros::service::call("/world_model/clear", clear));

@@ -112,6 +112,9 @@ class AvoidanceRos {
   void onGoal();
   void onPreempt();
   void onTimer(const ros::TimerEvent&);
+  /// One control step: obstacles, supervisor, cmd_vel, the goal's outcome. On the timer, and at once for a
+  /// depth frame that puts something on the path.
+  void controlStep();
   std::optional<PlanarPose> robotPose();
   /// The active goal in the fixed frame at the newest transform; nullopt (and why) when tf cannot place it.
   std::optional<PlanarPose> goalInFixedFrame(std::string& why) const;
@@ -128,6 +131,7 @@ class AvoidanceRos {
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
 
+  std::mutex step_mutex_;     // serialises controlStep (timer and depth frames)
   mutable std::mutex mutex_;  // guards everything below up to the publishers
   std::unique_ptr<AvoidanceSupervisor> supervisor_;
   AvoidanceState state_ = AvoidanceState::kIdle;
