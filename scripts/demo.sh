@@ -4,6 +4,9 @@
 #   2. the thesis's room, simulated: the 180-degree start-up sweep (6 frames) -> world model (AWR and FRA)
 #      -> polygons (convex and concave hulls, scored against the true footprints) -> a path to the door
 #   3. the same bag replayed through the nodelets on simulated time, rviz running under Xvfb (screenshot)
+#   4. driving: the live simulator through the move_base action to a goal behind the chairs (top-down picture of
+#      the polygons, the planned lines and arcs with their safeguard circles, and the trajectory driven), then
+#      the running pipeline's latency per stage
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 out="$(mkdir -p "${1:-demo_out}" && cd "${1:-demo_out}" && pwd)"
@@ -53,3 +56,15 @@ echo "   picture: $out/plan.png"
 
 echo "== 3. replay through the nodelets (one manager), rviz under Xvfb"
 "$here/scripts/rviz_snapshot.sh" "$out/thesis_sweep.bag" "$out/rviz.png" && echo "   rviz screenshot: $out/rviz.png"
+
+echo "== 4. driving the live simulator through the move_base action to a goal behind the chairs"
+drive_status=0
+$py "$here/scripts/demo_drive.py" --out "$out" --goal 3.5,0.9,1.5708 || drive_status=$?
+$plot --polygons "$out/drive_polygons.json" --path "$out/drive_first_plan.json" --safeguards \
+  --trajectory "$out/drive.json" --out "$out/drive.png" \
+  --title "thesis room, live: polygons, the first plan (its safeguard circles dotted), trajectory driven to the goal (arrow)"
+echo "   $(field "$out/drive.json" '"%s (%s) after %.1f s, %.2f m driven, ended at (%.2f, %.2f, %.2f rad), %d collisions, %d plans" % (d["result"], d["text"], d["seconds"], d.get("driven_m", 0), *d.get("end", [0, 0, 0]), d["collisions"], d["plans"])')"
+echo "   picture: $out/drive.png"
+echo "   the running pipeline's latency (live simulator, Kinect at 30 Hz, manager on one core):"
+$py "$here/scripts/measure_latency.py" --duration 10 --out "$out/latency.json" | sed 's/^/   /'
+exit $drive_status

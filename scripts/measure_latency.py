@@ -11,18 +11,14 @@ and p95 per stage and writes them as JSON (--out)."""
 import argparse
 import json
 import os
-import socket
 import statistics
 import subprocess
 import sys
 import threading
 import time
 
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))  # private_ros beside this file
+from private_ros import PrivateLaunch  # noqa: E402
 
 
 def percentile(values, q):
@@ -66,15 +62,9 @@ def main():
     ap.add_argument("--out", default="", help="JSON file for the figures")
     args = ap.parse_args()
 
-    env = dict(os.environ)
-    env["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % free_port()
-    os.environ.update(env)
     here = os.path.dirname(os.path.abspath(os.path.realpath(__file__)))
     launch_file = os.path.join(os.path.dirname(here), "bench", "latency.launch")
-    # roslaunch starts the private master itself; everything it starts inherits the pinning.
-    cmd = ["roslaunch", "-p", env["ROS_MASTER_URI"].rsplit(":", 1)[1], launch_file]
-    launch = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    try:
+    with PrivateLaunch(launch_file, node_name="measure_latency"):
         import rospy
         from geometry_msgs.msg import PoseStamped
         from nav_msgs.msg import Path
@@ -82,18 +72,6 @@ def main():
 
         from depth_polygon_nav.msg import ObstaclePolygonArray
 
-        deadline = time.time() + 20
-        while True:
-            try:
-                import rosgraph
-                if rosgraph.Master("/measure_latency").is_online():
-                    break
-            except Exception:
-                pass
-            if time.time() > deadline:
-                sys.exit("no ROS master came up")
-            time.sleep(0.2)
-        rospy.init_node("measure_latency", disable_signals=True)
         if args.cores:
             pin(args.cores, args.sensor_cores)
 
@@ -171,13 +149,6 @@ def main():
             with open(args.out, "w") as f:
                 json.dump(result, f, indent=2)
         return 0 if all(samples["frame stamp -> " + k] for k in ("obstacle_points", "polygons")) else 1
-    finally:
-        if launch.poll() is None:
-            launch.send_signal(2)  # SIGINT: roslaunch stops its nodes and the master
-            try:
-                launch.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                launch.kill()
 
 
 if __name__ == "__main__":

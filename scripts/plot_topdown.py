@@ -2,7 +2,10 @@
 """Top-down picture of what dpn wrote: obstacle points, the view footprint, polygons and a path.
 
 usage: plot_topdown.py --out FILE.png [--points points.json] [--polygons polygons.json]
-                       [--path path.json] [--title TEXT]
+                       [--path path.json] [--first-path path.json] [--safeguards]
+                       [--trajectory drive.json] [--title TEXT]
+--safeguards draws the whole circle of every arc of the path (the safeguard circles around polygon vertices
+the planner's arcs follow); --trajectory the poses demo_drive.py recorded, and its goal.
 """
 import argparse
 import json
@@ -39,6 +42,9 @@ def main():
     ap.add_argument("--points")
     ap.add_argument("--polygons")
     ap.add_argument("--path")
+    ap.add_argument("--first-path", help="an earlier plan, drawn dashed")
+    ap.add_argument("--safeguards", action="store_true")
+    ap.add_argument("--trajectory")
     ap.add_argument("--title", default="")
     a = ap.parse_args()
 
@@ -62,14 +68,30 @@ def main():
             px, py = zip(*(v + v[:1]))
             ax.fill(px, py, alpha=0.25, color="tab:red", label="polygons" if i == 0 else None)
             ax.plot(px, py, color="tab:red", lw=1)
-    if a.path:
-        path = load(a.path, "path")
-        for i, piece in enumerate(path.get("segments", [])):
+    for file, style, label in ((a.first_path, dict(color="gray", lw=1.0, ls="--"), "first plan"),
+                               (a.path, dict(color="black", lw=1.5), "path" if not a.first_path else "last plan")):
+        if not file:
+            continue
+        for i, piece in enumerate(load(file, "path").get("segments", [])):
             if piece["type"] == "line":
                 xs, ys = zip(piece["from"], piece["to"])
             else:
                 xs, ys = zip(*arc_points(piece))
-            ax.plot(xs, ys, color="black", lw=1.5, label="path" if i == 0 else None)
+                if a.safeguards:
+                    ax.add_patch(plt.Circle(piece["center"], piece["radius"], fill=False, color=style["color"],
+                                            lw=0.6, ls=":"))
+            ax.plot(xs, ys, label=label if i == 0 else None, **style)
+    if a.trajectory:
+        drive = load(a.trajectory, "trajectory")
+        traj = drive.get("trajectory", [])
+        if traj:
+            ax.plot([p[0] for p in traj], [p[1] for p in traj], color="tab:orange", lw=2, alpha=0.8,
+                    label="driven (%s)" % drive.get("result", "?"))
+        if "goal" in drive:
+            gx, gy, gyaw = drive["goal"]
+            ax.annotate("", xy=(gx + 0.3 * math.cos(gyaw), gy + 0.3 * math.sin(gyaw)), xytext=(gx, gy),
+                        arrowprops=dict(arrowstyle="->", color="tab:green", lw=2))
+            ax.plot([gx], [gy], "o", color="tab:green", ms=4)
     ax.set_aspect("equal")
     ax.set_xlabel("x [m] (world)")
     ax.set_ylabel("y [m] (world)")
