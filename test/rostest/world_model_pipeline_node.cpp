@@ -367,34 +367,33 @@ TEST_F(Pipeline, WhatWalksIsNotStoredWhatStandsIsOnceTheTrackerKnows) {
         latest = *m;
       });
   ASSERT_TRUE(waitFor([&] { return cloud.getNumSubscribers() > 0 && footprint.getNumSubscribers() > 0; }));
-  // 30 Hz frames; the view ends at 3 m, so nothing of the walk is hidden.
+  // 30 Hz frames whose view ends at 0.5 m: nothing at 1.5 m is ever seen free, so only not storing it keeps
+  // the walk out of the map.
   auto frame = [&](const Points2& points) {
     std_msgs::Header h;
     h.stamp = ros::Time::now();
     h.frame_id = "odom";
     ViewFootprint f = frontView();
-    std::fill(f.far.begin(), f.far.end(), 3.0);
+    std::fill(f.far.begin(), f.far.end(), 0.5);
     footprint.publish(ros_conv::toMsg(f, h));
     cloud.publish(ros_conv::toCloud(points, h));
     ros::WallDuration(1.0 / 30).sleep();
-    return h.stamp;
   };
-  auto storedAt = [&](const ros::Time& t) {
-    return waitFor([&] { return latest.header.stamp == t; });
-  };
-  // A person-sized box walks across at 0.9 m/s for 1.2 s: nothing of it is stored, not even its first frames.
-  ros::Time t;
+  // A person-sized box walks across at 0.9 m/s for 1.2 s, then stands for a second.
   Box walker{1.5, -0.6};
   for (int k = 0; k < 36; ++k) {
     walker = Box{1.5, -0.6 + 0.03 * k};
-    t = frame(walker.points());
+    frame(walker.points());
   }
-  ASSERT_TRUE(storedAt(t));
-  EXPECT_EQ(ros_conv::fromCloud(latest).size(), 0u) << "a walking box left points in the map";
-  // It stops: after the tracker's history (0.5 s) it is stored, and stays.
-  for (int k = 0; k < 30; ++k) t = frame(walker.points());
-  ASSERT_TRUE(storedAt(t));
-  EXPECT_EQ(countIn(ros_conv::fromCloud(latest), walker), walker.points().size());
+  for (int k = 0; k < 30; ++k) frame(walker.points());
+  ASSERT_TRUE(waitFor([&] { return countIn(ros_conv::fromCloud(latest), walker) == walker.points().size(); }))
+      << "the standing box was not stored";
+  waitFor([] { return false; }, 0.3);  // the last frames are in
+  // Where it stands is stored, once the tracker knew it stands (0.5 s); nothing of the walk, not even its
+  // first frames, before its speed was known.
+  const Points2 w = ros_conv::fromCloud(latest);
+  EXPECT_EQ(countIn(w, walker), walker.points().size());
+  EXPECT_EQ(w.size(), walker.points().size()) << "the walk left " << w.size() - countIn(w, walker) << " points";
 }
 
 TEST_F(Pipeline, BadInputKeepsTheWorldAndTheNodeRunning) {
