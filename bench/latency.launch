@@ -18,4 +18,7 @@
   <include file="$(find depth_polygon_nav)/launch/pipeline.launch">
     <arg name="diagnostics" value="false"/>
   </include>
+  <!-- The people crossing are stored, so the world, the polygons and the plan change with every frame: the
+       cost measured is a full update per frame (on a robot they are left to the avoidance loop). -->
+  <param name="world_model/ignore_moving" value="false"/>
 </launch>
