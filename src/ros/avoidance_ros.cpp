@@ -57,6 +57,7 @@ AvoidanceRos::AvoidanceRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
   Live::seed(pnh_, "clear_time", defaults.clear_time);
   Live::seed(pnh_, "replan_timeout", defaults.replan_timeout);
   Live::seed(pnh_, "wait_time", defaults.wait_time);
+  Live::seed(pnh_, "prediction_time", defaults.prediction_time);
   Live::seed(pnh_, "xy_goal_tolerance", pnh_.param("goal_tolerance", defaults.follower.goal_tolerance));
   Live::seed(pnh_, "yaw_goal_tolerance", defaults.yaw_goal_tolerance);
   diagnostics_.setState([this](diagnostic_updater::DiagnosticStatusWrapper& status) {
@@ -111,6 +112,7 @@ void AvoidanceRos::start() {
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
   state_pub_ = pnh_.advertise<std_msgs::String>("state", 1, true);
   goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("move_base/current_goal", 1, true);
+  goal_ended_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("move_base/goal_ended", 1);
   action_goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -121,7 +123,7 @@ void AvoidanceRos::start() {
     for (const Source s : {kScan, kVirtualScan}) {
       const auto ready = [this, s](const sensor_msgs::LaserScan::ConstPtr& scan,
                                    const geometry_msgs::TransformStamped& t) {
-        obstacles_[s] = Obstacles{scanPoints(*scan, t), scan->header.stamp};  // called under the lock
+        storeObstacles(s, scanPoints(*scan, t), scan->header.stamp);  // called under the lock
       };
       scan_queues_[s - kScan] =
           std::make_unique<ScanQueue>(tf_buffer_, fixed_frame_, kScanQueue, kScanTfTimeout, ready, dropped);
@@ -187,7 +189,8 @@ void AvoidanceRos::onGoal() {
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (active_) endGoalLocked();  // the robot brakes until the plan to the new goal arrives
+    // The robot brakes until the plan to the new goal arrives; the Planner replaces the old goal by itself.
+    if (active_) supervisor_->cancel();
     action_mode_ = active_ = true;
     ++goal_seq_;
     goal_ = goal;
@@ -209,8 +212,13 @@ void AvoidanceRos::onPreempt() {
 }
 
 void AvoidanceRos::endGoalLocked() {
-  active_ = false;
   supervisor_->cancel();
+  goalEndedLocked();
+}
+
+void AvoidanceRos::goalEndedLocked() {
+  active_ = false;
+  goal_ended_pub_.publish(goal_);
 }
 
 std::optional<PlanarPose> AvoidanceRos::goalInFixedFrame(std::string& why) const {
@@ -268,8 +276,19 @@ void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
     ROS_WARN_THROTTLE(5.0, "%s: ignoring obstacle points: %s", name_.c_str(), e.what());
     return;
   }
-  std::lock_guard<std::mutex> lock(mutex_);
-  obstacles_[kDepth] = Obstacles{std::move(points), msg->header.stamp};
+  bool react;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // A frame that puts something on the path is decided on at once, not at the next control tick.
+    react = state_ == AvoidanceState::kFollowing && supervisor_->pathBlockedBy(points);
+    storeObstacles(kDepth, std::move(points), msg->header.stamp);
+  }
+  if (react) controlStep();
+}
+
+void AvoidanceRos::storeObstacles(Source source, Points2 points, const ros::Time& stamp) {
+  Points2 velocities = trackers_[source].update(points, stamp.toSec());
+  obstacles_[source] = Obstacles{std::move(points), std::move(velocities), stamp};
 }
 
 void AvoidanceRos::onScan(Source source, const sensor_msgs::LaserScan::ConstPtr& msg) {
@@ -304,7 +323,10 @@ std::optional<PlanarPose> AvoidanceRos::robotPose() {
   return std::nullopt;
 }
 
-void AvoidanceRos::onTimer(const ros::TimerEvent&) {
+void AvoidanceRos::onTimer(const ros::TimerEvent&) { controlStep(); }
+
+void AvoidanceRos::controlStep() {
+  std::lock_guard<std::mutex> step_lock(step_mutex_);  // the timer's and a frame's step, one after the other
   const auto t0 = std::chrono::steady_clock::now();
   const std::optional<PlanarPose> pose = robotPose();
   const ros::Time now = ros::Time::now();
@@ -315,10 +337,13 @@ void AvoidanceRos::onTimer(const ros::TimerEvent&) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     for (auto& q : scan_queues_) q->process();  // transforms that came after the scan
-    Points2 points;
+    Points2 points, velocities;
     for (const Obstacles& o : obstacles_)
-      if ((now - o.stamp).toSec() <= obstacle_timeout_) points.insert(points.end(), o.points.begin(), o.points.end());
-    supervisor_->setObstacles(points);
+      if ((now - o.stamp).toSec() <= obstacle_timeout_) {
+        points.insert(points.end(), o.points.begin(), o.points.end());
+        velocities.insert(velocities.end(), o.velocities.begin(), o.velocities.end());
+      }
+    supervisor_->setObstacles(points, velocities);
 
     if (active_) {
       std::string why;
@@ -333,13 +358,19 @@ void AvoidanceRos::onTimer(const ros::TimerEvent&) {
       if (out.request_replan)
         ROS_INFO("%s: path blocked at (%.2f, %.2f): stopped, waiting for the planner's next plan", name_.c_str(),
                  pose->position.x(), pose->position.y());
-      if (out.state != state_) publishState(out.state);
+      if (out.state != state_) {
+        publishState(out.state);
+        ROS_DEBUG("%s: at (%.2f, %.2f): static obstacle on the path %d; walker conflict in %.2f s braking, %.2f s "
+                  "driving on",
+                  name_.c_str(), pose->position.x(), pose->position.y(), supervisor_->pathBlocked(),
+                  supervisor_->conflictIf(0.0), supervisor_->conflictIf(supervisor_->params().prediction_time));
+      }
     }
     if (active_) {
       outcome.goal = goal_seq_;
       if (state_ == AvoidanceState::kDone && have_goal_path_) {
         outcome.kind = Outcome::kSucceeded;
-        active_ = false;  // the supervisor brakes the last of the turn to a stop in done
+        goalEndedLocked();  // the supervisor brakes the last of the turn to a stop in done
       } else if (state_ == AvoidanceState::kFailed) {
         outcome = Outcome{Outcome::kAborted, "timeout: blocked without a new plan for replan_timeout", goal_seq_};
         endGoalLocked();

@@ -8,6 +8,8 @@
 // `move_base/goal`, as move_base does, so both go through the same server. An accepted goal is handed to the
 // Planner as a topic, `move_base/current_goal` (PoseStamped, latched; the Planner's `goal` is remapped to it):
 // the Planner keeps its own thread and replans on every new polygons message, and this class calls nothing.
+// When a goal ends (in any way) it is sent again on `move_base/goal_ended` (the Planner's `clear_goal`), so the
+// Planner stops replanning it.
 // A goal ends
 //   SUCCEEDED  within xy_goal_tolerance of the goal and turned on the spot to its yaw (yaw_goal_tolerance),
 //   ABORTED    no path (or start in collision) in ~max_plan_failures plans in a row before a first path; no new
@@ -60,6 +62,7 @@
 #include "depth_polygon_nav/AvoidanceConfig.h"
 #include "depth_polygon_nav/LineArcPath.h"
 #include "depth_polygon_nav/avoidance/avoidance_supervisor.hpp"
+#include "depth_polygon_nav/avoidance/obstacle_tracker.hpp"
 #include "depth_polygon_nav/ros/live_parameters.hpp"
 #include "depth_polygon_nav/ros/stage_diagnostics.hpp"
 #include "depth_polygon_nav/ros/tf_wait_queue.hpp"
@@ -80,12 +83,16 @@ class AvoidanceRos {
 
  private:
   using Server = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>;
-  /// One sensor's obstacle points in the fixed frame and when they were seen.
+  /// One sensor's obstacle points in the fixed frame, their velocities (its ObstacleTracker) and when they
+  /// were seen.
   struct Obstacles {
     Points2 points;
+    Points2 velocities;
     ros::Time stamp;
   };
   enum Source { kDepth, kScan, kVirtualScan, kSources };
+  /// Stores a sensor's points with their velocities; called under the lock.
+  void storeObstacles(Source source, Points2 points, const ros::Time& stamp);
   using ScanQueue = ros_conv::TfWaitQueue<sensor_msgs::LaserScan::ConstPtr>;
   /// How the current goal ends, decided under the lock and reported to the action server after it.
   struct Outcome {
@@ -105,11 +112,16 @@ class AvoidanceRos {
   void onGoal();
   void onPreempt();
   void onTimer(const ros::TimerEvent&);
+  /// One control step: obstacles, supervisor, cmd_vel, the goal's outcome. On the timer, and at once for a
+  /// depth frame that puts something on the path.
+  void controlStep();
   std::optional<PlanarPose> robotPose();
   /// The active goal in the fixed frame at the newest transform; nullopt (and why) when tf cannot place it.
   std::optional<PlanarPose> goalInFixedFrame(std::string& why) const;
   /// Ends the active goal's driving under the lock: the supervisor forgets the path and brakes.
   void endGoalLocked();
+  /// Marks the goal inactive and tells the Planner (move_base/goal_ended).
+  void goalEndedLocked();
   void publishState(AvoidanceState s);
 
   ros::NodeHandle nh_, pnh_;
@@ -119,10 +131,12 @@ class AvoidanceRos {
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
 
+  std::mutex step_mutex_;     // serialises controlStep (timer and depth frames)
   mutable std::mutex mutex_;  // guards everything below up to the publishers
   std::unique_ptr<AvoidanceSupervisor> supervisor_;
   AvoidanceState state_ = AvoidanceState::kIdle;
   std::array<Obstacles, kSources> obstacles_;
+  std::array<ObstacleTracker, kSources> trackers_;  ///< one per sensor: each sees people differently
   std::array<std::unique_ptr<ScanQueue>, 2> scan_queues_;  ///< scan, virtual_scan
   bool action_mode_ = false;  ///< an action goal was sent once: only paths to the active goal count
   bool active_ = false;       ///< a goal is being driven to
@@ -134,7 +148,7 @@ class AvoidanceRos {
   bool moving_ = false;  ///< the last published command was not zero: one zero follows when it is
 
   StageDiagnostics diagnostics_;
-  ros::Publisher cmd_pub_, state_pub_, goal_pub_, action_goal_pub_;
+  ros::Publisher cmd_pub_, state_pub_, goal_pub_, goal_ended_pub_, action_goal_pub_;
   ros::Subscriber path_sub_, status_sub_, points_sub_, scan_sub_, virtual_scan_sub_, simple_goal_sub_;
   ros::Timer timer_;
   std::unique_ptr<Server> server_;
