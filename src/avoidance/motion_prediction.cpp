@@ -13,7 +13,7 @@ constexpr double kGrowth = 0.1;  // m of extra clearance per second ahead
 // is seen (facing the robot, ~0.2 m behind their centre) ~0.75 m; what lies beside their line within their
 // shoulder width stops them too. Turning early is the cautious guess: they are predicted back sooner.
 constexpr double kTurnBefore = 0.75;  // m between the point seen of them and the obstacle when they turn
-constexpr double kShoulder = 0.3;    // m either side of their line
+constexpr double kShoulder = 0.3;     // m either side of their line
 }  // namespace
 
 Point2 predictedPosition(const MovingPoint& m, double t) {
@@ -50,7 +50,8 @@ double firstConflict(const SampledPath& track, double s0, double v0, double driv
     for (const MovingPoint& m : moving)
       if ((predictedPosition(m, t) - robot).squaredNorm() < reach * reach) return t;
     // The speed over the next step: on towards max_linear while driving, down to zero after.
-    const double v_next = t < drive_time ? std::min(limits.max_linear, v + a * kTimeStep) : std::max(0.0, v - a * kTimeStep);
+    const double v_next =
+        t < drive_time ? std::min(limits.max_linear, v + a * kTimeStep) : std::max(0.0, v - a * kTimeStep);
     s = std::min(track.length(), s + 0.5 * (v + v_next) * kTimeStep);
     v = v_next;
   }

@@ -138,7 +138,8 @@ Points2 ObstacleTracker::update(const Points2& points, double time) {
   std::vector<bool> object_settled(objects.size(), true);
   for (size_t o = 0; o < objects.size(); ++o) {
     if (objects[o].size() > params_.max_object_size) continue;
-    Track t = track_of_object[o] >= 0 ? std::move(tracks_[static_cast<size_t>(track_of_object[o])]) : Track{{}, {}, time};
+    Track t =
+        track_of_object[o] >= 0 ? std::move(tracks_[static_cast<size_t>(track_of_object[o])]) : Track{{}, {}, time};
     t.centroids.emplace_back(time, objects[o].centroid());
     while (t.centroids.size() > 1 && time - t.centroids.front().first > params_.history) t.centroids.pop_front();
     t.velocity = fitVelocity(t);

@@ -360,10 +360,11 @@ void AvoidanceRos::controlStep() {
                  pose->position.x(), pose->position.y());
       if (out.state != state_) {
         publishState(out.state);
-        ROS_DEBUG("%s: at (%.2f, %.2f): static obstacle on the path %d; walker conflict in %.2f s braking, %.2f s "
-                  "driving on",
-                  name_.c_str(), pose->position.x(), pose->position.y(), supervisor_->pathBlocked(),
-                  supervisor_->conflictIf(0.0), supervisor_->conflictIf(supervisor_->params().prediction_time));
+        ROS_DEBUG(
+            "%s: at (%.2f, %.2f): static obstacle on the path %d; walker conflict in %.2f s braking, %.2f s "
+            "driving on",
+            name_.c_str(), pose->position.x(), pose->position.y(), supervisor_->pathBlocked(),
+            supervisor_->conflictIf(0.0), supervisor_->conflictIf(supervisor_->params().prediction_time));
       }
     }
     if (active_) {

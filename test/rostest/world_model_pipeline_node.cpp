@@ -361,11 +361,11 @@ TEST_F(Pipeline, WhatWalksIsNotStoredWhatStandsIsOnceTheTrackerKnows) {
   ros::Publisher cloud = nh_.advertise<sensor_msgs::PointCloud2>("tracking/obstacle_points", 10);
   ros::Publisher footprint = nh_.advertise<ViewFootprintStamped>("tracking/view_footprint", 10);
   sensor_msgs::PointCloud2 latest;
-  ros::Subscriber sub = nh_.subscribe<sensor_msgs::PointCloud2>(
-      "tracking/world_points", 10, [&](const sensor_msgs::PointCloud2::ConstPtr& m) {
-        std::lock_guard<std::mutex> l(mutex_);
-        latest = *m;
-      });
+  ros::Subscriber sub = nh_.subscribe<sensor_msgs::PointCloud2>("tracking/world_points", 10,
+                                                                [&](const sensor_msgs::PointCloud2::ConstPtr& m) {
+                                                                  std::lock_guard<std::mutex> l(mutex_);
+                                                                  latest = *m;
+                                                                });
   ASSERT_TRUE(waitFor([&] { return cloud.getNumSubscribers() > 0 && footprint.getNumSubscribers() > 0; }));
   // 30 Hz frames whose view ends at 0.5 m: nothing at 1.5 m is ever seen free, so only not storing it keeps
   // the walk out of the map.

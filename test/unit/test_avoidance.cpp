@@ -6,23 +6,13 @@
 #include "depth_polygon_nav/avoidance/avoidance_supervisor.hpp"
 #include "depth_polygon_nav/perception/camera_model.hpp"
 #include "depth_polygon_nav/avoidance/path_follower.hpp"
+#include "unicycle.hpp"
 
 using namespace depth_polygon_nav;
 
 namespace {
 
 constexpr double kDt = 0.05;
-
-/// Exact unicycle step over dt.
-void drive(PlanarPose& p, const VelocityCommand& c, double dt) {
-  if (std::abs(c.angular) < 1e-9) {
-    p.position += c.linear * dt * Point2(std::cos(p.yaw), std::sin(p.yaw));
-  } else {
-    const double r = c.linear / c.angular, y1 = p.yaw + c.angular * dt;
-    p.position += r * Point2(std::sin(y1) - std::sin(p.yaw), std::cos(p.yaw) - std::cos(y1));
-    p.yaw = y1;
-  }
-}
 
 Path line(Point2 a, Point2 b) {
   Path p;
@@ -331,12 +321,21 @@ TEST(AvoidanceSupervisor, NewLimitsApplyOnTheNextStepAndBadOnesAreRefused) {
   EXPECT_EQ(loop.sup.follower().params().max_linear_accel, slow.follower.max_linear_accel);
 }
 
-TEST(AvoidanceSupervisor, TurnsToTheGoalYawAfterArriving) {
+namespace {
+/// A loop whose robot drives (0,0) -> (2,0) with +y as the goal's yaw (tolerance 0.05 rad).
+Loop toTurnAtTheEnd() {
   SupervisorParams params;
   params.yaw_goal_tolerance = 0.05;
   Loop loop(params);
   loop.sup.setPath(line({0, 0}, {2, 0}));
   loop.sup.setGoalYaw(M_PI / 2);
+  return loop;
+}
+}  // namespace
+
+TEST(AvoidanceSupervisor, TurnsToTheGoalYawAfterArriving) {
+  Loop loop = toTurnAtTheEnd();
+  const SupervisorParams& params = loop.sup.params();
   ASSERT_TRUE(loop.until(AvoidanceState::kTurning));
   EXPECT_LT((loop.pose.position - Point2(2, 0)).norm(), params.follower.goal_tolerance + 1e-9);
   ASSERT_TRUE(loop.until(AvoidanceState::kDone, 400));
@@ -350,11 +349,7 @@ TEST(AvoidanceSupervisor, TurnsToTheGoalYawAfterArriving) {
 
 TEST(AvoidanceSupervisor, ReplansOfTheReachedGoalDoNotInterruptTheTurn) {
   // The planner replans on every frame, from wherever the robot stands, to the same goal.
-  SupervisorParams params;
-  params.yaw_goal_tolerance = 0.05;
-  Loop loop(params);
-  loop.sup.setPath(line({0, 0}, {2, 0}));
-  loop.sup.setGoalYaw(M_PI / 2);
+  Loop loop = toTurnAtTheEnd();
   ASSERT_TRUE(loop.until(AvoidanceState::kTurning));
   bool done = false;
   for (int i = 0; i < 400 && !done; ++i) {
@@ -363,7 +358,7 @@ TEST(AvoidanceSupervisor, ReplansOfTheReachedGoalDoNotInterruptTheTurn) {
     done = loop.out.state == AvoidanceState::kDone;
   }
   ASSERT_TRUE(done) << "stuck at yaw " << loop.pose.yaw;
-  EXPECT_LT(std::abs(std::remainder(loop.pose.yaw - M_PI / 2, 2 * M_PI)), params.yaw_goal_tolerance + 0.02);
+  EXPECT_LT(std::abs(std::remainder(loop.pose.yaw - M_PI / 2, 2 * M_PI)), loop.sup.params().yaw_goal_tolerance + 0.02);
 }
 
 TEST(AvoidanceSupervisor, WithoutAGoalYawArrivalIsDone) {

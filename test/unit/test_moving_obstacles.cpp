@@ -8,6 +8,7 @@
 #include "depth_polygon_nav/avoidance/avoidance_supervisor.hpp"
 #include "depth_polygon_nav/avoidance/motion_prediction.hpp"
 #include "depth_polygon_nav/avoidance/obstacle_tracker.hpp"
+#include "unicycle.hpp"
 
 using namespace depth_polygon_nav;
 
@@ -41,16 +42,6 @@ Point2 walker(double t, double phase) {
   const double period = 8.0 / 0.9;
   const double u = std::fmod(t + phase, period) * 0.9;  // m walked in this period
   return {2.5, u < 4.0 ? 2.0 - u : -2.0 + (u - 4.0)};
-}
-
-void drive(PlanarPose& p, const VelocityCommand& c, double dt) {
-  if (std::abs(c.angular) < 1e-9) {
-    p.position += c.linear * dt * Point2(std::cos(p.yaw), std::sin(p.yaw));
-  } else {
-    const double r = c.linear / c.angular, y1 = p.yaw + c.angular * dt;
-    p.position += r * Point2(std::sin(y1) - std::sin(p.yaw), std::cos(p.yaw) - std::cos(y1));
-    p.yaw = y1;
-  }
 }
 
 }  // namespace
@@ -159,7 +150,8 @@ Crossing cross(double phase, double prediction_time) {
     c.closest = std::min(c.closest, (person - pose.position).norm());
     Points2 seen = personPoints(person, pose.position, rng);
     for (const double y : {-2.5, 2.5})  // the hall's side walls, where the walker turns
-      for (const auto& p : wallPoints({pose.position.x() - 1.0, y}, {pose.position.x() + 3.0, y}, rng)) seen.push_back(p);
+      for (const auto& p : wallPoints({pose.position.x() - 1.0, y}, {pose.position.x() + 3.0, y}, rng))
+        seen.push_back(p);
     const Points2 vel = tracker.update(seen, t);
     sup.setObstacles(seen, vel);
     const SupervisorOutput out = sup.update(pose, t);

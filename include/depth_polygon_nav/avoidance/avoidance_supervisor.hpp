@@ -105,7 +105,7 @@ class AvoidanceSupervisor {
 
   SupervisorParams params_;
   PathFollower follower_;
-  Points2 obstacles_;     ///< static points
+  Points2 obstacles_;    ///< static points
   MovingPoints moving_;  ///< one per 5 cm cell
   AvoidanceState state_ = AvoidanceState::kIdle;
   bool new_path_ = false;

@@ -16,7 +16,7 @@ namespace depth_polygon_nav {
 
 struct MovingPoint {
   Point2 position;
-  Point2 velocity;                                          ///< m/s
+  Point2 velocity;                                              ///< m/s
   double turn_after = std::numeric_limits<double>::infinity();  ///< m walked before turning back (turnDistance)
 };
 using MovingPoints = std::vector<MovingPoint, Eigen::aligned_allocator<MovingPoint>>;

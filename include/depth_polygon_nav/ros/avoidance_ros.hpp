@@ -136,7 +136,7 @@ class AvoidanceRos {
   std::unique_ptr<AvoidanceSupervisor> supervisor_;
   AvoidanceState state_ = AvoidanceState::kIdle;
   std::array<Obstacles, kSources> obstacles_;
-  std::array<ObstacleTracker, kSources> trackers_;  ///< one per sensor: each sees people differently
+  std::array<ObstacleTracker, kSources> trackers_;         ///< one per sensor: each sees people differently
   std::array<std::unique_ptr<ScanQueue>, 2> scan_queues_;  ///< scan, virtual_scan
   bool action_mode_ = false;  ///< an action goal was sent once: only paths to the active goal count
   bool active_ = false;       ///< a goal is being driven to

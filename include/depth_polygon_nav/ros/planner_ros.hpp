@@ -100,7 +100,7 @@ class PlannerRos {
   ros::Subscriber polygons_sub_, goal_sub_, clear_goal_sub_;
   ros::ServiceServer service_;
 
-  std::mutex plan_mutex_;  // guards loader_ and planners_; held while a plan runs
+  std::mutex plan_mutex_;     // guards loader_ and planners_; held while a plan runs
   std::mutex publish_mutex_;  // a stored goal's plan is published whole, and never after its goal was cleared
   StrategyLoader<PlannerStrategy> loader_{"depth_polygon_nav::PlannerStrategy"};
   std::map<std::string, std::shared_ptr<PlannerStrategy>> planners_;
