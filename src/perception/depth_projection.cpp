@@ -1,12 +1,23 @@
 #include "depth_polygon_nav/perception/depth_projection.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
-#include <type_traits>
+#include <numeric>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
+// x86-64 with GCC or Clang: the pixel loop is also built for AVX2 (see scanAvx2).
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+#define DPN_HAVE_AVX2 1
+#define DPN_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define DPN_HAVE_AVX2 0
+#define DPN_ALWAYS_INLINE inline
+#endif
 
 namespace depth_polygon_nav {
 
@@ -94,59 +105,351 @@ bool refineRay(const CameraModel& camera, const Eigen::Vector2d& target, Eigen::
   }
   return ray.allFinite() && error.norm() <= DepthProjector::kMaxUndistortionError;
 }
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// The footprint keeps squared ranges (>= 0 or inf, never NaN) as their IEEE bits, which order as integers
+// do: an integer min/max compiles to a SIMD min/max, where the compiler turns a float one into a branch
+// around a masked store (NaN rules keep it from using minps).
+constexpr int32_t kInfBits = 0x7f800000;
+inline int32_t rangeBits(float r2) {
+  int32_t b;
+  std::memcpy(&b, &r2, sizeof b);
+  return b;
+}
+inline float rangeOfBits(int32_t b) {
+  float r2;
+  std::memcpy(&r2, &b, sizeof r2);
+  return r2;
+}
+
+/// What one frame's pixel loop reads and writes; the pose and the limits in float, as the loop computes.
+struct ScanJob {
+  const uint8_t* data;
+  size_t step;
+  int width, height;
+  bool millimetres, separable;
+  const float* ray_x;  ///< per column (separable) or per pixel
+  const float* ray_y;  ///< per row (separable) or per pixel
+  float r[9];          ///< world_R_optical, row-major
+  float t[3];
+  float min_r, max_r, h_min, h_max;
+  Point2* points;  ///< room for every pixel
+  /// Per column, as rangeBits: the largest squared horizontal range of a valid pixel on a sampled row, and
+  /// the smallest of an in-band pixel.
+  int32_t* far_sq;
+  int32_t* obstacle_sq;
+};
+
+struct ScanCounts {
+  size_t valid = 0, in_band = 0;
+};
+
+/// Pixels per block: the block's points and masks stay in L1 between the arithmetic pass and the compaction
+/// that follows it.
+constexpr int kBlock = 128;
+
+/// Stream compaction: every point is stored at the write index, which then advances by the mask, so the
+/// loop has no branch on the data; a rejected point is overwritten by the next kept one.
+/// Groups of 8 with nothing to keep (floor, holes) are skipped: that test is on the group, where a row's
+/// runs of floor and of obstacle make it predictable.
+inline Point2* compactScalar(const float* xs, const float* ys, const int32_t* keep, int n, Point2* out) {
+  int k = 0;
+  for (; k + 8 <= n; k += 8) {
+    int32_t any = 0;
+    for (int i = 0; i < 8; ++i) any |= keep[k + i];
+    if (any == 0) continue;
+    for (int i = k; i < k + 8; ++i) {
+      *out = Point2(xs[i], ys[i]);
+      out += keep[i];
+    }
+  }
+  for (; k < n; ++k) {
+    *out = Point2(xs[k], ys[k]);
+    out += keep[k];
+  }
+  return out;
+}
+
+#if DPN_HAVE_AVX2
+/// For each 8-bit keep mask, the lanes to keep, moved to the front (one byte per lane index).
+constexpr std::array<uint64_t, 256> kCompactLanes = [] {
+  std::array<uint64_t, 256> t{};
+  for (int m = 0; m < 256; ++m) {
+    int at = 0;
+    for (int lane = 0; lane < 8; ++lane)
+      if (m & (1 << lane)) t[m] |= static_cast<uint64_t>(lane) << (8 * at++);
+  }
+  return t;
+}();
+
+/// The same eight pixels at a time: the kept lanes are permuted to the front, widened to double (x, y)
+/// pairs and stored as eight points, of which the first popcount(mask) stay.
+__attribute__((target("avx2,popcnt"))) inline Point2* compactAvx2(const float* xs, const float* ys, const int32_t* keep,
+                                                                  int n, Point2* out) {
+  int k = 0;
+  for (; k + 8 <= n; k += 8) {
+    const __m256i lanes = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(keep + k));
+    const int mask = _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_slli_epi32(lanes, 31)));
+    if (mask == 0) continue;
+    const __m256i order = _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(kCompactLanes[mask])));
+    const __m256 x = _mm256_permutevar8x32_ps(_mm256_loadu_ps(xs + k), order);
+    const __m256 y = _mm256_permutevar8x32_ps(_mm256_loadu_ps(ys + k), order);
+    const __m256 lo = _mm256_unpacklo_ps(x, y);  // points 0 1 | 4 5 as (x, y) float pairs
+    const __m256 hi = _mm256_unpackhi_ps(x, y);  // points 2 3 | 6 7
+    double* d = out->data();
+    _mm256_storeu_pd(d, _mm256_cvtps_pd(_mm256_castps256_ps128(lo)));
+    _mm256_storeu_pd(d + 4, _mm256_cvtps_pd(_mm256_castps256_ps128(hi)));
+    _mm256_storeu_pd(d + 8, _mm256_cvtps_pd(_mm256_extractf128_ps(lo, 1)));
+    _mm256_storeu_pd(d + 12, _mm256_cvtps_pd(_mm256_extractf128_ps(hi, 1)));
+    out += _mm_popcnt_u32(static_cast<unsigned>(mask));
+  }
+  return compactScalar(xs + k, ys + k, keep + k, n - k, out);
+}
+#endif
+
+template <bool kAvx2>
+DPN_ALWAYS_INLINE Point2* compact(const float* xs, const float* ys, const int32_t* keep, int n, Point2* out) {
+#if DPN_HAVE_AVX2
+  if constexpr (kAvx2) return compactAvx2(xs, ys, keep, n, out);
+#endif
+  return compactScalar(xs, ys, keep, n, out);
+}
+
+/// One image row. The arithmetic runs on every pixel of a block without a branch, so the compiler turns
+/// it into SIMD code; its tests become masks: the validity of the depth (0 = no return, NaN fails every
+/// comparison, inf the upper bound), the height band (eq. 3.14) and the footprint's per-column extremes.
+/// The compaction then stores every pixel's point at the write index and advances the index by the mask,
+/// so noise and holes (data the branch predictor cannot learn) cost no mispredictions.
+template <bool kAvx2, bool kMillimetres, bool kSeparable, bool kSampleFar>
+DPN_ALWAYS_INLINE void scanRow(const ScanJob& j, int v, Point2*& next, size_t& valid) {
+  const uint8_t* row = j.data + static_cast<size_t>(v) * j.step;
+  const size_t base = kSeparable ? 0 : static_cast<size_t>(v) * j.width;
+  // A pinhole ray's world direction at unit depth, R (x_u, y_v, 1), is a column term plus a row term.
+  // Locals, so the compiler sees that the stores below cannot change them.
+  const float r00 = j.r[0], r01 = j.r[1], r02 = j.r[2], r10 = j.r[3], r11 = j.r[4], r12 = j.r[5];
+  const float r20 = j.r[6], r21 = j.r[7], r22 = j.r[8], tx = j.t[0], ty = j.t[1], tz = j.t[2];
+  const float min_r = j.min_r, max_r = j.max_r, h_min = j.h_min, h_max = j.h_max;
+  const float ry = kSeparable ? j.ray_y[v] : 0.0f;
+  const float row_x = r01 * ry + r02, row_y = r11 * ry + r12, row_z = r21 * ry + r22;
+  alignas(32) float xs[kBlock], ys[kBlock];
+  alignas(32) int32_t keep[kBlock];
+  for (int u0 = 0; u0 < j.width; u0 += kBlock) {
+    const int n = std::min(kBlock, j.width - u0);
+    const uint8_t* src = row + (kMillimetres ? 2 : 4) * static_cast<size_t>(u0);
+    const float* __restrict rx = j.ray_x + base + u0;
+    const float* __restrict rys = kSeparable ? nullptr : j.ray_y + base + u0;
+    int32_t* __restrict far_sq = j.far_sq + u0;
+    int32_t* __restrict obstacle_sq = j.obstacle_sq + u0;
+    uint32_t block_valid = 0, block_keep = 0;
+    for (int k = 0; k < n; ++k) {
+      float d;  // rows need not be aligned: memcpy is an unaligned load
+      if constexpr (kMillimetres) {
+        uint16_t raw;
+        std::memcpy(&raw, src + 2 * k, 2);
+        d = raw * 0.001f;
+      } else {
+        std::memcpy(&d, src + 4 * k, 4);
+      }
+      float dir_x, dir_y, dir_z;
+      bool ok = true;
+      if constexpr (kSeparable) {
+        dir_x = r00 * rx[k] + row_x;
+        dir_y = r10 * rx[k] + row_y;
+        dir_z = r20 * rx[k] + row_z;
+      } else {
+        dir_x = r00 * rx[k] + (r01 * rys[k] + r02);
+        dir_y = r10 * rx[k] + (r11 * rys[k] + r12);
+        dir_z = r20 * rx[k] + (r21 * rys[k] + r22);
+        ok = rx[k] == rx[k];  // NaN: the distortion could not be inverted at this pixel
+      }
+      const bool is_valid = ok & (d > 0.0f) & (d >= min_r) & (d <= max_r);
+      const float x = d * dir_x + tx, y = d * dir_y + ty, z = d * dir_z + tz;  // eq. 3.13
+      const bool in_band = is_valid & (z > h_min) & (z < h_max);
+      // Horizontal range from the camera's ground point, from the rounded world point as the footprint
+      // has always been computed.
+      const float dx = x - tx, dy = y - ty;
+      const int32_t r2_bits = rangeBits(dx * dx + dy * dy);
+      // Masks and an unconditional store (a select against the stored value becomes a branch otherwise).
+      const int32_t in_band_mask = -static_cast<int32_t>(in_band), valid_mask = -static_cast<int32_t>(is_valid);
+      obstacle_sq[k] = std::min(obstacle_sq[k], (r2_bits & in_band_mask) | (kInfBits & ~in_band_mask));
+      if constexpr (kSampleFar) far_sq[k] = std::max(far_sq[k], r2_bits & valid_mask);
+      xs[k] = x;
+      ys[k] = y;
+      keep[k] = in_band;
+      block_valid += is_valid;
+      block_keep += in_band;
+    }
+    valid += block_valid;
+    if (block_keep == 0) continue;  // a block of floor or holes: nothing to write
+    next = compact<kAvx2>(xs, ys, keep, n, next);
+  }
+}
+
+template <bool kAvx2, bool kMillimetres, bool kSeparable>
+DPN_ALWAYS_INLINE ScanCounts scanRows(const ScanJob& j) {
+  Point2* next = j.points;
+  ScanCounts c;
+  for (int v = 0; v < j.height; ++v) {
+    // The farthest return of a column changes slowly from row to row: every 4th row is enough for it.
+    if ((v & 3) == 0 || v == j.height - 1) {
+      scanRow<kAvx2, kMillimetres, kSeparable, true>(j, v, next, c.valid);
+    } else {
+      scanRow<kAvx2, kMillimetres, kSeparable, false>(j, v, next, c.valid);
+    }
+  }
+  c.in_band = static_cast<size_t>(next - j.points);
+  return c;
+}
+
+template <bool kAvx2>
+DPN_ALWAYS_INLINE ScanCounts scanFrame(const ScanJob& j) {
+  if (j.millimetres) return j.separable ? scanRows<kAvx2, true, true>(j) : scanRows<kAvx2, true, false>(j);
+  return j.separable ? scanRows<kAvx2, false, true>(j) : scanRows<kAvx2, false, false>(j);
+}
+
+// The same source compiled for the x86-64 baseline (SSE2, 4 floats a step) and for AVX2 (8 a step, and a
+// permute for the compaction), chosen per projector from what the CPU has, so the package runs on any
+// x86-64 and is not built with -march. Without FMA (not enabled) both round every operation alike and give
+// the same points.
+ScanCounts scanSse2(const ScanJob& j) { return scanFrame<false>(j); }
+#if DPN_HAVE_AVX2
+__attribute__((target("avx2,popcnt"))) ScanCounts scanAvx2(const ScanJob& j) { return scanFrame<true>(j); }
+#endif
+
+bool cpuHasAvx2() {
+#if DPN_HAVE_AVX2
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt");
+#else
+  return false;
+#endif
+}
+
+/// Bins in increasing bearing, dropping columns folded onto the bearing of one before. A pinhole camera's
+/// columns come in decreasing bearing (u runs to the right), so that case is a reversal in place.
+void sortByBearing(ViewFootprint& fp) {
+  const std::vector<double>& b = fp.bearings;
+  auto strictly = [&](auto before) {
+    for (size_t i = 1; i < b.size(); ++i)
+      if (!before(b[i - 1], b[i])) return false;
+    return true;
+  };
+  if (strictly(std::less<double>())) return;
+  if (strictly(std::greater<double>())) {
+    std::reverse(fp.bearings.begin(), fp.bearings.end());
+    std::reverse(fp.near.begin(), fp.near.end());
+    std::reverse(fp.far.begin(), fp.far.end());
+    return;
+  }
+  std::vector<size_t> order(b.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](size_t i, size_t k) { return b[i] < b[k]; });
+  ViewFootprint sorted;
+  for (size_t i : order) {
+    if (!sorted.bearings.empty() && b[i] <= sorted.bearings.back()) continue;
+    sorted.bearings.push_back(b[i]);
+    sorted.near.push_back(fp.near[i]);
+    sorted.far.push_back(fp.far[i]);
+  }
+  fp.bearings.swap(sorted.bearings);
+  fp.near.swap(sorted.near);
+  fp.far.swap(sorted.far);
+}
+
+/// Per-column footprint accumulators, kept per thread so project() stays const and thread-safe and a
+/// frame allocates nothing; what is kept is bounded by the current image width.
+struct ColumnWorkspace {
+  std::vector<int32_t> far_sq, obstacle_sq;
+};
+
+ColumnWorkspace& columnWorkspace(int width) {
+  thread_local ColumnWorkspace ws;
+  const size_t n = static_cast<size_t>(width);
+  if (ws.far_sq.capacity() > 2 * n) ws = ColumnWorkspace();
+  ws.far_sq.assign(n, 0);
+  ws.obstacle_sq.assign(n, kInfBits);
+  return ws;
+}
+
 }  // namespace
 
 DepthProjector::DepthProjector(const CameraModel& camera, const DepthProjectionParams& params)
     : camera_(camera), params_(params) {
   camera_.validate();
   params_.validate();
-  const size_t n = static_cast<size_t>(camera_.width) * camera_.height;
+  const int width = camera_.width, height = camera_.height;
+  const size_t n = static_cast<size_t>(width) * height;
   if (n > static_cast<size_t>(params_.max_image_pixels))
-    throw InputError("camera of " + std::to_string(camera_.width) + "x" + std::to_string(camera_.height) +
+    throw InputError("camera of " + std::to_string(width) + "x" + std::to_string(height) +
                      " pixels is beyond max_image_pixels " + std::to_string(params_.max_image_pixels));
-  ray_x_.resize(n);
-  ray_y_.resize(n);
+  avx2_ = cpuHasAvx2();
+
+  // Footprint bins: groups of whole columns (bins <= width, so none is empty), each seen along its centre.
+  const int bins = std::min(params_.footprint_columns, width);
+  bin_begin_.assign(bins + 1, width);
+  for (int u = width; u-- > 0;) bin_begin_[static_cast<long>(u) * bins / width] = u;
+  const int cy = std::clamp(static_cast<int>(std::lround(camera_.cy)), 0, height - 1);
+  auto centreColumn = [&](int b) { return std::min(width - 1, static_cast<int>((b + 0.5) * width / bins)); };
+  footprint_columns_.resize(bins);
+
   if (!camera_.distorted()) {
-    for (int v = 0; v < camera_.height; ++v)
-      for (int u = 0; u < camera_.width; ++u) {
-        const size_t i = static_cast<size_t>(v) * camera_.width + u;
-        ray_x_[i] = static_cast<float>((u - camera_.cx) / camera_.fx);  // eq. 3.9 divided by Z
-        ray_y_[i] = static_cast<float>((v - camera_.cy) / camera_.fy);  // eq. 3.10 divided by Z
-      }
-    requireFiniteRays();
+    ray_x_.resize(width);
+    ray_y_.resize(height);
+    for (int u = 0; u < width; ++u) ray_x_[u] = static_cast<float>((u - camera_.cx) / camera_.fx);   // eq. 3.9 / Z
+    for (int v = 0; v < height; ++v) ray_y_[v] = static_cast<float>((v - camera_.cy) / camera_.fy);  // eq. 3.10 / Z
+    for (int u = 0; u < width; ++u) requireFinite(ray_x_[u], 0.0f, static_cast<size_t>(u));
+    for (int v = 0; v < height; ++v) requireFinite(0.0f, ray_y_[v], static_cast<size_t>(v) * width);
+    for (int b = 0; b < bins; ++b) {
+      const float x = ray_x_[centreColumn(b)];
+      footprint_columns_[b] = {Eigen::Vector3d(x, ray_y_[cy], 1.0), Eigen::Vector3d(x, ray_y_[height - 1], 1.0)};
+    }
     return;
   }
   // Distorted lens: undo the distortion once per pixel, so each frame only scales the rays by depth.
   std::vector<cv::Point2f> pixels(n), rays;
-  for (int v = 0; v < camera_.height; ++v)
-    for (int u = 0; u < camera_.width; ++u) pixels[static_cast<size_t>(v) * camera_.width + u] = cv::Point2f(u, v);
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u) pixels[static_cast<size_t>(v) * width + u] = cv::Point2f(u, v);
   cv::Matx33d K(camera_.fx, 0, camera_.cx, 0, camera_.fy, camera_.cy, 0, 0, 1);
   cv::undistortPoints(pixels, rays, K, camera_.D, cv::noArray(), cv::noArray(),
                       cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 1e-9));
-  ray_ok_.assign(n, 0);
+  ray_x_.resize(n);
+  ray_y_.resize(n);
+  constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
   for (size_t i = 0; i < n; ++i) {
     Eigen::Vector2d ray(rays[i].x, rays[i].y);
-    ray_ok_[i] = refineRay(camera_, Eigen::Vector2d(pixels[i].x, pixels[i].y), ray) ? 1 : 0;
-    if (!ray_ok_[i]) ray = Eigen::Vector2d(rays[i].x, rays[i].y);  // finite for the footprint; never a point
-    ray_x_[i] = static_cast<float>(ray.x());
-    ray_y_[i] = static_cast<float>(ray.y());
+    const bool ok = refineRay(camera_, Eigen::Vector2d(pixels[i].x, pixels[i].y), ray);
+    ray_x_[i] = ok ? static_cast<float>(ray.x()) : kNaN;
+    ray_y_[i] = ok ? static_cast<float>(ray.y()) : kNaN;
+    if (ok) requireFinite(ray_x_[i], ray_y_[i], i);
   }
-  requireFiniteRays();
+  // The footprint needs a direction even where the inversion failed: OpenCV's estimate, never a point.
+  auto footprintRay = [&](int u, int v) {
+    const size_t i = static_cast<size_t>(v) * width + u;
+    const bool ok = ray_x_[i] == ray_x_[i];
+    const float x = ok ? ray_x_[i] : rays[i].x, y = ok ? ray_y_[i] : rays[i].y;
+    requireFinite(x, y, i);
+    return Eigen::Vector3d(x, y, 1.0);
+  };
+  for (int b = 0; b < bins; ++b)
+    footprint_columns_[b] = {footprintRay(centreColumn(b), cy), footprintRay(centreColumn(b), height - 1)};
 }
 
-void DepthProjector::requireFiniteRays() const {
+void DepthProjector::requireFinite(float ray_x, float ray_y, size_t pixel) const {
   // A valid but extreme K (a focal length of 1e-320 px) or distortion can give rays beyond float's range.
-  for (size_t i = 0; i < ray_x_.size(); ++i)
-    if (!std::isfinite(ray_x_[i]) || !std::isfinite(ray_y_[i]))
-      throw InputError("camera intrinsics give a non-finite ray at pixel " + std::to_string(i % camera_.width) + "," +
-                       std::to_string(i / camera_.width));
+  if (!std::isfinite(ray_x) || !std::isfinite(ray_y))
+    throw InputError("camera intrinsics give a non-finite ray at pixel " + std::to_string(pixel % camera_.width) + "," +
+                     std::to_string(pixel / camera_.width));
 }
 
 bool DepthProjector::ray(int u, int v, Eigen::Vector2d& out) const {
   if (u < 0 || v < 0 || u >= camera_.width || v >= camera_.height) return false;
+  if (!camera_.distorted()) {
+    out = Eigen::Vector2d(ray_x_[u], ray_y_[v]);
+    return true;
+  }
   const size_t i = static_cast<size_t>(v) * camera_.width + u;
   out = Eigen::Vector2d(ray_x_[i], ray_y_[i]);
-  return ray_ok_.empty() || ray_ok_[i] != 0;
+  return std::isfinite(out.x());
 }
 
 ProjectionResult DepthProjector::project(const DepthView& depth, const Eigen::Isometry3d& world_T_optical) const {
@@ -161,14 +464,14 @@ void DepthProjector::project(const DepthView& depth, const Eigen::Isometry3d& wo
     throw InputError("depth image is " + std::to_string(depth.width) + "x" + std::to_string(depth.height) +
                      " but the camera info says " + std::to_string(camera_.width) + "x" +
                      std::to_string(camera_.height));
-  const size_t pixel_bytes = depth.encoding == DepthView::Encoding::kMillimetres16U ? 2 : 4;
+  const bool millimetres = depth.encoding == DepthView::Encoding::kMillimetres16U;
+  const size_t pixel_bytes = millimetres ? 2 : 4;
   if (depth.data == nullptr || depth.step < pixel_bytes * depth.width)
     throw InputError("depth image row step " + std::to_string(depth.step) + " is shorter than its width");
   // The loop below works in float: a pose beyond its range would turn into infinite points.
   if (!world_T_optical.matrix().allFinite() || !world_T_optical.matrix().cast<float>().allFinite())
     throw InputError("camera pose is not finite");
 
-  out.footprint = ViewFootprint();
   out.counts = ProjectionCounts();
   out.counts.pixels = static_cast<size_t>(depth.width) * depth.height;
   // Storage a much larger earlier frame left behind is given back, so the reused buffer stays bounded.
@@ -176,121 +479,71 @@ void DepthProjector::project(const DepthView& depth, const Eigen::Isometry3d& wo
   // Room for every pixel, written through a pointer and cut to size at the end; Eigen's default
   // constructor does nothing, so this costs no pass over the memory, and a reused `out` allocates once.
   out.points.resize(out.counts.pixels);
-  Point2* next = out.points.data();
+  ColumnWorkspace& columns = columnWorkspace(depth.width);
 
+  ScanJob job;
+  job.data = static_cast<const uint8_t*>(depth.data);
+  job.step = depth.step;
+  job.width = depth.width;
+  job.height = depth.height;
+  job.millimetres = millimetres;
+  job.separable = !camera_.distorted();
+  job.ray_x = ray_x_.data();
+  job.ray_y = ray_y_.data();
   const Eigen::Matrix3f R = world_T_optical.linear().cast<float>();
-  const Eigen::Vector3f t = world_T_optical.translation().cast<float>();
-  const float min_r = static_cast<float>(params_.min_range), max_r = static_cast<float>(params_.max_range);
-  const float h_min = static_cast<float>(params_.h_min), h_max = static_cast<float>(params_.h_max);
-  const Point2 apex(world_T_optical.translation().x(), world_T_optical.translation().y());
-  const float ax = static_cast<float>(apex.x()), ay = static_cast<float>(apex.y());
-
-  // Footprint bins: squared horizontal ranges seen per group of columns.
-  const int bins = std::min(params_.footprint_columns, depth.width);
-  constexpr float kInf = std::numeric_limits<float>::infinity();
-  std::vector<float> far_sq(bins, 0.0f), obstacle_sq(bins, kInf);
-  std::vector<int> column_bin(depth.width);
-  for (int u = 0; u < depth.width; ++u) column_bin[u] = static_cast<int>(static_cast<long>(u) * bins / depth.width);
-
-  // World direction of a pixel's ray scaled to unit optical depth: P_world = d * dir + t (eq. 3.13).
-  // Without distortion the ray is separable, dir = R (x_u, y_v, 1) = colTerm(u) + rowTerm(v), so a frame
-  // needs one pass over the columns instead of a rotation per pixel.
-  const bool separable = !camera_.distorted();
-  std::vector<Eigen::Vector3f> column_term(depth.width);
-  for (int u = 0; u < depth.width; ++u) column_term[u] = R.col(0) * ray_x_[u];
-  const float t_x = t.x(), t_y = t.y(), t_z = t.z();
-  size_t valid = 0;
-  auto scan = [&](auto millimetres) {
-    constexpr bool kMillimetres = decltype(millimetres)::value;
-    for (int v = 0; v < depth.height; ++v) {
-      const auto* row = static_cast<const uint8_t*>(depth.data) + static_cast<size_t>(v) * depth.step;
-      const size_t base = static_cast<size_t>(v) * depth.width;
-      const Eigen::Vector3f row_term = R.col(1) * ray_y_[base] + R.col(2);
-      // The farthest return of a column changes slowly from row to row: every 4th row is enough for it.
-      const bool sample_far = (v & 3) == 0 || v == depth.height - 1;
-      for (int u = 0; u < depth.width; ++u) {
-        float d;
-        if constexpr (kMillimetres) {
-          uint16_t raw;
-          std::memcpy(&raw, row + 2 * u, 2);
-          d = raw * 0.001f;
-        } else {
-          std::memcpy(&d, row + 4 * u, 4);
-        }
-        // 0 is no return, whatever min_range says; NaN fails every comparison, inf the upper bound.
-        if (!(d > 0.0f && d >= min_r && d <= max_r)) continue;
-        if (!separable && !ray_ok_[base + u]) continue;
-        ++valid;
-        const Eigen::Vector3f dir =
-            separable ? Eigen::Vector3f(column_term[u] + row_term)
-                      : Eigen::Vector3f(R * Eigen::Vector3f(ray_x_[base + u], ray_y_[base + u], 1.0f));
-        const float z = d * dir.z() + t_z;
-        const bool in_band = z > h_min && z < h_max;  // eq. 3.14
-        if (!in_band && !sample_far) continue;
-        const float x = d * dir.x() + t_x, y = d * dir.y() + t_y;
-        const float dx = x - ax, dy = y - ay;
-        const float r2 = dx * dx + dy * dy;
-        const int b = column_bin[u];
-        if (sample_far) far_sq[b] = std::max(far_sq[b], r2);
-        if (in_band) {
-          *next++ = Point2(x, y);
-          obstacle_sq[b] = std::min(obstacle_sq[b], r2);
-        }
-      }
-    }
-  };
-  if (depth.encoding == DepthView::Encoding::kMillimetres16U) {
-    scan(std::true_type{});
-  } else {
-    scan(std::false_type{});
-  }
-  out.points.resize(static_cast<size_t>(next - out.points.data()));
-  out.counts.valid = valid;
-  out.counts.in_band = out.points.size();
+  for (int i = 0; i < 9; ++i) job.r[i] = R(i / 3, i % 3);
+  for (int i = 0; i < 3; ++i) job.t[i] = static_cast<float>(world_T_optical.translation()[i]);
+  job.min_r = static_cast<float>(params_.min_range);
+  // Clamped so that an infinite 32FC1 depth stays invalid whatever max_range says.
+  job.max_r = static_cast<float>(std::min(params_.max_range, double(std::numeric_limits<float>::max())));
+  job.h_min = static_cast<float>(params_.h_min);
+  job.h_max = static_cast<float>(params_.h_max);
+  job.points = out.points.data();
+  job.far_sq = columns.far_sq.data();
+  job.obstacle_sq = columns.obstacle_sq.data();
+#if DPN_HAVE_AVX2
+  const ScanCounts counts = avx2_ ? scanAvx2(job) : scanSse2(job);
+#else
+  const ScanCounts counts = scanSse2(job);
+#endif
+  out.points.resize(counts.in_band);
+  out.counts.valid = counts.valid;
+  out.counts.in_band = counts.in_band;
 
   // Bearing of each bin: its centre column's optical ray (at the principal row) projected on the ground.
+  // The footprint's vectors keep their storage from frame to frame.
   ViewFootprint& fp = out.footprint;
-  fp.apex = apex;
-  const Eigen::Vector3d axis = world_T_optical.linear().col(2);
+  fp.apex = Point2(world_T_optical.translation().x(), world_T_optical.translation().y());
+  fp.centre_bearing = 0.0;
+  fp.bearings.clear();
+  fp.near.clear();
+  fp.far.clear();
+  const Eigen::Matrix3d& R_d = world_T_optical.linear();
+  const Eigen::Vector3d axis = R_d.col(2);
   if (std::hypot(axis.x(), axis.y()) < 1e-6) return;  // looking straight down: no bearing to speak of
   fp.centre_bearing = std::atan2(axis.y(), axis.x());
-  struct Bin {
-    double bearing, near, far;
-  };
-  std::vector<Bin> sampled;
-  const int cy = std::clamp(static_cast<int>(std::lround(camera_.cy)), 0, depth.height - 1);
-  const Eigen::Vector3d origin = world_T_optical.translation();
-  for (int b = 0; b < bins; ++b) {
-    const int u = std::min(depth.width - 1, static_cast<int>((b + 0.5) * depth.width / bins));
-    auto worldRay = [&](int row) {
-      const size_t i = static_cast<size_t>(row) * depth.width + u;
-      return Eigen::Vector3d(world_T_optical.linear() * Eigen::Vector3d(ray_x_[i], ray_y_[i], 1.0));
-    };
-    const Eigen::Vector3d centre = worldRay(cy);
-    Bin s;
-    s.bearing = wrapAngle(std::atan2(centre.y(), centre.x()) - fp.centre_bearing);
+  const double origin_z = world_T_optical.translation().z();
+  for (size_t b = 0; b + 1 < bin_begin_.size(); ++b) {
+    const auto first = bin_begin_[b], last = bin_begin_[b + 1];
+    const float far_sq = rangeOfBits(*std::max_element(&columns.far_sq[first], &columns.far_sq[last]));
+    const float obstacle_sq = rangeOfBits(*std::min_element(&columns.obstacle_sq[first], &columns.obstacle_sq[last]));
+    const Eigen::Vector3d centre = R_d * footprint_columns_[b].centre;
+    fp.bearings.push_back(wrapAngle(std::atan2(centre.y(), centre.x()) - fp.centre_bearing));
     // Near end: where the column's lowest ray comes down to h_min. Nearer than that, a low obstacle
     // would pass under the view, so stored points there were not re-observed.
-    const Eigen::Vector3d low = worldRay(depth.height - 1);
+    const Eigen::Vector3d low = R_d * footprint_columns_[b].low;
     double near = 0.0;
-    if (origin.z() > params_.h_min) {
-      near = low.z() < 0 ? (params_.h_min - origin.z()) / low.z() * std::hypot(low.x(), low.y())
+    if (origin_z > params_.h_min) {
+      near = low.z() < 0 ? (params_.h_min - origin_z) / low.z() * std::hypot(low.x(), low.y())
                          : std::numeric_limits<double>::infinity();
     }
-    near = std::max(near, params_.min_range * std::hypot(low.x(), low.y()) / low.norm());
-    s.near = near;
+    fp.near.push_back(std::max(near, params_.min_range * std::hypot(low.x(), low.y()) / low.norm()));
     // The margin lets a re-observed surface replace its own earlier, slightly noisier points.
-    s.far = far_sq[b] > 0.0f ? std::sqrt(far_sq[b]) + params_.footprint_margin : 0.0;
-    if (obstacle_sq[b] < kInf) s.far = std::min(s.far, std::sqrt(obstacle_sq[b]) + params_.footprint_margin);
-    sampled.push_back(s);
+    double far = far_sq > 0.0f ? std::sqrt(far_sq) + params_.footprint_margin : 0.0;
+    if (obstacle_sq < kInf) far = std::min(far, std::sqrt(obstacle_sq) + params_.footprint_margin);
+    fp.far.push_back(far);
   }
-  std::sort(sampled.begin(), sampled.end(), [](const Bin& a, const Bin& b) { return a.bearing < b.bearing; });
-  for (const Bin& s : sampled) {
-    if (!fp.bearings.empty() && s.bearing <= fp.bearings.back()) continue;  // columns folded onto one bearing
-    fp.bearings.push_back(s.bearing);
-    fp.near.push_back(s.near);
-    fp.far.push_back(s.far);
-  }
+  sortByBearing(fp);
 }
 
 }  // namespace depth_polygon_nav

@@ -1,11 +1,17 @@
 // Depth projection (thesis eq. 3.9-3.14): known planes, round trips, distortion, the height band, the view
-// footprint and every bad input.
+// footprint, every bad input, and the float SIMD loop against a double-precision reference on realistic frames.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstring>
+#include <fstream>
 #include <limits>
 #include <opencv2/calib3d.hpp>
 #include <random>
+#include <sstream>
+#include <thread>
 
 #include "depth_polygon_nav/perception/depth_projection.hpp"
 #include "depth_polygon_nav/common/pose.hpp"
@@ -267,4 +273,301 @@ TEST(DepthProjection, ValuesBeyondFloatRangeAreRefused) {
   CameraModel tiny = cam;
   tiny.fx = std::numeric_limits<double>::denorm_min();
   EXPECT_THROW(DepthProjector{tiny}, InputError);
+}
+
+// --- the float SIMD loop against a double-precision reference --------------------------------------------
+
+namespace {
+
+/// A depth image in memory with any row step (odd ones leave rows unaligned), in either encoding.
+struct DepthImage {
+  DepthView::Encoding encoding = DepthView::Encoding::kMillimetres16U;
+  int width = 0, height = 0;
+  size_t step = 0;
+  std::vector<uint8_t> bytes;
+
+  double metres(int u, int v) const {  // as a driver means it, in double
+    const uint8_t* p = bytes.data() + static_cast<size_t>(v) * step;
+    if (encoding == DepthView::Encoding::kMillimetres16U) {
+      uint16_t mm;
+      std::memcpy(&mm, p + 2 * u, 2);
+      return mm / 1000.0;
+    }
+    float m;
+    std::memcpy(&m, p + 4 * u, 4);
+    return m;
+  }
+  DepthView view() const { return DepthView{encoding, width, height, bytes.data(), step}; }
+};
+
+DepthImage fromMat(const cv::Mat& m, size_t padding = 0) {
+  DepthImage d;
+  d.encoding = m.type() == CV_32FC1 ? DepthView::Encoding::kMetres32F : DepthView::Encoding::kMillimetres16U;
+  d.width = m.cols;
+  d.height = m.rows;
+  d.step = m.cols * m.elemSize() + padding;
+  d.bytes.assign(d.step * m.rows, 0xAB);
+  for (int v = 0; v < m.rows; ++v) std::memcpy(d.bytes.data() + v * d.step, m.ptr(v), m.cols * m.elemSize());
+  return d;
+}
+
+struct KinectFrame {
+  CameraModel camera;
+  Eigen::Isometry3d pose;
+  cv::Mat mm;
+};
+
+/// The bundled simulated thesis-room frame (Kinect error model: noise, quantisation, holes).
+KinectFrame kinectFrame() {
+  KinectFrame f;
+  f.camera = io::readCameraInfoYaml("data/kinect_frame/camera_info.yaml");
+  f.mm = io::readDepthImage("data/kinect_frame/depth.png");
+  std::ifstream in("data/kinect_frame/camera_pose.txt");
+  double p[6];
+  char comma;
+  in >> p[0] >> comma >> p[1] >> comma >> p[2] >> comma >> p[3] >> comma >> p[4] >> comma >> p[5];
+  EXPECT_TRUE(in) << "data/kinect_frame/camera_pose.txt";
+  f.pose = poseFromXyzRpy(p[0], p[1], p[2], p[3], p[4], p[5]) * RobotGeometry::cameraLinkToOptical();
+  return f;
+}
+
+/// 20% holes and 5% speckle at random on top of a frame.
+cv::Mat withHolesAndSpeckle(const cv::Mat& mm, unsigned seed) {
+  cv::Mat out = mm.clone();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(0, 1);
+  for (auto it = out.begin<uint16_t>(); it != out.end<uint16_t>(); ++it) {
+    const double r = U(rng);
+    if (r < 0.20)
+      *it = 0;
+    else if (r < 0.25)
+      *it = static_cast<uint16_t>(500 + U(rng) * 5500);
+  }
+  return out;
+}
+
+/// Metres with NaN for no return, and the float values a driver should never send: inf, negative,
+/// denormal, huge.
+cv::Mat metresWithNaN(const cv::Mat& mm) {
+  cv::Mat m(mm.rows, mm.cols, CV_32FC1);
+  const float odd[] = {std::numeric_limits<float>::infinity(), -1.0f, 1e-40f, 1e30f, -0.0f};
+  for (int i = 0; i < mm.rows * mm.cols; ++i) {
+    const uint16_t d = mm.at<uint16_t>(i);
+    m.at<float>(i) = d == 0 ? std::numeric_limits<float>::quiet_NaN() : d * 0.001f;
+    if (i % 89 == 0) m.at<float>(i) = odd[(i / 89) % 5];
+  }
+  return m;
+}
+
+/// Tolerances of the comparison: a float world point is within a few ulp of the double one (~1e-6 m at
+/// 3.5 m); a pixel this close to a range or band limit may fall either side of it.
+constexpr double kPointTolerance = 1e-5;
+constexpr double kEdge = 1e-5;
+
+/// The projection of every pixel in double, each membership test as yes / maybe (within kEdge of a
+/// limit) / no, compared with what the projector gave. Returns the largest point error (m).
+double expectMatchesReference(const DepthProjector& projector, const DepthImage& image, const Eigen::Isometry3d& pose,
+                              const ProjectionResult& r) {
+  const CameraModel& cam = projector.camera();
+  const DepthProjectionParams& p = projector.params();
+  const Eigen::Matrix3d R = pose.linear();
+  const Eigen::Vector3d t = pose.translation();
+  const int bins = std::min(p.footprint_columns, cam.width);
+  // Per bin: the squared far and obstacle ranges with the doubtful pixels left out (strict) or counted.
+  std::vector<double> far_strict(bins, 0), far_loose(bins, 0);
+  std::vector<double> obstacle_strict(bins, HUGE_VAL), obstacle_loose(bins, HUGE_VAL);
+  size_t valid_strict = 0, valid_loose = 0, next = 0;
+  double worst = 0;
+  for (int v = 0; v < cam.height; ++v)
+    for (int u = 0; u < cam.width; ++u) {
+      Eigen::Vector2d ray((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy);
+      if (cam.distorted() && !projector.ray(u, v, ray)) continue;  // its own test checks the undistortion
+      const double d = image.metres(u, v);
+      if (!(std::isfinite(d) && d > 0 && d >= p.min_range - kEdge && d <= p.max_range + kEdge)) continue;
+      const bool valid_sure = d >= p.min_range + kEdge && d <= p.max_range - kEdge;
+      const Eigen::Vector3d w = R * (d * Eigen::Vector3d(ray.x(), ray.y(), 1.0)) + t;
+      const bool band_maybe = w.z() > p.h_min - kEdge && w.z() < p.h_max + kEdge;
+      const bool band_sure = valid_sure && w.z() > p.h_min + kEdge && w.z() < p.h_max - kEdge;
+      const double r2 = (w.head<2>() - t.head<2>()).squaredNorm();
+      const int b = static_cast<int>(static_cast<long>(u) * bins / cam.width);
+      valid_strict += valid_sure;
+      ++valid_loose;
+      if ((v & 3) == 0 || v == cam.height - 1) {
+        far_loose[b] = std::max(far_loose[b], r2);
+        if (valid_sure) far_strict[b] = std::max(far_strict[b], r2);
+      }
+      if (band_sure) {
+        obstacle_strict[b] = std::min(obstacle_strict[b], r2);
+        obstacle_loose[b] = std::min(obstacle_loose[b], r2);
+        if (next >= r.points.size()) {
+          ADD_FAILURE() << "pixel " << u << "," << v << " missing";
+          return HUGE_VAL;
+        }
+        worst = std::max(worst, (r.points[next++] - w.head<2>()).norm());
+      } else if (band_maybe) {
+        obstacle_loose[b] = std::min(obstacle_loose[b], r2);
+        if (next < r.points.size() && (r.points[next] - w.head<2>()).norm() < 1e-4) ++next;
+      }
+    }
+  EXPECT_EQ(next, r.points.size()) << "points beyond the reference's";
+  EXPECT_GE(r.counts.valid, valid_strict);
+  EXPECT_LE(r.counts.valid, valid_loose);
+  EXPECT_EQ(r.counts.in_band, r.points.size());
+
+  // Footprint: each bin's bearing, near end and far end, in increasing bearing as the projector sorts them.
+  const ViewFootprint& fp = r.footprint;
+  EXPECT_NEAR(fp.centre_bearing, std::atan2(R(1, 2), R(0, 2)), 1e-12);
+  EXPECT_EQ(fp.apex, Point2(t.x(), t.y()));
+  struct Bin {
+    double bearing, near, far_lo, far_hi;
+  };
+  std::vector<Bin> expected;
+  const int cy = std::clamp(static_cast<int>(std::lround(cam.cy)), 0, cam.height - 1);
+  auto worldRay = [&](int u, int v) {
+    Eigen::Vector2d ray((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy);
+    if (cam.distorted()) projector.ray(u, v, ray);
+    return Eigen::Vector3d(R * Eigen::Vector3d(ray.x(), ray.y(), 1.0));
+  };
+  auto farEnd = [&](double far_sq, double obstacle_sq) {
+    double f = far_sq > 0 ? std::sqrt(far_sq) + p.footprint_margin : 0.0;
+    return obstacle_sq < HUGE_VAL ? std::min(f, std::sqrt(obstacle_sq) + p.footprint_margin) : f;
+  };
+  for (int b = 0; b < bins; ++b) {
+    const int u = std::min(cam.width - 1, static_cast<int>((b + 0.5) * cam.width / bins));
+    const Eigen::Vector3d centre = worldRay(u, cy), low = worldRay(u, cam.height - 1);
+    double near = t.z() > p.h_min ? (low.z() < 0 ? (p.h_min - t.z()) / low.z() * low.head<2>().norm() : HUGE_VAL) : 0;
+    near = std::max(near, p.min_range * low.head<2>().norm() / low.norm());
+    const double bearing = std::remainder(std::atan2(centre.y(), centre.x()) - fp.centre_bearing, 2 * M_PI);
+    expected.push_back(
+        {bearing, near, farEnd(far_strict[b], obstacle_loose[b]), farEnd(far_loose[b], obstacle_strict[b])});
+  }
+  std::sort(expected.begin(), expected.end(), [](const Bin& a, const Bin& b) { return a.bearing < b.bearing; });
+  EXPECT_EQ(fp.bearings.size(), expected.size());
+  for (size_t i = 0; i < std::min(expected.size(), fp.bearings.size()); ++i) {
+    EXPECT_NEAR(fp.bearings[i], expected[i].bearing, 1e-6) << "bin " << i;
+    if (std::isinf(expected[i].near)) {
+      EXPECT_TRUE(std::isinf(fp.near[i])) << "bin " << i;
+    } else {
+      EXPECT_NEAR(fp.near[i], expected[i].near, 1e-6) << "bin " << i;
+    }
+    EXPECT_GE(fp.far[i], expected[i].far_lo - kPointTolerance) << "bin " << i;
+    EXPECT_LE(fp.far[i], expected[i].far_hi + kPointTolerance) << "bin " << i;
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST(FloatLoop, AgreesWithADoubleReferenceOnRealisticFrames) {
+  const KinectFrame f = kinectFrame();
+  CameraModel distorted = f.camera;
+  distorted.D = {-0.25, 0.08, 0.001, -0.0015, -0.01};
+  const cv::Mat holes = withHolesAndSpeckle(f.mm, 5);
+  struct Case {
+    const char* name;
+    CameraModel camera;
+    DepthImage image;
+  };
+  const Case cases[] = {
+      {"kinect frame 16UC1", f.camera, fromMat(f.mm)},
+      {"holes and speckle 16UC1, odd row step", f.camera, fromMat(holes, 1)},
+      {"holes and speckle 32FC1 with NaN, inf, negative, denormal", f.camera, fromMat(metresWithNaN(holes))},
+      {"plumb_bob distorted camera, 32FC1", distorted, fromMat(metresWithNaN(holes), 4)},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const DepthProjector projector(c.camera);
+    ProjectionResult r;
+    projector.project(c.image.view(), f.pose, r);
+    ASSERT_GT(r.points.size(), 10000u);
+    const double worst = expectMatchesReference(projector, c.image, f.pose, r);
+    EXPECT_LT(worst, kPointTolerance);  // 10 um: float is plenty for a sensor with centimetre noise
+    std::ostringstream m;
+    m << worst;
+    RecordProperty(std::string("worst_point_error_m ") + c.name, m.str());
+  }
+}
+
+TEST(FloatLoop, OddSizesAndWideLimitsAgreeWithTheReference) {
+  // A width that is no multiple of the SIMD width or the block, rows padded by an odd number of bytes,
+  // min_range 0 (only 0 and NaN are no return), a band through the camera, more bins than 64.
+  const CameraModel cam = CameraModel::kinect(203, 37);
+  DepthProjectionParams p;
+  p.min_range = 0.0;
+  p.max_range = 7.0;
+  p.h_min = -0.3;
+  p.h_max = 2.5;
+  p.footprint_columns = 150;
+  const DepthProjector projector(cam, p);
+  cv::Mat mm(cam.height, cam.width, CV_16UC1);
+  std::mt19937 rng(9);
+  for (auto it = mm.begin<uint16_t>(); it != mm.end<uint16_t>(); ++it) *it = rng() % 3 == 0 ? 0 : rng() % 8000;
+  for (const auto& pose : {opticalPose(0.5, -1, 1.2, 0.3, 2.0), opticalPose(0, 0, 0.4, -0.4, -2.5)}) {
+    for (const DepthImage& image : {fromMat(mm, 3), fromMat(metresWithNaN(mm), 1)}) {
+      ProjectionResult r;
+      projector.project(image.view(), pose, r);
+      EXPECT_LT(expectMatchesReference(projector, image, pose, r), kPointTolerance);
+    }
+  }
+}
+
+TEST(FloatLoop, Sse2AndAvx2BuildsGiveTheSamePointsToTheBit) {
+  const KinectFrame f = kinectFrame();
+  DepthProjector wide(f.camera);
+  if (!wide.usesAvx2()) GTEST_SKIP() << "this CPU has no AVX2: only the SSE2 build runs here";
+  DepthProjector baseline = wide;
+  baseline.useSse2Only();
+  CameraModel distorted = f.camera;
+  distorted.D = {-0.25, 0.08, 0.001, -0.0015, -0.01};
+  DepthProjector wide_distorted(distorted), baseline_distorted(distorted);
+  baseline_distorted.useSse2Only();
+  const cv::Mat holes = withHolesAndSpeckle(f.mm, 6);
+  for (const DepthImage& image : {fromMat(f.mm), fromMat(holes, 1), fromMat(metresWithNaN(holes))}) {
+    for (const auto* pair : {&wide, &wide_distorted}) {
+      const DepthProjector& other = pair == &wide ? baseline : baseline_distorted;
+      const ProjectionResult a = pair->project(image.view(), f.pose), b = other.project(image.view(), f.pose);
+      EXPECT_EQ(a.counts.valid, b.counts.valid);
+      ASSERT_EQ(a.points.size(), b.points.size());
+      EXPECT_EQ(0, std::memcmp(a.points.data(), b.points.data(), a.points.size() * sizeof(Point2)));
+      EXPECT_EQ(a.footprint.bearings, b.footprint.bearings);
+      EXPECT_EQ(a.footprint.near, b.footprint.near);
+      EXPECT_EQ(a.footprint.far, b.footprint.far);
+    }
+  }
+}
+
+TEST(FloatLoop, PinholeRaysComeFromColumnAndRowTables) {
+  const CameraModel cam = CameraModel::kinect(64, 48);
+  const DepthProjector projector(cam);
+  Eigen::Vector2d ray;
+  for (int v = 0; v < cam.height; v += 7)
+    for (int u = 0; u < cam.width; u += 5) {
+      ASSERT_TRUE(projector.ray(u, v, ray));
+      EXPECT_NEAR(ray.x(), (u - cam.cx) / cam.fx, 1e-7);
+      EXPECT_NEAR(ray.y(), (v - cam.cy) / cam.fy, 1e-7);
+    }
+  EXPECT_FALSE(projector.ray(64, 0, ray));
+  EXPECT_FALSE(projector.ray(0, -1, ray));
+}
+
+TEST(FloatLoop, OneProjectorServesSeveralThreadsAtOnce) {
+  // project() is const: its per-column scratch is per thread, so concurrent frames do not mix.
+  const KinectFrame f = kinectFrame();
+  const DepthProjector projector(f.camera);
+  const DepthImage images[] = {fromMat(f.mm), fromMat(withHolesAndSpeckle(f.mm, 8))};
+  ProjectionResult alone[2];
+  for (int i = 0; i < 2; ++i) projector.project(images[i].view(), f.pose, alone[i]);
+  ASSERT_NE(alone[0].points.size(), alone[1].points.size());
+  std::atomic<int> mismatches{0};
+  auto work = [&](int i) {
+    ProjectionResult r;
+    for (int k = 0; k < 30; ++k) {
+      projector.project(images[i].view(), f.pose, r);
+      if (r.points != alone[i].points || r.footprint.far != alone[i].footprint.far) ++mismatches;
+    }
+  };
+  std::thread a(work, 0), b(work, 1);
+  a.join();
+  b.join();
+  EXPECT_EQ(mismatches.load(), 0);
 }

@@ -80,27 +80,42 @@ class DepthProjector {
   /// world_T_optical: the optical frame (x right, y down, z forward) in the world frame (z up).
   /// Throws InputError when the image size or encoding does not fit the camera.
   ProjectionResult project(const DepthView& depth, const Eigen::Isometry3d& world_T_optical) const;
-  /// The same into `out`, reusing its point storage (no allocation once it is large enough; storage left by
-  /// a much larger earlier frame is released, so what is kept stays bounded by the current frame).
+  /// The same into `out`, reusing its storage (no allocation once it is large enough; storage left by a much
+  /// larger earlier frame is released, so what is kept stays bounded by the current frame). One pass over
+  /// the pixels, without a branch on their values; safe to call from several threads at once.
   void project(const DepthView& depth, const Eigen::Isometry3d& world_T_optical, ProjectionResult& out) const;
 
   const CameraModel& camera() const { return camera_; }
   const DepthProjectionParams& params() const { return params_; }
   /// The ray (x/z, y/z) of pixel (u, v); false when the distortion could not be inverted there to
-  /// 0.01 px (such pixels are skipped).
+  /// 0.01 px (such pixels are skipped, and `out` is NaN).
   bool ray(int u, int v, Eigen::Vector2d& out) const;
+
+  /// The per-pixel loop is compiled twice: for SSE2, which every x86-64 CPU has, and for AVX2, used when
+  /// the CPU has it. Both give the same points to the bit; tests switch to SSE2 to check that.
+  bool usesAvx2() const { return avx2_; }
+  void useSse2Only() { avx2_ = false; }
 
   /// Largest reprojection error (px) of an undistorted ray that is kept.
   static constexpr double kMaxUndistortionError = 0.01;
 
  private:
-  void requireFiniteRays() const;  ///< throws InputError naming the first pixel whose ray is not finite
+  /// Optical rays (z = 1) of a footprint bin's centre column at the principal row and at the lowest row.
+  struct FootprintColumn {
+    Eigen::Vector3d centre, low;
+  };
+
+  void requireFinite(float ray_x, float ray_y, size_t pixel) const;  ///< throws InputError naming the pixel
 
   CameraModel camera_;
   DepthProjectionParams params_;
-  /// Per pixel the ray (x/z, y/z) in the optical frame, undistorted once here so project() stays cheap.
+  bool avx2_ = false;
+  /// Rays (x/z, y/z) in the optical frame, undistorted here once so project() only scales them by depth.
+  /// A pinhole camera's rays are separable: ray_x_ per column, ray_y_ per row. A distorted camera's are per
+  /// pixel, NaN where the distortion could not be inverted.
   std::vector<float> ray_x_, ray_y_;
-  std::vector<uint8_t> ray_ok_;  ///< per pixel, only for a distorted camera
+  std::vector<int> bin_begin_;  ///< first column of each footprint bin, then the width
+  std::vector<FootprintColumn> footprint_columns_;
 };
 
 }  // namespace depth_polygon_nav
