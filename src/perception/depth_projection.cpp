@@ -131,7 +131,9 @@ struct ScanJob {
   bool millimetres, separable;
   const float* ray_x;  ///< per column (separable) or per pixel
   const float* ray_y;  ///< per row (separable) or per pixel
-  float r[9];          ///< world_R_optical, row-major
+  /// Separable: per column, the world direction of the column's ray at unit depth, R (x_u, 0, 0).
+  const float *column_x, *column_y, *column_z;
+  float r[9];  ///< world_R_optical, row-major
   float t[3];
   float min_r, max_r, h_min, h_max;
   Point2* points;  ///< room for every pixel
@@ -225,7 +227,8 @@ template <bool kAvx2, bool kMillimetres, bool kSeparable, bool kSampleFar>
 DPN_ALWAYS_INLINE void scanRow(const ScanJob& j, int v, Point2*& next, size_t& valid) {
   const uint8_t* row = j.data + static_cast<size_t>(v) * j.step;
   const size_t base = kSeparable ? 0 : static_cast<size_t>(v) * j.width;
-  // A pinhole ray's world direction at unit depth, R (x_u, y_v, 1), is a column term plus a row term.
+  // A pinhole ray's world direction at unit depth, R (x_u, y_v, 1), is a column term (computed once per
+  // frame: no multiply per pixel, and fewer constants than there are registers) plus a row term.
   // Locals, so the compiler sees that the stores below cannot change them.
   const float r00 = j.r[0], r01 = j.r[1], r02 = j.r[2], r10 = j.r[3], r11 = j.r[4], r12 = j.r[5];
   const float r20 = j.r[6], r21 = j.r[7], r22 = j.r[8], tx = j.t[0], ty = j.t[1], tz = j.t[2];
@@ -238,6 +241,9 @@ DPN_ALWAYS_INLINE void scanRow(const ScanJob& j, int v, Point2*& next, size_t& v
     const int n = std::min(kBlock, j.width - u0);
     const uint8_t* src = row + (kMillimetres ? 2 : 4) * static_cast<size_t>(u0);
     const float* __restrict rx = j.ray_x + base + u0;
+    const float* __restrict cx = kSeparable ? j.column_x + u0 : nullptr;
+    const float* __restrict cy = kSeparable ? j.column_y + u0 : nullptr;
+    const float* __restrict cz = kSeparable ? j.column_z + u0 : nullptr;
     const float* __restrict rys = kSeparable ? nullptr : j.ray_y + base + u0;
     int32_t* __restrict far_sq = j.far_sq + u0;
     int32_t* __restrict obstacle_sq = j.obstacle_sq + u0;
@@ -254,9 +260,9 @@ DPN_ALWAYS_INLINE void scanRow(const ScanJob& j, int v, Point2*& next, size_t& v
       float dir_x, dir_y, dir_z;
       bool ok = true;
       if constexpr (kSeparable) {
-        dir_x = r00 * rx[k] + row_x;
-        dir_y = r10 * rx[k] + row_y;
-        dir_z = r20 * rx[k] + row_z;
+        dir_x = cx[k] + row_x;
+        dir_y = cy[k] + row_y;
+        dir_z = cz[k] + row_z;
       } else {
         dir_x = r00 * rx[k] + (r01 * rys[k] + r02);
         dir_y = r10 * rx[k] + (r11 * rys[k] + r12);
@@ -356,10 +362,11 @@ void sortByBearing(ViewFootprint& fp) {
   fp.far.swap(sorted.far);
 }
 
-/// Per-column footprint accumulators, kept per thread so project() stays const and thread-safe and a
-/// frame allocates nothing; what is kept is bounded by the current image width.
+/// Per-column scratch of a frame (footprint accumulators, column terms), kept per thread so project() stays
+/// const and thread-safe and a frame allocates nothing; what is kept is bounded by the current image width.
 struct ColumnWorkspace {
   std::vector<int32_t> far_sq, obstacle_sq;
+  std::vector<float> x, y, z;  ///< a pinhole camera's column terms for this frame's pose
 };
 
 ColumnWorkspace& columnWorkspace(int width) {
@@ -368,6 +375,9 @@ ColumnWorkspace& columnWorkspace(int width) {
   if (ws.far_sq.capacity() > 2 * n) ws = ColumnWorkspace();
   ws.far_sq.assign(n, 0);
   ws.obstacle_sq.assign(n, kInfBits);
+  ws.x.resize(n);
+  ws.y.resize(n);
+  ws.z.resize(n);
   return ws;
 }
 
@@ -501,6 +511,16 @@ void DepthProjector::project(const DepthView& depth, const Eigen::Isometry3d& wo
   job.points = out.points.data();
   job.far_sq = columns.far_sq.data();
   job.obstacle_sq = columns.obstacle_sq.data();
+  if (job.separable) {
+    for (int u = 0; u < depth.width; ++u) {
+      columns.x[u] = job.r[0] * ray_x_[u];
+      columns.y[u] = job.r[3] * ray_x_[u];
+      columns.z[u] = job.r[6] * ray_x_[u];
+    }
+  }
+  job.column_x = columns.x.data();
+  job.column_y = columns.y.data();
+  job.column_z = columns.z.data();
 #if DPN_HAVE_AVX2
   const ScanCounts counts = avx2_ ? scanAvx2(job) : scanSse2(job);
 #else
