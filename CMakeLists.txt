@@ -244,6 +244,11 @@ option(DPN_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
 option(DPN_FUZZ "Build the libFuzzer targets of test/fuzz/ (clang)" OFF)
 if(DPN_SANITIZE)
   set(DPN_SANITIZE_FLAGS "-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined")
+  # GCC's flow analysis under the sanitizers' instrumentation warns of uninitialized reads that are not there
+  # (Eigen and std::optional members); the warning stays on in the ordinary build.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    string(APPEND DPN_SANITIZE_FLAGS " -Wno-maybe-uninitialized")
+  endif()
   string(APPEND CMAKE_C_FLAGS " ${DPN_SANITIZE_FLAGS}")
   string(APPEND CMAKE_CXX_FLAGS " ${DPN_SANITIZE_FLAGS}")
   foreach(kind EXE SHARED MODULE)

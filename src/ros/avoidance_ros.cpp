@@ -40,7 +40,21 @@ bool isZero(const geometry_msgs::Twist& t) { return t.linear.x == 0.0 && t.angul
 }  // namespace
 
 AvoidanceRos::AvoidanceRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
-    : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)) {
+    : nh_(nh),
+      pnh_(pnh),
+      name_(name),
+      diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)),
+      time_jumps_(nh, diagnostics_, name) {
+  time_jumps_.onJump([this] {
+    tf_buffer_.clear();
+    const ros::Time now = ros::Time::now();
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto& q : scan_queues_)
+      if (q) q->clear();
+    // The points are still where they were in the fixed frame: they count from the new time, not from the old.
+    for (Obstacles& o : obstacles_)
+      if (!o.stamp.isZero()) o.stamp = now;
+  });
   pnh_.param<std::string>("fixed_frame", fixed_frame_, "odom");
   pnh_.param<std::string>("robot_frame", robot_frame_, "base_footprint");
 
@@ -78,6 +92,7 @@ AvoidanceRos::AvoidanceRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
 }
 
 AvoidanceRos::~AvoidanceRos() {
+  tf_listener_.reset();
   timer_.stop();
   if (server_) server_->shutdown();
 }
@@ -107,7 +122,7 @@ void AvoidanceRos::applyParameters(const ParameterSource& source) {
 
 void AvoidanceRos::start() {
   if (timer_) return;
-  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
+  tf_listener_ = std::make_unique<ros_conv::TfWakeListener>(tf_buffer_, nh_, time_jumps_, [] {});
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
   state_pub_ = pnh_.advertise<std_msgs::String>("state", 1, true);
   goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("move_base/current_goal", 1, true);
@@ -259,6 +274,7 @@ void AvoidanceRos::onPlanStatus(const diagnostic_msgs::KeyValue::ConstPtr& msg) 
 
 void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   diagnostics_.received();
+  if (!time_jumps_.admit(msg->header.stamp, "obstacle_points")) return;  // sent before ROS time jumped back
   if (!inFixedFrame(msg->header, "obstacle points")) return;
   Points2 points;
   try {
@@ -273,6 +289,7 @@ void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
 }
 
 void AvoidanceRos::onScan(Source source, const sensor_msgs::LaserScan::ConstPtr& msg) {
+  if (!time_jumps_.admit(msg->header.stamp, source == kScan ? "scan" : "virtual_scan")) return;
   if (msg->header.frame_id.empty() || !(msg->angle_increment != 0.0) || !std::isfinite(msg->angle_min)) {
     diagnostics_.droppedBadInput("a scan without a frame or with bad angles");
     return;
@@ -327,7 +344,7 @@ void AvoidanceRos::onTimer(const ros::TimerEvent&) {
       if (goal) supervisor_->setGoalYaw(goal->yaw);
     }
     if (pose) {
-      const SupervisorOutput out = supervisor_->update(*pose, now.toSec());
+      const SupervisorOutput out = supervisor_->update(*pose, time_jumps_.steady(now));
       twist.linear.x = out.command.linear;
       twist.angular.z = out.command.angular;
       if (out.request_replan)

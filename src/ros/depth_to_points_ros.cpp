@@ -13,7 +13,16 @@
 namespace depth_polygon_nav {
 
 DepthToPointsRos::DepthToPointsRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
-    : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)) {
+    : nh_(nh),
+      pnh_(pnh),
+      name_(name),
+      diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)),
+      time_jumps_(nh, diagnostics_, name) {
+  time_jumps_.onJump([this] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    tf_buffer_.clear();
+    if (pending_) pending_->clear();
+  });
   pnh_.param<std::string>("fixed_frame", fixed_frame_, "odom");
   pnh_.param("tf_timeout", tf_timeout_, 0.1);
   queue_size_ = std::max(1, pnh_.param("queue_size", 5));
@@ -54,7 +63,7 @@ void DepthToPointsRos::start() {
     throw ParameterError("image_transport: no image transport '" + transport_ + "' (" + e.what() + ")");
   }
   // A frame waiting for tf is handed on by the /tf message that completes it; the timer only drops late ones.
-  tf_listener_ = std::make_unique<ros_conv::TfWakeListener>(tf_buffer_, nh_, [this] {
+  tf_listener_ = std::make_unique<ros_conv::TfWakeListener>(tf_buffer_, nh_, time_jumps_, [this] {
     std::lock_guard<std::mutex> lock(mutex_);
     if (pending_) pending_->process();
   });
@@ -79,6 +88,7 @@ void DepthToPointsRos::applyParameters(const ParameterSource& source) {
 
 void DepthToPointsRos::onDepth(const sensor_msgs::ImageConstPtr& image, const sensor_msgs::CameraInfoConstPtr& info) {
   diagnostics_.received();
+  if (!time_jumps_.admit(image->header.stamp, "depth")) return;  // sent before ROS time jumped back
   std::lock_guard<std::mutex> lock(mutex_);
   pending_->push({image, info}, image->header.frame_id, image->header.stamp);
 }

@@ -63,7 +63,18 @@ bool sameGrid(const GridFusionParams& a, const GridFusionParams& b) {
 }  // namespace
 
 GridFusionRos::GridFusionRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
-    : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)) {
+    : nh_(nh),
+      pnh_(pnh),
+      name_(name),
+      diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)),
+      time_jumps_(nh, diagnostics_, name) {
+  time_jumps_.onJump([this] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    tf_buffer_.clear();
+    if (pending_) pending_->clear();
+    last_grid_ = ros::Time();
+    virtual_times_.clear();
+  });
   pnh_.param<std::string>("fixed_frame", fixed_frame_, "odom");
   pnh_.param("tf_timeout", tf_timeout_, 0.1);
   queue_size_ = std::max(1, pnh_.param("queue_size", 10));
@@ -109,7 +120,7 @@ void GridFusionRos::start() {
   if (timer_) return;
   const auto queue = static_cast<uint32_t>(queue_size_);
   // A frame waiting for tf is handed on by the /tf message that completes it; the timer only drops late ones.
-  tf_listener_ = std::make_unique<ros_conv::TfWakeListener>(tf_buffer_, nh_, [this] {
+  tf_listener_ = std::make_unique<ros_conv::TfWakeListener>(tf_buffer_, nh_, time_jumps_, [this] {
     std::lock_guard<std::mutex> lock(mutex_);
     if (pending_) pending_->process();
   });
@@ -127,6 +138,7 @@ void GridFusionRos::start() {
   points_sub_.subscribe(nh_, "obstacle_points", queue);
   footprint_sub_.subscribe(nh_, "view_footprint", queue);
   sync_ = std::make_unique<KinectSync>(points_sub_, footprint_sub_, queue);
+  sync_->setReset(true);  // a jump of the simulated clock drops pairs waiting with stamps of the old time
   sync_->registerCallback(&GridFusionRos::onKinect, this);
   timer_ = nh_.createTimer(ros::Duration(0.02), &GridFusionRos::onTimer, this);
 }
@@ -143,6 +155,7 @@ VirtualScanParams GridFusionRos::virtualScanParams() const {
 
 void GridFusionRos::onKinect(const sensor_msgs::PointCloud2ConstPtr& cloud,
                              const ViewFootprintStamped::ConstPtr& footprint) {
+  if (!time_jumps_.admit(cloud->header.stamp, "obstacle_points")) return;  // sent before ROS time jumped back
   std::lock_guard<std::mutex> lock(mutex_);
   ++frames_;
   if (cloud->header.frame_id != fixed_frame_ || footprint->header.frame_id != fixed_frame_) {
@@ -167,6 +180,7 @@ void GridFusionRos::onKinect(const sensor_msgs::PointCloud2ConstPtr& cloud,
 
 void GridFusionRos::onScan(const sensor_msgs::LaserScanConstPtr& msg) {
   diagnostics_.received();
+  if (!time_jumps_.admit(msg->header.stamp, "scan")) return;
   std::lock_guard<std::mutex> lock(mutex_);
   pending_->push(msg, msg->header.frame_id, msg->header.stamp);
 }

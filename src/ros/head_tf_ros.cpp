@@ -7,7 +7,11 @@
 namespace depth_polygon_nav {
 
 HeadTfRos::HeadTfRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
-    : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)) {
+    : nh_(nh),
+      pnh_(pnh),
+      name_(name),
+      diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)),
+      time_jumps_(nh, diagnostics_, name) {
   diagnostics_.setState([this](diagnostic_updater::DiagnosticStatusWrapper& status) {
     std::lock_guard<std::mutex> lock(mutex_);
     status.add("joint states of other joints", other_joints_);
@@ -37,6 +41,10 @@ HeadTfRos::HeadTfRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
   static_broadcaster_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
   broadcaster_ = std::make_unique<tf2_ros::TransformBroadcaster>();
   static_broadcaster_->sendTransform(ros_conv::headStaticTransforms(geometry_, frames_, ros::Time::now()));
+  // tf holds static transforms at any time, but tools that show their stamps would show one from the old time.
+  time_jumps_.onJump([this] {
+    static_broadcaster_->sendTransform(ros_conv::headStaticTransforms(geometry_, frames_, ros::Time::now()));
+  });
   running_ = true;
   joints_sub_ = nh_.subscribe("joint_states", 20, &HeadTfRos::onJoints, this);
 }
@@ -44,6 +52,7 @@ HeadTfRos::HeadTfRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
 void HeadTfRos::onJoints(const sensor_msgs::JointState::ConstPtr& msg) {
   const auto t0 = std::chrono::steady_clock::now();
   diagnostics_.received();
+  if (!time_jumps_.admit(msg->header.stamp, "joint_states")) return;  // sent before ROS time jumped back
   ros_conv::PanTilt joints;
   {
     std::lock_guard<std::mutex> lock(mutex_);

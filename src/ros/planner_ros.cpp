@@ -29,7 +29,18 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
-    : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)) {
+    : nh_(nh),
+      pnh_(pnh),
+      name_(name),
+      diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)),
+      time_jumps_(nh, diagnostics_, name) {
+  time_jumps_.onJump([this] {
+    tf_buffer_.clear();
+    std::lock_guard<std::mutex> lock(mutex_);
+    waiting_since_.reset();  // the goal's wait for tf starts over at the new time
+    wait_counted_ = false;
+    wakeLocked();
+  });
   default_planner_ = pnh_.param<std::string>("planner", "depth_polygon_nav/TangentVisibilityPlanner");
   robot_frame_ = pnh_.param<std::string>("robot_frame", "base_footprint");
   tf_timeout_ = pnh_.param("tf_timeout", 0.2);
@@ -57,6 +68,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::strin
 }
 
 PlannerRos::~PlannerRos() {
+  tf_listener_.reset();
   polygons_sub_.shutdown();
   goal_sub_.shutdown();
   service_.shutdown();
@@ -99,7 +111,7 @@ void PlannerRos::start() {
     if (started_) return;
     started_ = true;
   }
-  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
+  tf_listener_ = std::make_unique<ros_conv::TfWakeListener>(tf_buffer_, nh_, time_jumps_, [] {});
   path_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, true);
   segments_pub_ = nh_.advertise<LineArcPath>("plan_segments", 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("planner_markers", 1, true);
@@ -117,6 +129,7 @@ void PlannerRos::wakeLocked() {
 
 void PlannerRos::onPolygons(const ObstaclePolygonArray::ConstPtr& msg) {
   diagnostics_.received();
+  if (!time_jumps_.admit(msg->header.stamp, "polygons")) return;  // sent before ROS time jumped back
   Polygons polygons;
   try {
     polygons = ros_conv::fromMsg(*msg);

@@ -57,7 +57,16 @@ void seedFromNamespace(const ros::NodeHandle& pnh, const std::string& ns, const 
 }  // namespace
 
 PolygonizerRos::PolygonizerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
-    : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)) {
+    : nh_(nh),
+      pnh_(pnh),
+      name_(name),
+      diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)),
+      time_jumps_(nh, diagnostics_, name) {
+  time_jumps_.onJump([this] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.reset();
+    last_cloud_.reset();
+  });
   pnh_.param<std::string>("clustering", clustering_type_, "depth_polygon_nav/DbscanClustering");
   pnh_.param<std::string>("hull", hull_type_, "depth_polygon_nav/ConcaveHull");
   clustering_ns_ = strategyNamespace(clustering_type_);
@@ -121,6 +130,9 @@ void PolygonizerRos::start() {
 
 void PolygonizerRos::onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud) {
   diagnostics_.received();
+  // A world of the old time that arrives after the jump is polygonized like any other (nothing waits on its stamp,
+  // and the next world replaces it), so the answer is not used.
+  time_jumps_.admit(cloud->header.stamp, "world_points");
   bool due = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -57,6 +57,17 @@ void StageDiagnostics::droppedBadInput(const std::string& why) {
   last_drop_ = "bad input: " + why;
 }
 
+void StageDiagnostics::timeJumped() {
+  {
+    const ros::Time now = ros::Time::now();
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++counts_.time_jumps;
+    arrivals_.clear();
+    if (counts_.received > 0) last_arrival_ = now;  // the wait for input starts over at the new time
+  }
+  publishNow();  // also sets the updater's next report time from the new time
+}
+
 void StageDiagnostics::setConfigError(const std::string& why) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -114,6 +125,7 @@ void StageDiagnostics::report(diagnostic_updater::DiagnosticStatusWrapper& statu
   status.add("processed", counts_.processed);
   status.add("dropped for tf", counts_.dropped_tf);
   status.add("dropped for bad input", counts_.dropped_bad_input);
+  status.add("time jumps back", counts_.time_jumps);
   if (!last_drop_.empty()) status.add("last drop", last_drop_);
   if (last_ms_ >= 0.0) status.add("last processing time (ms)", last_ms_);
   if (!config_error_.empty()) status.add("parameter error", config_error_);

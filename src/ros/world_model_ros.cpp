@@ -11,7 +11,18 @@
 namespace depth_polygon_nav {
 
 WorldModelRos::WorldModelRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
-    : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)) {
+    : nh_(nh),
+      pnh_(pnh),
+      name_(name),
+      diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)),
+      time_jumps_(nh, diagnostics_, name) {
+  time_jumps_.onJump([this] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    tf_buffer_.clear();
+    if (pending_) pending_->clear();
+    if (pending_scans_) pending_scans_->clear();
+    last_stamp_ = ros::Time();
+  });
   pnh_.param<std::string>("fixed_frame", fixed_frame_, "odom");
   pnh_.param<std::string>("robot_frame", robot_frame_, "base_footprint");
   pnh_.param("tf_timeout", tf_timeout_, 0.05);
@@ -72,7 +83,7 @@ void WorldModelRos::applyParameters(const ParameterSource& source) {
 void WorldModelRos::start() {
   if (world_pub_) return;
   // A frame waiting for tf is handed on by the /tf message that completes it; the timer only drops late ones.
-  tf_listener_ = std::make_unique<ros_conv::TfWakeListener>(tf_buffer_, nh_, [this] {
+  tf_listener_ = std::make_unique<ros_conv::TfWakeListener>(tf_buffer_, nh_, time_jumps_, [this] {
     std::lock_guard<std::mutex> lock(mutex_);
     if (pending_) pending_->process();
     if (pending_scans_) pending_scans_->process();
@@ -114,6 +125,7 @@ void WorldModelRos::start() {
   footprint_sub_.subscribe(nh_, "view_footprint", static_cast<uint32_t>(queue_size_));
   sync_ =
       std::make_unique<message_filters::Synchronizer<SyncPolicy>>(SyncPolicy(queue_size_), cloud_sub_, footprint_sub_);
+  sync_->setReset(true);  // a jump of the simulated clock drops pairs waiting with stamps of the old time
   sync_->registerCallback(&WorldModelRos::onCloudWithFootprint, this);
   cloud_sub_.registerCallback(&WorldModelRos::onCloud, this);
   timer_ = nh_.createTimer(ros::Duration(0.02), &WorldModelRos::onTimer, this);
@@ -135,6 +147,7 @@ bool WorldModelRos::inWorldFrame(const std_msgs::Header& h, const char* what) {
 
 void WorldModelRos::onCloud(const Cloud::ConstPtr& cloud) {
   diagnostics_.received();
+  if (!time_jumps_.admit(cloud->header.stamp, "obstacle_points")) return;  // sent before time jumped back
   std::lock_guard<std::mutex> lock(mutex_);
   if (model_->params().mode == WorldUpdateMode::kAWR) {
     queue(*cloud, ViewFootprint{});
@@ -149,6 +162,7 @@ void WorldModelRos::onCloud(const Cloud::ConstPtr& cloud) {
 }
 
 void WorldModelRos::onCloudWithFootprint(const Cloud::ConstPtr& cloud, const Footprint::ConstPtr& footprint) {
+  if (!time_jumps_.admit(cloud->header.stamp, "obstacle_points")) return;
   std::lock_guard<std::mutex> lock(mutex_);
   if (model_->params().mode != WorldUpdateMode::kFRA) return;  // AWR took the cloud alone
   if (!inWorldFrame(footprint->header, "view_footprint")) return;
@@ -183,7 +197,7 @@ void WorldModelRos::queue(const Cloud& cloud, const ViewFootprint& footprint) {
 void WorldModelRos::integrate(const Frame& frame) {
   const auto t0 = std::chrono::steady_clock::now();
   const Point2 robot = robot_->at(frame.stamp);  // tf knows it now, or the last known position
-  const WorldUpdateStats s = model_->update(frame.points, frame.footprint, robot, frame.stamp.toSec());
+  const WorldUpdateStats s = model_->update(frame.points, frame.footprint, robot, time_jumps_.steady(frame.stamp));
   last_stamp_ = frame.stamp;
   last_update_ = ros::WallTime::now();
   ROS_DEBUG("%s: frame %.3f: %zu in, %zu added, %zu dedup, %zu removed in view, %zu left window, total %zu",
@@ -194,6 +208,7 @@ void WorldModelRos::integrate(const Frame& frame) {
 }
 
 void WorldModelRos::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
+  if (!time_jumps_.admit(scan->header.stamp, "scan")) return;
   std::lock_guard<std::mutex> lock(mutex_);
   if (model_->params().mode != WorldUpdateMode::kFRA) return;  // AWR never forgets
   pending_scans_->push(scan, scan->header.frame_id, scan->header.stamp);
@@ -214,7 +229,7 @@ void WorldModelRos::clearAlongScan(const sensor_msgs::LaserScan& scan, const geo
     ROS_ERROR_THROTTLE(5.0, "%s: scan: %s; dropped", name_.c_str(), e.what());
     return;
   }
-  removed_by_laser_ += model_->forget(free, scan.header.stamp.toSec());
+  removed_by_laser_ += model_->forget(free, time_jumps_.steady(scan.header.stamp));
   ++scans_used_;
   last_update_ = ros::WallTime::now();
   if (publish_rate_ <= 0.0) publishIfChanged();

@@ -38,7 +38,9 @@
 //               ~xy_goal_tolerance, ~yaw_goal_tolerance
 // The robot pose is the latest tf knows (canTransform without waiting); a control step without one stops
 // the robot and is counted as dropped for tf. With a bad parameter nothing is advertised (no cmd_vel, no
-// action server) and /diagnostics says ERROR naming it.
+// action server) and /diagnostics says ERROR naming it. When ROS time jumps back (a looped bag) the tf buffer and
+// the scan queues are reset, the obstacle points count from the new time and the supervisor's timers go on
+// (ros/time_jump_watch.hpp).
 #pragma once
 
 #include <actionlib/server/simple_action_server.h>
@@ -49,7 +51,6 @@
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 
 #include <array>
 #include <memory>
@@ -63,6 +64,7 @@
 #include "depth_polygon_nav/ros/live_parameters.hpp"
 #include "depth_polygon_nav/ros/stage_diagnostics.hpp"
 #include "depth_polygon_nav/ros/tf_wait_queue.hpp"
+#include "depth_polygon_nav/ros/time_jump_watch.hpp"
 
 namespace depth_polygon_nav {
 
@@ -117,7 +119,7 @@ class AvoidanceRos {
   double rate_ = 10.0, obstacle_timeout_ = 1.0;
   int max_plan_failures_ = 5;
   tf2_ros::Buffer tf_buffer_;
-  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<ros_conv::TfWakeListener> tf_listener_;
 
   mutable std::mutex mutex_;  // guards everything below up to the publishers
   std::unique_ptr<AvoidanceSupervisor> supervisor_;
@@ -134,6 +136,7 @@ class AvoidanceRos {
   bool moving_ = false;  ///< the last published command was not zero: one zero follows when it is
 
   StageDiagnostics diagnostics_;
+  TimeJumpWatch time_jumps_;
   ros::Publisher cmd_pub_, state_pub_, goal_pub_, action_goal_pub_;
   ros::Subscriber path_sub_, status_sub_, points_sub_, scan_sub_, virtual_scan_sub_, simple_goal_sub_;
   ros::Timer timer_;

@@ -10,7 +10,8 @@
 //               ~footprint_margin
 // A frame waits (in a queue, not blocking a manager thread) until tf knows the camera pose at its stamp;
 // one still unknown ~tf_timeout after its stamp is dropped and counted. Bad frames are reported
-// (throttled) and dropped; the stage keeps running.
+// (throttled) and dropped; the stage keeps running. When ROS time jumps back (a looped bag), the tf buffer and
+// the waiting frames are reset (ros/time_jump_watch.hpp).
 #pragma once
 
 #include <geometry_msgs/TransformStamped.h>
@@ -30,6 +31,7 @@
 #include "depth_polygon_nav/ros/live_parameters.hpp"
 #include "depth_polygon_nav/ros/stage_diagnostics.hpp"
 #include "depth_polygon_nav/ros/tf_wait_queue.hpp"
+#include "depth_polygon_nav/ros/time_jump_watch.hpp"
 
 namespace depth_polygon_nav {
 
@@ -62,6 +64,7 @@ class DepthToPointsRos {
   DepthProjectionParams params_;
   StageDiagnostics diagnostics_;
   tf2_ros::Buffer tf_buffer_{ros::Duration(30.0)};
+  TimeJumpWatch time_jumps_;  // after what its reset clears
   std::unique_ptr<ros_conv::TfWakeListener> tf_listener_;
   std::unique_ptr<image_transport::ImageTransport> it_;
   image_transport::CameraSubscriber camera_sub_;

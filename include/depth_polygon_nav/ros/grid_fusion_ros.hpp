@@ -13,7 +13,9 @@
 //               models' hit/miss probabilities, the virtual scan's range_max
 // Each sensor is placed at its own capture time: the Kinect points arrive in the world frame (DepthToPoints
 // looked up the camera at the image stamp); a scan waits in a queue (not blocking a manager thread) for the
-// laser pose at its stamp and is dropped and counted when there is none ~tf_timeout after it.
+// laser pose at its stamp and is dropped and counted when there is none ~tf_timeout after it. When ROS time jumps
+// back (a looped bag) the tf buffer, the waiting scans and the grid publication time are reset; the grids stay
+// (ros/time_jump_watch.hpp).
 #pragma once
 
 #include <message_filters/subscriber.h>
@@ -37,6 +39,7 @@
 #include "depth_polygon_nav/ros/live_parameters.hpp"
 #include "depth_polygon_nav/ros/stage_diagnostics.hpp"
 #include "depth_polygon_nav/ros/tf_wait_queue.hpp"
+#include "depth_polygon_nav/ros/time_jump_watch.hpp"
 
 namespace depth_polygon_nav {
 
@@ -71,6 +74,7 @@ class GridFusionRos {
   VirtualScanParams virtual_params_;
   StageDiagnostics diagnostics_;
   tf2_ros::Buffer tf_buffer_{ros::Duration(30.0)};
+  TimeJumpWatch time_jumps_;  // after what its reset clears
   std::unique_ptr<ros_conv::TfWakeListener> tf_listener_;
   ros::Subscriber scan_sub_;
   message_filters::Subscriber<sensor_msgs::PointCloud2> points_sub_;

@@ -8,6 +8,8 @@
 //               ~expected_rate (Hz of the joint states, for diagnostics)
 // A bad geometry parameter is an ERROR on /diagnostics naming it and nothing is broadcast: a head placed by
 // default values would put every obstacle in the wrong place without anyone noticing.
+// When ROS time jumps back (a looped bag) the static transforms go out again stamped in the new time, and joint
+// states still stamped in the old one are dropped (ros/time_jump_watch.hpp).
 #pragma once
 
 #include <ros/ros.h>
@@ -23,6 +25,7 @@
 #include "depth_polygon_nav/perception/robot_geometry.hpp"
 #include "depth_polygon_nav/ros/head_transforms.hpp"
 #include "depth_polygon_nav/ros/stage_diagnostics.hpp"
+#include "depth_polygon_nav/ros/time_jump_watch.hpp"
 
 namespace depth_polygon_nav {
 
@@ -46,6 +49,7 @@ class HeadTfRos {
   ros_conv::PanTilt joints_;
   uint64_t other_joints_ = 0;     ///< joint states of another mechanism on the same topic
   StageDiagnostics diagnostics_;  // after what its state callback reads: its timer stops first
+  TimeJumpWatch time_jumps_;
   std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_broadcaster_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;
   ros::Subscriber joints_sub_;

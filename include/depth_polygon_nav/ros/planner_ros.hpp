@@ -13,13 +13,13 @@
 // Callbacks only store their input and wake the planning thread; inputs that arrive while it plans are
 // planned with as soon as the current plan ends. Pose lookups never wait: when tf cannot place the robot or
 // the goal yet, planning is retried on every wake, and a goal still unplaceable ~tf_timeout later is counted as
-// dropped for tf and answered with an empty path (followers must not drive an outdated one).
+// dropped for tf and answered with an empty path (followers must not drive an outdated one). When ROS time jumps
+// back (a looped bag) the tf buffer is reset and the stored goal planned again (ros/time_jump_watch.hpp).
 #pragma once
 
 #include <geometry_msgs/PoseStamped.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 
 #include <chrono>
 #include <condition_variable>
@@ -38,6 +38,8 @@
 #include "depth_polygon_nav/ros/live_parameters.hpp"
 #include "depth_polygon_nav/ros/stage_diagnostics.hpp"
 #include "depth_polygon_nav/ros/strategy_loader.hpp"
+#include "depth_polygon_nav/ros/tf_wait_queue.hpp"
+#include "depth_polygon_nav/ros/time_jump_watch.hpp"
 
 namespace depth_polygon_nav {
 
@@ -91,7 +93,7 @@ class PlannerRos {
   double tf_timeout_ = 0.2;
   bool show_graph_ = false;
   tf2_ros::Buffer tf_buffer_{ros::Duration(30.0)};
-  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<ros_conv::TfWakeListener> tf_listener_;
   ros::Publisher path_pub_, segments_pub_, markers_pub_, status_pub_;
   ros::Subscriber polygons_sub_, goal_sub_;
   ros::ServiceServer service_;
@@ -116,6 +118,7 @@ class PlannerRos {
 
   // After what its state callback reads, so its timer stops before those are destroyed.
   StageDiagnostics diagnostics_;
+  TimeJumpWatch time_jumps_;
   std::unique_ptr<LiveParameters<PlannerConfig>> live_;  // last: its callback uses everything above
 };
 

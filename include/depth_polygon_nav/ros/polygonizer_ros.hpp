@@ -13,7 +13,8 @@
 //               ~douglas_peucker_tolerance (seeded from ~smoothing/...), ~max_rate (Hz; a run happens only
 //               when a new cloud arrived, at once when the last run is 1/max_rate ago, else at the next tick)
 // A change re-creates the strategies with the new values; the running pipeline is swapped only when the
-// whole new one could be built, so a refused change leaves the old one working.
+// whole new one could be built, so a refused change leaves the old one working. When ROS time jumps back (a
+// looped bag) the cloud waiting for the next run is forgotten (ros/time_jump_watch.hpp).
 #pragma once
 
 #include <ros/ros.h>
@@ -28,6 +29,7 @@
 #include "depth_polygon_nav/ros/live_parameters.hpp"
 #include "depth_polygon_nav/ros/stage_diagnostics.hpp"
 #include "depth_polygon_nav/ros/strategy_loader.hpp"
+#include "depth_polygon_nav/ros/time_jump_watch.hpp"
 
 namespace depth_polygon_nav {
 
@@ -65,6 +67,7 @@ class PolygonizerRos {
   PolygonizerResult last_;
 
   StageDiagnostics diagnostics_;
+  TimeJumpWatch time_jumps_;
   ros::Subscriber cloud_sub_;
   ros::Publisher polygons_pub_, markers_pub_;
   ros::Timer timer_;

@@ -36,6 +36,9 @@ class StageDiagnostics {
   void processed(double ms);  ///< one input finished in `ms` milliseconds
   void droppedTf(const std::string& why);
   void droppedBadInput(const std::string& why);
+  /// ROS time jumped back (TimeJumpWatch): counted, the rate window restarts and a report goes out at once
+  /// (the updater would otherwise wait until the new time passes its next report time of the old one).
+  void timeJumped();
   /// A parameter the stage cannot run with; the status is ERROR until clearConfigError().
   void setConfigError(const std::string& why);
   void clearConfigError();
@@ -45,7 +48,7 @@ class StageDiagnostics {
   void publishNow();
 
   struct Counts {
-    uint64_t received = 0, processed = 0, dropped_tf = 0, dropped_bad_input = 0;
+    uint64_t received = 0, processed = 0, dropped_tf = 0, dropped_bad_input = 0, time_jumps = 0;
   };
   Counts counts() const;
 

@@ -15,6 +15,8 @@
 #include <string>
 #include <utility>
 
+#include "depth_polygon_nav/ros/time_jump_watch.hpp"
+
 namespace depth_polygon_nav::ros_conv {
 
 template <class Item>
@@ -68,6 +70,8 @@ class TfWaitQueue {
   }
 
   size_t size() const { return pending_.size(); }
+  /// Forgets every waiting item without handing it on (time jumped back: their transforms will not come).
+  void clear() { pending_.clear(); }
 
  private:
   struct Entry {
@@ -98,31 +102,36 @@ inline void feedBuffer(tf2_ros::Buffer& buffer, const tf2_msgs::TFMessage& msg, 
 /// Fills `buffer` from /tf and /tf_static as tf2_ros::TransformListener does, then calls `changed`, so a
 /// TfWaitQueue is processed the moment the transform its oldest message waits for arrives, instead of at
 /// the next tick of a polling timer. Callbacks run on `nh`'s queue (the nodelet manager's threads), never block.
+/// Every /tf transform's stamp goes through the stage's TimeJumpWatch (one stream per child frame): a jump back
+/// resets the stage (its reset clears `buffer`) before the new time's transforms go in, and a transform still
+/// stamped in the old time is left out, so it cannot pose as the newest.
 class TfWakeListener {
  public:
-  TfWakeListener(tf2_ros::Buffer& buffer, ros::NodeHandle nh, std::function<void()> changed)
-      : buffer_(buffer), changed_(std::move(changed)) {
+  TfWakeListener(tf2_ros::Buffer& buffer, ros::NodeHandle nh, TimeJumpWatch& jumps, std::function<void()> changed)
+      : buffer_(buffer), jumps_(jumps), changed_(std::move(changed)) {
     tf_sub_ = nh.subscribe("/tf", 100, &TfWakeListener::onTf, this, ros::TransportHints().tcpNoDelay());
     static_sub_ =
         nh.subscribe("/tf_static", 100, &TfWakeListener::onTfStatic, this, ros::TransportHints().tcpNoDelay());
   }
 
  private:
-  void onTf(const ros::MessageEvent<tf2_msgs::TFMessage const>& e) { feed(e, false); }
-  void onTfStatic(const ros::MessageEvent<tf2_msgs::TFMessage const>& e) { feed(e, true); }
-  void feed(const ros::MessageEvent<tf2_msgs::TFMessage const>& e, bool is_static) {
-    // Time ran backwards (a replayed bag restarted): old transforms would answer for new stamps.
-    const ros::Time now = ros::Time::now();
-    if (now < last_update_) buffer_.clear();
-    last_update_ = now;
-    feedBuffer(buffer_, *e.getConstMessage(), e.getPublisherName(), is_static);
+  void onTf(const ros::MessageEvent<tf2_msgs::TFMessage const>& e) {
+    tf2_msgs::TFMessage admitted;
+    for (const auto& t : e.getConstMessage()->transforms)
+      if (jumps_.admit(t.header.stamp, t.child_frame_id)) admitted.transforms.push_back(t);
+    feedBuffer(buffer_, admitted, e.getPublisherName(), false);
+    changed_();
+  }
+  void onTfStatic(const ros::MessageEvent<tf2_msgs::TFMessage const>& e) {
+    // Static transforms hold at any time (tf2 keeps them through a clear): their stamps say nothing.
+    feedBuffer(buffer_, *e.getConstMessage(), e.getPublisherName(), true);
     changed_();
   }
 
   tf2_ros::Buffer& buffer_;
+  TimeJumpWatch& jumps_;
   std::function<void()> changed_;
   ros::Subscriber tf_sub_, static_sub_;
-  ros::Time last_update_;
 };
 
 }  // namespace depth_polygon_nav::ros_conv

@@ -17,6 +17,8 @@
 // A frame waits in a queue (not in a manager thread) until tf knows the robot at its stamp; one still unknown
 // ~tf_timeout after its stamp is integrated around the last known robot position (RobotPosition's answer).
 // Both inputs stay subscribed in either mode, so a live mode change needs no new subscriptions.
+// When ROS time jumps back (a looped bag) the tf buffer and the queues are reset and the stored points stay: the
+// model's clock (the decay times) goes on from where it was (TimeJumpWatch::steady).
 #pragma once
 
 #include <message_filters/subscriber.h>
@@ -42,6 +44,7 @@
 #include "depth_polygon_nav/ros/robot_position.hpp"
 #include "depth_polygon_nav/ros/stage_diagnostics.hpp"
 #include "depth_polygon_nav/ros/tf_wait_queue.hpp"
+#include "depth_polygon_nav/ros/time_jump_watch.hpp"
 #include "depth_polygon_nav/world/world_model.hpp"
 
 namespace depth_polygon_nav {
@@ -105,6 +108,7 @@ class WorldModelRos {
 
   StageDiagnostics diagnostics_;
   tf2_ros::Buffer tf_buffer_{ros::Duration(30.0)};
+  TimeJumpWatch time_jumps_;  // after what its reset clears
   std::unique_ptr<ros_conv::TfWakeListener> tf_listener_;
   std::unique_ptr<RobotPosition> robot_;
   std::unique_ptr<ros_conv::TfWaitQueue<Frame>> pending_;  ///< frames waiting for the robot pose
