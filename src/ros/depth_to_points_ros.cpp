@@ -37,6 +37,7 @@ DepthToPointsRos::DepthToPointsRos(ros::NodeHandle nh, ros::NodeHandle pnh, cons
   Live::seed(pnh_, "h_max", defaults.h_max);
   Live::seed(pnh_, "footprint_columns", defaults.footprint_columns);
   Live::seed(pnh_, "footprint_margin", defaults.footprint_margin);
+  Live::seed(pnh_, "max_image_pixels", defaults.max_image_pixels);
   diagnostics_.setState([this](diagnostic_updater::DiagnosticStatusWrapper& status) {
     std::lock_guard<std::mutex> lock(mutex_);
     status.add("points in last frame", result_.points.size());

@@ -4,13 +4,13 @@ fixed_frame odom) and checks after each: the nodelet manager still runs (its pid
 under 1.5 GB, the stage's /diagnostics names the reason, and a good depth frame afterwards still gives
 /obstacle_points within 3 s."""
 import math
+import os
+import sys
 import threading
 import time
 import unittest
-import xmlrpc.client
 
 import dynamic_reconfigure.client
-import rosgraph
 import rospy
 import rostest
 import tf2_ros
@@ -20,19 +20,13 @@ from geometry_msgs.msg import PoseStamped, TransformStamped
 from sensor_msgs import point_cloud2
 from sensor_msgs.msg import CameraInfo, Image, LaserScan, PointCloud2
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from live_parameter_checks import node_pid, rss_kb, scaled, wait_for  # noqa: E402
+
 MANAGER = "/dpn_manager"
 CAMERA_FRAME = "bad_input_camera_optical"
 LASER_FRAME = "bad_input_laser"
 MAX_RSS_KB = 1.5 * 1024 * 1024
-
-
-def wait_for(condition, timeout):
-    deadline = time.time() + timeout
-    while time.time() < deadline:
-        if condition():
-            return True
-        time.sleep(0.05)
-    return condition()
 
 
 def transform(parent, child, x, y, z, q):
@@ -125,19 +119,6 @@ class BadInput(unittest.TestCase):
             s = self.statuses.get(stage)
         return None if s is None else next((kv.value for kv in s.values if kv.key == key), None)
 
-    def manager_pid(self):
-        master = rosgraph.Master(rospy.get_name())
-        uri = master.lookupNode(MANAGER)
-        code, _, pid = xmlrpc.client.ServerProxy(uri).getPid(rospy.get_name())
-        self.assertEqual(code, 1)
-        return int(pid)
-
-    def rss_kb(self):
-        with open(f"/proc/{self.pid}/status") as f:
-            for line in f:
-                if line.startswith("VmRSS:"):
-                    return int(line.split()[1])
-        self.fail(f"manager {self.pid} has no VmRSS (gone?)")
 
     def send_frame(self, width=640, height=480, mm=2000, info=None, image=None):
         # info / image: functions of the stamp (the camera subscriber pairs them by exact stamp).
@@ -154,27 +135,21 @@ class BadInput(unittest.TestCase):
             with self.lock:
                 return any(c[1] in sent and c[2] > 0 for c in self.clouds)
 
-        deadline = time.time() + 3.0
+        deadline = time.time() + scaled(3.0)
         while time.time() < deadline and not returned():
             sent.append(self.send_frame())
             wait_for(returned, 0.3)
         self.assertTrue(returned(), f"after {what}: no /obstacle_points from a good frame within 3 s")
 
     def assert_alive_and_bounded(self, what):
-        self.assertTrue(wait_for(lambda: self.pid_alive(), 1.0), f"after {what}: manager {self.pid} died")
-        rss = self.rss_kb()
+        rss = rss_kb(self.pid)
+        self.assertIsNotNone(rss, f"after {what}: manager {self.pid} died")
         self.assertLess(rss, MAX_RSS_KB, f"after {what}: manager RSS {rss / 1024:.0f} MB")
 
-    def pid_alive(self):
-        try:
-            with open(f"/proc/{self.pid}/status"):
-                return True
-        except OSError:
-            return False
-
-    def assert_drop(self, stage, reason, inject, what):
+    def assert_dropped(self, stage, reason, inject, what):
+        """inject() until the stage's /diagnostics count a new bad-input drop naming `reason`."""
         before = int(self.value(stage, "dropped for bad input") or 0)
-        deadline = time.time() + 8.0
+        deadline = time.time() + scaled(8.0)
         while time.time() < deadline:
             inject()
             if wait_for(lambda: int(self.value(stage, "dropped for bad input") or 0) > before and
@@ -183,6 +158,9 @@ class BadInput(unittest.TestCase):
         self.assertGreater(int(self.value(stage, "dropped for bad input") or 0), before, f"{what}: no drop counted")
         self.assertIn(reason, self.value(stage, "last drop") or "", f"{what}: {stage} diagnostics")
         self.assert_alive_and_bounded(what)
+
+    def assert_drop(self, stage, reason, inject, what):
+        self.assert_dropped(stage, reason, inject, what)
         self.good_frame_yields_points(what)
 
     def footprint(self, bearings, near, far):
@@ -214,7 +192,7 @@ class BadInput(unittest.TestCase):
 
     def test_every_row(self):
         self.assertTrue(wait_for(lambda: self.image_pub.get_num_connections() > 0, 30), "DepthToPoints not subscribed")
-        self.pid = self.manager_pid()
+        self.pid = node_pid(MANAGER)
         self.good_frame_yields_points("start")
         self.assert_alive_and_bounded("start")
 
@@ -230,6 +208,16 @@ class BadInput(unittest.TestCase):
         # One 4000 x 3000 frame that matches its camera info: beyond max_image_pixels.
         self.assert_drop("depth_to_points", "max_image_pixels", lambda: self.send_frame(4000, 3000),
                          "a 4000x3000 frame")
+        # max_image_pixels is live: below 640 x 480 a good frame is dropped naming it, a refused value (0) keeps the
+        # limit, and the default lets the frame through again.
+        client = dynamic_reconfigure.client.Client("/depth_to_points", timeout=10)
+        small = 640 * 480 - 1
+        self.assertEqual(client.update_configuration({"max_image_pixels": small})["max_image_pixels"], small)
+        self.assert_dropped("depth_to_points", "max_image_pixels", self.send_frame, "max_image_pixels below 640x480")
+        self.assertEqual(client.update_configuration({"max_image_pixels": 0})["max_image_pixels"], small)
+        self.assert_dropped("depth_to_points", "max_image_pixels", self.send_frame, "max_image_pixels 0 refused")
+        self.assertEqual(client.update_configuration({"max_image_pixels": 4194304})["max_image_pixels"], 4194304)
+        self.good_frame_yields_points("max_image_pixels back to 4194304")
         # Distortion coefficients of 1e6.
         self.assert_drop("depth_to_points", "D[0]",
                          lambda: self.send_frame(info=lambda t: camera_info(640, 480, t, d=[1e6, 0, 0, 0, 0])),
@@ -254,7 +242,6 @@ class BadInput(unittest.TestCase):
             self.good_frame_yields_points(f"goal ({x}, {y})")
 
         # min_range 0 and depth 0 pixels: no return is no point, not an obstacle at the camera.
-        client = dynamic_reconfigure.client.Client("/depth_to_points", timeout=10)
         self.assertAlmostEqual(client.update_configuration({"min_range": 0.0})["min_range"], 0.0)
         try:
             sent = []
@@ -263,7 +250,7 @@ class BadInput(unittest.TestCase):
                 with self.lock:
                     return [c[2] for c in self.clouds if c[1] in sent]
 
-            deadline = time.time() + 3.0
+            deadline = time.time() + scaled(3.0)
             while time.time() < deadline and not answered():
                 sent.append(self.send_frame(mm=0))
                 wait_for(answered, 0.3)

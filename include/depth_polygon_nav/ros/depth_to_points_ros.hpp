@@ -7,7 +7,7 @@
 //   parameters  ~fixed_frame, ~tf_timeout (s), ~queue_size, ~expected_rate (Hz, diagnostics),
 //               ~image_transport (raw | compressedDepth | any installed transport; unknown: parameter error);
 //               live (cfg/DepthToPoints.cfg): ~min_range, ~max_range, ~h_min, ~h_max, ~footprint_columns,
-//               ~footprint_margin
+//               ~footprint_margin, ~max_image_pixels (a bigger camera's frames are dropped naming it)
 // A frame waits (in a queue, not blocking a manager thread) until tf knows the camera pose at its stamp;
 // one still unknown ~tf_timeout after its stamp is dropped and counted. Bad frames are reported
 // (throttled) and dropped; the stage keeps running. When ROS time jumps back (a looped bag), the tf buffer and
