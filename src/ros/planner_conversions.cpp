@@ -15,6 +15,12 @@ geometry_msgs::Point point(const Point2& p) {
   return q;
 }
 Point2 point(const geometry_msgs::Point& q) { return Point2(q.x, q.y); }
+
+/// The Planner's settings keep max_path_length / path_spacing within kMaxPathSamples; a path that long needs one
+/// point more, and every piece may round its share up by one.
+Points2 samplePublished(const Path& path, double spacing) {
+  return path.sample(spacing, kMaxPathSamples + path.pieces.size() + 1);
+}
 }  // namespace
 
 LineArcPath toMsg(const Path& path, const std_msgs::Header& header, double length, double clearance) {
@@ -58,7 +64,7 @@ Path fromMsg(const LineArcPath& msg) {
 nav_msgs::Path toNavPath(const Path& path, const std_msgs::Header& header, double spacing) {
   nav_msgs::Path out;
   out.header = header;
-  const Points2 pts = path.sample(spacing);
+  const Points2 pts = samplePublished(path, spacing);
   for (size_t i = 0; i < pts.size(); ++i) {
     const Point2 d = i + 1 < pts.size() ? pts[i + 1] - pts[i] : (i > 0 ? pts[i] - pts[i - 1] : Point2(1, 0));
     const double yaw = std::atan2(d.y(), d.x());
@@ -111,7 +117,7 @@ visualization_msgs::MarkerArray plannerMarkers(const PlanResult& result, const s
   line.scale.x = 0.04;
   line.color.g = 0.9f;
   if (!result.path.empty())
-    for (const auto& p : result.path.sample(spacing)) line.points.push_back(point(p));
+    for (const auto& p : samplePublished(result.path, spacing)) line.points.push_back(point(p));
   if (!line.points.empty()) arr.markers.push_back(line);
   return arr;
 }

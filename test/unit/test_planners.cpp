@@ -2,12 +2,18 @@
 // tests over random worlds held to the independent PathChecker, and optimality of the tangent planner.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <queue>
 #include <random>
+#include <string>
 
+#include "depth_polygon_nav/planning/ompl_planner.hpp"
 #include "depth_polygon_nav/planning/path_checker.hpp"
+#include "depth_polygon_nav/planning/planner_settings.hpp"
+#include "depth_polygon_nav/ros/planner_conversions.hpp"
 #include "depth_polygon_nav/sim/random_world.hpp"
 #include "depth_polygon_nav/ros/strategy_loader.hpp"
 #include "depth_polygon_nav/planning/planner_strategy.hpp"
@@ -530,6 +536,78 @@ TEST(TangentBudget, ATinyBudgetEndsInTimeout) {
   const auto full = planner->plan(req);
   ASSERT_EQ(full.status, PlanStatus::kOk);
   expectValid(req, full, "budget");
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// OMPL's budget with a far goal: the planners sample the whole bounding box of the problem.
+
+/// The process's peak resident memory (kB) since the last resetPeak(), from /proc/self/status.
+long peakRssKb() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
+  return -1;
+}
+bool resetPeak() { return static_cast<bool>(std::ofstream("/proc/self/clear_refs") << "5"); }
+
+TEST(OmplBudget, AFarGoalIsAnsweredWithinTheBudgetWithBoundedMemoryAndPublishablePoses) {
+  // 10 km along a sparse world; the Planner nodelet's settings allow paths to 20 km at 0.2 m spacing.
+  PlannerSettings settings;
+  settings.time_budget = 0.5;
+  settings.path_spacing = 0.2;
+  settings.max_path_length = 2e4;
+  ASSERT_NO_THROW(settings.validate());
+  PlanRequest req;
+  settings.applyTo(req);
+  req.radius = 0.25;
+  req.polygons = {box(3, -1, 4, 1), box(2500, 0.5, 2501, 3), box(7000, -3, 7002, -0.5)};
+  req.start = Point2(0, 0);
+  req.goal = Point2(1e4, 0);
+  for (const std::string& name : OmplPlanner::plannerNames()) {
+    auto planner = load(kOmpl, {{"planner", name}});
+    ASSERT_TRUE(resetPeak());
+    const long rss_before = peakRssKb();
+    const auto t0 = std::chrono::steady_clock::now();
+    const PlanResult res = planner->plan(req);
+    std_msgs::Header header;
+    const nav_msgs::Path poses = ros_conv::toNavPath(res.path, header, settings.path_spacing);  // what is published
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const long grown_kb = peakRssKb() - rss_before;
+    // solve() stops at the budget, simplification gets a tenth of it; the rest (obstacle field, clearance, the
+    // poses) takes milliseconds.
+    EXPECT_LT(seconds, 1.1 * settings.time_budget + 0.25) << name;
+    EXPECT_LT(grown_kb, 256 * 1024) << name << ": peak memory grew by " << grown_kb / 1024 << " MB";
+    ASSERT_TRUE(res.status == PlanStatus::kOk || res.status == PlanStatus::kTimeout)
+        << name << ": " << toString(res.status) << " " << res.message;
+    if (res.status != PlanStatus::kOk) {
+      EXPECT_TRUE(poses.poses.empty()) << name;
+      continue;
+    }
+    expectValid(req, res, name);
+    EXPECT_LE(res.length, settings.max_path_length) << name;
+    ASSERT_GE(poses.poses.size(), 2u) << name;
+    EXPECT_LE(poses.poses.size(), kMaxPathSamples + res.path.pieces.size() + 1) << name;
+    EXPECT_NEAR(poses.poses.back().pose.position.x, req.goal.x(), 1e-6) << name;
+  }
+}
+
+// The same far goal straight through empty space: a path exactly max_path_length long still gives its poses
+// (one more than max_path_length / path_spacing, plus one per piece for rounding up).
+TEST(OmplBudget, ThePathAtTheLongestLengthIsPublishable) {
+  PlannerSettings settings;
+  settings.path_spacing = 0.1;
+  settings.max_path_length = 1e4;
+  PlanRequest req;
+  settings.applyTo(req);
+  req.start = Point2(0, 0);
+  req.goal = Point2(1e4, 0);
+  const PlanResult res = load(kTangent)->plan(req);
+  ASSERT_EQ(res.status, PlanStatus::kOk) << res.message;
+  EXPECT_DOUBLE_EQ(res.length, 1e4);
+  std_msgs::Header header;
+  nav_msgs::Path poses;
+  ASSERT_NO_THROW(poses = ros_conv::toNavPath(res.path, header, settings.path_spacing));
+  EXPECT_EQ(poses.poses.size(), kMaxPathSamples + 1);
 }
 
 // ---------------------------------------------------------------------------------------------------------

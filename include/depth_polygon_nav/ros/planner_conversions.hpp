@@ -15,6 +15,8 @@ LineArcPath toMsg(const Path& path, const std_msgs::Header& header, double lengt
 /// Throws InputError for an unknown piece type.
 Path fromMsg(const LineArcPath& msg);
 /// Poses every `spacing` metres along the path (arcs sampled), heading along the path; empty path -> no poses.
+/// At most kMaxPathSamples + 1 + one per piece (what a path of the Planner's max_path_length needs at its
+/// path_spacing); InputError beyond, before anything is allocated.
 nav_msgs::Path toNavPath(const Path& path, const std_msgs::Header& header, double spacing);
 /// Grown vertex circles, explored graph edges (when present) and the path; replaces the previous set.
 visualization_msgs::MarkerArray plannerMarkers(const PlanResult& result, const std_msgs::Header& header,
