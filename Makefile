@@ -6,6 +6,8 @@
 #   make bench   build and run the benchmarks (writes bench_out/)
 #   make fuzz    build the libFuzzer targets with clang and run each for FUZZ_SECONDS (test/fuzz/README.md)
 #   make test-sanitize  every gtest and rostest built with ASan + UBSan in its own workspace
+#   make soak    a generated bag looped through the pipeline for SOAK_MINUTES (default 30): rate, frames,
+#                latency, memory growth (make test runs 2 minutes of it)
 SHELL := /bin/bash
 ROOT  := $(CURDIR)
 WS    ?= $(ROOT)/.build/ws
@@ -21,7 +23,7 @@ SOURCE := source $(WS)/devel/setup.bash
 # rostest runs its own master on a fixed port: one run at a time per machine.
 ROSTEST_LOCK := /tmp/depth_polygon_nav-rostest.lock
 
-.PHONY: all setup workspace build lint test install-check bench demo clean drive-soak fuzz test-sanitize
+.PHONY: all setup workspace build lint test install-check bench demo clean drive-soak fuzz test-sanitize soak
 
 all: build
 
@@ -78,6 +80,14 @@ drive-soak: build
 	  phases:=20 min_success:=0.95 time_limit:=1200 2>&1 | tee $(WS)/drive_soak.log \
 	  | grep --line-buffered -E "avoidance phases:|phase [0-9]+:"; \
 	  grep -q "RESULT: SUCCESS" $(WS)/drive_soak.log
+
+# test/rostest/soak.test for SOAK_MINUTES: prints its "soak:" lines (rate, frames in / out / dropped, latency
+# p95, manager RSS after the warm-up and at the end) and fails on 5 % memory growth.
+SOAK_MINUTES ?= 30
+soak: build
+	@$(SOURCE) && set -o pipefail && flock $(ROSTEST_LOCK) rostest --text depth_polygon_nav soak.test \
+	  duration:=$$(( $(SOAK_MINUTES) * 60 )) 2>&1 | tee $(WS)/soak.log | grep --line-buffered -oE "soak: .*"; \
+	  grep -q "RESULT: SUCCESS" $(WS)/soak.log
 
 demo: build
 	@$(SOURCE) && scripts/demo.sh demo_out

@@ -20,7 +20,6 @@ import threading
 import time
 import unittest
 
-import rosgraph
 import rospkg
 import rospy
 import rostest
@@ -30,7 +29,7 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import PointCloud2
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from live_parameter_checks import node_pid, scaled, wait_for  # noqa: E402
+from live_parameter_checks import node_pid, scaled, subscriptions, wait_for  # noqa: E402
 
 MANAGER = "/dpn_manager"
 NODELETS = ["/head_tf", "/depth_to_points", "/world_model", "/polygonizer", "/grid_fusion", "/planner",
@@ -127,16 +126,11 @@ class TimeJump(unittest.TestCase):
             new = [w for w, stamp in outputs if w >= wall and w < until and after - 0.5 <= stamp < before - 1.0]
         return min(new) - wall if new else None
 
-    def subscribed(self):
-        """The topics the manager subscribes to."""
-        _, subscribers, _ = rosgraph.Master(rospy.get_name()).getSystemState()
-        return {topic for topic, nodes in subscribers if MANAGER in nodes}
-
     def test_outputs_resume_after_every_jump_back(self):
         # Simulated time stands at 0 until the first bag plays: no nodelet reports yet, so wait for the manager's
         # subscriptions instead.
-        self.assertTrue(wait_for(lambda: INPUTS <= self.subscribed(), 60),
-                        f"the manager does not subscribe to {INPUTS - self.subscribed()}")
+        self.assertTrue(wait_for(lambda: INPUTS <= subscriptions(MANAGER), 60),
+                        f"the manager does not subscribe to {INPUTS - subscriptions(MANAGER)}")
         pid = node_pid(MANAGER)
         time.sleep(1.0)  # the connections to the bag's topics follow the registrations
 

@@ -66,6 +66,12 @@ def node_pid(node):
     return int(pid)
 
 
+def subscriptions(node):
+    """The topics `node` subscribes to, as the master knows them."""
+    _, subscribers, _ = rosgraph.Master(rospy.get_name()).getSystemState()
+    return {topic for topic, nodes in subscribers if node in nodes}
+
+
 def rss_kb(pid):
     """Resident memory of a process in kB; None once it is gone."""
     try:
