@@ -1,16 +1,17 @@
 #!/usr/bin/env python3
 """Soak: a `dpn simulate`d bag (test/data/soak_loop.yaml, 30 Hz depth) looped through pipeline.launch for
-~duration seconds (wall) at the highest rate the pipeline keeps up with. The warm-up plays the bag once at each
-rate of RATES until one drops frames (an /obstacle_points per depth frame is keeping up) and keeps the last good
-one (a first play primes the pipeline); then `rosbag play --loop -r R` runs to the end. Prints, on lines starting with "soak:", the rate search,
-frames in (camera_info published) / out (the manager's /obstacle_points) / dropped, the latency from a frame to
-its obstacle points and to the polygons of its stamp (p50, p95), and the nodelet manager's resident memory after
-the warm-up and at the end. Fails when the manager dies or its memory grows by 5 % or more, or when the outputs
-stop."""
+~duration seconds (wall) at the highest rate the pipeline keeps up with. The warm-up primes the pipeline with
+one play, plays the bag once at each rate of RATES until one drops frames (an /obstacle_points per depth frame
+is keeping up), keeps the last good one and loops at it (`rosbag play --loop -r R`) to the end. Prints, on lines
+starting with "soak:", the rate search, frames in (camera_info published) / out (the manager's /obstacle_points)
+/ dropped, the latency from a frame to its obstacle points and to the polygons of its stamp (p50, p95), and the
+nodelet manager's resident memory after the warm-up, along the run and at the end. Fails when the manager dies,
+its memory grows by 5 % or more, or the outputs stop."""
 import bisect
 import os
 import shutil
 import signal
+import statistics
 import struct
 import subprocess
 import sys
@@ -30,8 +31,9 @@ from live_parameter_checks import DiagnosticsWatch, node_pid, rss_kb, scaled, su
 MANAGER = "/dpn_manager"
 INPUTS = {"/camera/depth/image_raw", "/tf", "/obstacle_points", "/world_points"}
 RATES = [1, 1.5, 2, 3, 4, 6, 8]
-MAX_SEARCH_DROPS = 2  # frames one play of the bag may lose and still count as kept up (one at its time jump)
+MAX_SEARCH_DROPS = 1  # frames one play of the bag may lose and still count as kept up (at its time jump)
 MAX_GROWTH = 0.05
+RSS_WINDOW = (10.0, 0.2, 120.0)  # s at least, share of the measurement, s at most
 
 
 def stamp_of(raw):
@@ -145,21 +147,26 @@ class Soak(unittest.TestCase):
         time.sleep(1.0)  # the connections follow the registrations
         pid = node_pid(MANAGER)
         begin = time.time()
-        warmup = max(30.0, 0.25 * self.duration)
-        rate, search = self.search_rate(0.6 * warmup)
+        # The warm-up: the rate search, then at least 20 s of the loop at the chosen rate (queues and buffers reach
+        # what that rate keeps in flight) before the first memory reading.
+        warmup = max(40.0, min(0.25 * self.duration, 120.0))
+        rate, search = self.search_rate(warmup - 20.0)
         print(f"soak: rate search: {', '.join(search)} -> {rate:g}x", flush=True)
 
         self.play(rate, loop=True)
         try:
-            time.sleep(max(0.0, begin + warmup - time.time()))
-            rss_start = rss_kb(pid)
-            self.assertIsNotNone(rss_start, "the manager died in the warm-up")
+            time.sleep(max(20.0, begin + warmup - time.time()))
+            # One reading a second: a single one swings by a few MB with the frames in flight, so the memory
+            # after the warm-up and at the end are medians over a window (RSS_WINDOW) of readings.
             measure_from = time.time()
-            end = begin + self.duration
+            end = max(begin + self.duration, measure_from + 3 * RSS_WINDOW[0])
+            window = min(max(RSS_WINDOW[0], RSS_WINDOW[1] * (end - measure_from)), RSS_WINDOW[2])
+            samples = []
             while time.time() < end:
-                time.sleep(min(5.0, max(0.0, end - time.time())))
-                self.assertIsNotNone(rss_kb(pid), f"the manager died {time.time() - begin:.0f} s into the soak")
-            rss_end = rss_kb(pid)
+                rss = rss_kb(pid)
+                self.assertIsNotNone(rss, f"the manager died {time.time() - begin:.0f} s into the soak")
+                samples.append((time.time(), rss))
+                time.sleep(min(1.0, max(0.0, end - time.time())))
             with self.lock:
                 last_points = self.points[-1][0] if self.points else 0.0
         finally:
@@ -169,15 +176,24 @@ class Soak(unittest.TestCase):
         out = len(latency["points"])
         points_ms = [1e3 * v for v in latency["points"].values()]
         polygons_ms = [1e3 * v for v in latency["polygons"].values()]
-        growth = (rss_end - rss_start) / rss_start
         print(f"soak: {end - measure_from:.0f} s measured at {rate:g}x ({30 * rate:g} Hz depth): frames in {n}, "
               f"out {out}, dropped {n - out} ({100.0 * (n - out) / max(n, 1):.2f} %)", flush=True)
         print(f"soak: latency frame -> obstacle_points p50 {percentile(points_ms, 50):.1f} ms, "
               f"p95 {percentile(points_ms, 95):.1f} ms; frame -> polygons p50 {percentile(polygons_ms, 50):.1f} ms, "
               f"p95 {percentile(polygons_ms, 95):.1f} ms ({len(polygons_ms)} polygon sets)", flush=True)
         print(f"soak: {self.stage_counts('/depth_to_points')}; {self.stage_counts('/world_model')}", flush=True)
-        print(f"soak: manager RSS {rss_start / 1024:.1f} MB after the warm-up, {rss_end / 1024:.1f} MB at the end "
-              f"({100.0 * growth:+.2f} %)", flush=True)
+
+        def median_rss(middle):
+            """MB, the median of the readings within window / 2 of `middle`, kept inside the measurement."""
+            middle = min(max(middle, measure_from + window / 2), end - window / 2)
+            return statistics.median(kb for t, kb in samples if abs(t - middle) <= window / 2) / 1024
+
+        at = [median_rss(measure_from + f * (end - measure_from)) for f in (0.0, 0.25, 0.5, 0.75, 1.0)]
+        rss_start, rss_end = at[0], at[-1]
+        growth = (rss_end - rss_start) / rss_start
+        trend = " / ".join(f"{mb:.1f}" for mb in at[1:-1])
+        print(f"soak: manager RSS (median of {window:.0f} s) {rss_start:.1f} MB after the warm-up, {trend} MB at "
+              f"25 / 50 / 75 %, {rss_end:.1f} MB at the end ({100.0 * growth:+.2f} %)", flush=True)
         self.assertEqual(node_pid(MANAGER), pid, "the nodelet manager was restarted")
         self.assertGreater(out, 0, "no /obstacle_points while soaking")
         self.assertGreater(last_points, end - scaled(2.0), "/obstacle_points stopped before the end")
