@@ -17,6 +17,7 @@ sensor_msgs::PointCloud2 toCloud(const Points2& points, const std_msgs::Header& 
   mod.resize(points.size());
   cloud.height = 1;
   cloud.width = static_cast<uint32_t>(points.size());
+  if (points.empty()) return cloud;  // an iterator over no data would bind a reference to its null begin
   sensor_msgs::PointCloud2Iterator<float> x(cloud, "x"), y(cloud, "y"), zz(cloud, "z");
   for (const auto& p : points) {
     *x = static_cast<float>(p.x());

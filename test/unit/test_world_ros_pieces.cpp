@@ -1,11 +1,12 @@
 // The ROS-side pieces of the world model and polygonizer nodelets that need no master: rviz markers,
-// strategy parameter namespaces, the robot position from tf with its fallback.
+// strategy parameter namespaces, the robot position from tf with its fallback, the point cloud conversions.
 #include <gtest/gtest.h>
 #include <ros/time.h>
 #include <tf2_ros/buffer.h>
 
 #include <cmath>
 
+#include "depth_polygon_nav/ros/conversions.hpp"
 #include "depth_polygon_nav/ros/polygon_markers.hpp"
 #include "depth_polygon_nav/ros/robot_position.hpp"
 #include "depth_polygon_nav/ros/strategy_namespace.hpp"
@@ -56,6 +57,21 @@ TEST(PolygonMarkers, EmptyResultIsOnlyDeleteAll) {
   const auto m = ros_conv::polygonMarkers({}, PolygonizerResult{}, std_msgs::Header{}).markers;
   ASSERT_EQ(m.size(), 1u);
   EXPECT_EQ(m[0].action, Marker::DELETEALL);
+}
+
+TEST(CloudConversions, PointsRoundTripAndAnEmptyWorldIsAnEmptyCloud) {
+  std_msgs::Header h;
+  h.frame_id = "odom";
+  const Points2 points{Point2(1.25, -2.5), Point2(0.0, 3.0)};
+  const sensor_msgs::PointCloud2 cloud = ros_conv::toCloud(points, h);
+  EXPECT_EQ(cloud.width * cloud.height, 2u);
+  EXPECT_EQ(ros_conv::fromCloud(cloud), points);  // both exact in float
+  // What the world model publishes before its first frame: no points, the same fields.
+  const sensor_msgs::PointCloud2 empty = ros_conv::toCloud(Points2{}, h);
+  EXPECT_EQ(empty.width * empty.height, 0u);
+  EXPECT_EQ(empty.fields.size(), cloud.fields.size());
+  EXPECT_TRUE(empty.data.empty());
+  EXPECT_TRUE(ros_conv::fromCloud(empty).empty());
 }
 
 TEST(StrategyNamespace, ClassNamesInSnakeCase) {

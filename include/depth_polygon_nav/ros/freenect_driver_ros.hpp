@@ -78,7 +78,7 @@ class FreenectDriverRos {
   void run();  ///< the device thread
   bool open();
   void close();
-  void onDepth(const uint16_t* depth);
+  void onDepth(const void* depth);  ///< one frame of 16-bit values, in a buffer of any alignment
   void publishState();
   void onTiltCommand(const std_msgs::Float64ConstPtr& msg);
 

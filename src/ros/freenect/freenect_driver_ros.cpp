@@ -238,10 +238,10 @@ void FreenectDriverRos::close() {
 }
 
 void FreenectDriverRos::depthCallback(freenect_device* dev, void* depth, uint32_t) {
-  static_cast<FreenectDriverRos*>(freenect_get_user(dev))->onDepth(static_cast<const uint16_t*>(depth));
+  static_cast<FreenectDriverRos*>(freenect_get_user(dev))->onDepth(depth);
 }
 
-void FreenectDriverRos::onDepth(const uint16_t* depth) {
+void FreenectDriverRos::onDepth(const void* depth) {
   const auto started = std::chrono::steady_clock::now();
   diagnostics_.received();
   last_frame_ = ros::WallTime::now();
@@ -263,7 +263,9 @@ void FreenectDriverRos::onDepth(const uint16_t* depth) {
   image->step = image->width * 2;
   image->data.resize(mm_.size() * 2);
   if (converts_disparity_) {
-    disparity_.toMillimetres(depth, mm_.data(), mm_.size());
+    // Copied first: the frame buffer need not be aligned for uint16_t (fakenect's is not).
+    std::memcpy(mm_.data(), depth, image->data.size());
+    disparity_.toMillimetres(mm_.data(), mm_.data(), mm_.size());
     std::memcpy(image->data.data(), mm_.data(), image->data.size());
   } else {
     std::memcpy(image->data.data(), depth, image->data.size());
