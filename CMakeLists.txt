@@ -251,8 +251,11 @@ if(DPN_SANITIZE)
   endif()
   string(APPEND CMAKE_C_FLAGS " ${DPN_SANITIZE_FLAGS}")
   string(APPEND CMAKE_CXX_FLAGS " ${DPN_SANITIZE_FLAGS}")
+  # Debian's GCC links --as-needed except with -fsanitize: without it every library of catkin_LIBRARIES is loaded,
+  # liborocos-kdl (tf2_geometry_msgs's) among them, whose copies of Eigen's templates then stand in for OMPL's own
+  # (BIT*'s informed sampler crashed in one). --as-needed links what the ordinary build links.
   foreach(kind EXE SHARED MODULE)
-    string(APPEND CMAKE_${kind}_LINKER_FLAGS " -fsanitize=address,undefined")
+    string(APPEND CMAKE_${kind}_LINKER_FLAGS " -fsanitize=address,undefined -Wl,--as-needed")
   endforeach()
 endif()
 if(DPN_FUZZ)
