@@ -4,8 +4,8 @@
 //                        tolerance = the same eps
 //   Cluster24kLinkage    the same with N_min 0 (every point core), i.e. the single-linkage clustering PCL does
 //   ClusterScaling/N     N = 10k..1M points: 10k points per room, k x k rooms, so density and eps stay fixed
-//   Polygonize24k*       the whole pipeline (DBSCAN, hull, smoothing) on one room
-// scripts/bench_report.py prints the ratios; scripts/scaling_slope.py the log-log slope of ClusterScaling.
+// bench_polygonize.cpp times the whole pipeline (DBSCAN, hull, smoothing).
+// scripts/benchmark_report.py prints the ratios; scripts/scaling_slope.py the log-log slope of ClusterScaling.
 #include <benchmark/benchmark.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -14,13 +14,8 @@
 
 #include <cmath>
 #include <map>
-#include <memory>
 
 #include "depth_polygon_nav/clustering/dbscan.hpp"
-#include "depth_polygon_nav/hull/alpha_shape.hpp"
-#include "depth_polygon_nav/hull/concave_hull.hpp"
-#include "depth_polygon_nav/hull/convex_hull.hpp"
-#include "depth_polygon_nav/polygon/polygonizer.hpp"
 #include "depth_polygon_nav/sim/synthetic_scene.hpp"
 
 using namespace depth_polygon_nav;
@@ -97,34 +92,6 @@ const Points2& scalingPoints(const benchmark::State& s) {
 void ClusterScaling__ours(benchmark::State& s) { runOurs(s, scalingPoints(s), kMinPoints); }
 void ClusterScaling__pcl_euclidean(benchmark::State& s) { runPcl(s, scalingPoints(s)); }
 
-template <class Hull>
-void polygonize(benchmark::State& state) {
-  const Points2& pts = roomPoints(24000, 1);
-  auto clustering = std::make_shared<DbscanClustering>();
-  clustering->initialize("clustering", NoParameters());
-  auto hull = std::make_shared<Hull>();
-  hull->initialize("hull", NoParameters());
-  Polygonizer polygonizer(clustering, hull);
-  PolygonizerTiming sum;
-  size_t vertices = 0;
-  for (auto _ : state) {
-    PolygonizerResult r = polygonizer.run(pts);
-    sum.cluster_ms += r.time_ms.cluster_ms;
-    sum.hull_ms += r.time_ms.hull_ms;
-    sum.smooth_ms += r.time_ms.smooth_ms;
-    vertices = 0;
-    for (const auto& p : r.polygons) vertices += p.vertices.size();
-  }
-  const double n = static_cast<double>(state.iterations());
-  state.counters["cluster_ms"] = sum.cluster_ms / n;
-  state.counters["hull_ms"] = sum.hull_ms / n;
-  state.counters["smooth_ms"] = sum.smooth_ms / n;
-  state.counters["vertices"] = static_cast<double>(vertices);
-}
-void Polygonize24kConvex__ours(benchmark::State& s) { polygonize<ConvexHull>(s); }
-void Polygonize24kConcave__ours(benchmark::State& s) { polygonize<ConcaveHull>(s); }
-void Polygonize24kAlpha__ours(benchmark::State& s) { polygonize<AlphaShape>(s); }
-
 }  // namespace
 
 BENCHMARK(Cluster24k__ours)->Unit(benchmark::kMillisecond);
@@ -145,8 +112,5 @@ BENCHMARK(ClusterScaling__pcl_euclidean)
     ->Arg(360000)
     ->Arg(1000000)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(Polygonize24kConvex__ours)->Unit(benchmark::kMillisecond);
-BENCHMARK(Polygonize24kConcave__ours)->Unit(benchmark::kMillisecond);
-BENCHMARK(Polygonize24kAlpha__ours)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

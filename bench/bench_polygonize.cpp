@@ -1,0 +1,222 @@
+// Polygonizer speed (thesis 3.1.4-3.1.5: DBSCAN, hull, smoothing), with the time of each stage as counters.
+//
+// Input "Kinect": the world model after the thesis's start-up sweep of the thesis room (config/scenes): six
+// simulated depth frames (Kinect error model: disparity noise and 11-bit quantisation, so walls seen at 3 m
+// are centimetres thick and ragged; projector shadows), projected with the thesis's 0.5-3.5 m range and
+// 0.05-1.5 m band, accumulated by the FRA world model at 1 cm, then rounded to float as world_points
+// carries them. One room gives 23,969 points (the thesis reports 23,940 after its sweep).
+//   PolygonizeKinect24k__ours          DBSCAN (eq. 3.16 eps, N_min 10) + ConcaveHull (max_edge 0.1) + smoothing
+//   PolygonizeKinect24kTiled__ours     the same with max_polygon_extent 1.5 m, as config/world_model.yaml runs it
+//   PolygonizeKinectRooms__ours/N      N/24000 copies of the room side by side, one sweep each (scaling)
+//   HullKinect24k__ours                the hull stage alone on the DBSCAN clusters of the 24k input; next to it
+//   HullKinect24k__pcl_concave_hull    pcl::ConcaveHull (qhull Delaunay, alpha = max_edge / 2) on the same clusters
+//   HullKinect24k__cgal_alpha_shape    CGAL's alpha shape with the same radius (our AlphaShape plugin)
+// Input "synthetic": the furnished room of sim/synthetic_scene.hpp (24k points, 1 cm noise).
+//   Polygonize24k{Convex,Concave,Alpha}__ours   the pipeline with each hull
+#include <benchmark/benchmark.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/surface/concave_hull.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include "depth_polygon_nav/clustering/dbscan.hpp"
+#include "depth_polygon_nav/hull/alpha_shape.hpp"
+#include "depth_polygon_nav/hull/concave_hull.hpp"
+#include "depth_polygon_nav/hull/convex_hull.hpp"
+#include "depth_polygon_nav/perception/depth_projection.hpp"
+#include "depth_polygon_nav/polygon/polygonizer.hpp"
+#include "depth_polygon_nav/sim/sim_yaml.hpp"
+#include "depth_polygon_nav/sim/simulator.hpp"
+#include "depth_polygon_nav/sim/synthetic_scene.hpp"
+#include "depth_polygon_nav/world/world_model.hpp"
+
+using namespace depth_polygon_nav;
+
+namespace {
+
+constexpr double kMaxEdge = 0.1;  // ConcaveHull's default, as config/world_model.yaml sets it
+
+const sim::Scene& thesisRoom() {
+  const std::string file = __FILE__;
+  static const sim::Scene s = io::loadScene(file.substr(0, file.rfind("/bench/")) + "/config/scenes/thesis_room.yaml");
+  return s;
+}
+
+// The world points after one start-up sweep in each of `rooms` copies of the thesis room, 5 m apart in y.
+Points2 sweptRooms(int rooms) {
+  sim::Scene scene;
+  scene.name = "thesis_rooms";
+  for (int r = 0; r < rooms; ++r)
+    for (sim::SceneObject o : thesisRoom().objects) {
+      o.position.y() += 5.0 * r;
+      o.name += "_" + std::to_string(r);
+      scene.objects.push_back(o);
+    }
+  WorldModelParams wp;  // FRA at 1 cm as the world model nodelet runs; no window, so every room stays
+  wp.window_radius = 0.0;
+  wp.max_points = 1000000;
+  WorldModel world(wp);
+  const sim::SimulatorConfig config;
+  const DepthProjector projector(config.camera);
+  std::vector<uint16_t> mm;
+  ProjectionResult frame;
+  uint64_t seed = 1;
+  for (int r = 0; r < rooms; ++r) {
+    const sim::Pose2 pose{0.0, 5.0 * r, 0.0};
+    for (double pan_deg : {90.0, 54.0, 18.0, -18.0, -54.0, -90.0}) {  // config/scripts/thesis_sweep.yaml
+      sim::SimulatorConfig c = config;
+      c.seed = seed++;
+      sim::Simulator simulator(scene, c, pose, pan_deg * M_PI / 180, 25 * M_PI / 180);
+      simulator.renderDepth(mm);
+      DepthView view;
+      view.width = c.camera.width;
+      view.height = c.camera.height;
+      view.data = mm.data();
+      view.step = static_cast<size_t>(view.width) * sizeof(uint16_t);
+      projector.project(view, simulator.worldToOptical(), frame);
+      world.update(frame.points, frame.footprint, Point2(pose.x, pose.y));
+    }
+  }
+  Points2 out;
+  out.reserve(world.size());
+  for (const auto& p : world.points())
+    out.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));  // sensor_msgs/PointCloud2 float32
+  return out;
+}
+
+const Points2& kinectPoints(int rooms) {
+  static std::map<int, Points2> cache;
+  auto it = cache.find(rooms);
+  if (it == cache.end()) it = cache.emplace(rooms, sweptRooms(rooms)).first;
+  return it->second;
+}
+
+const Points2& syntheticPoints() {
+  static const Points2 points = [] {
+    SyntheticSceneParams p;
+    p.points_per_room = 24000;
+    return makeSyntheticScene(p).points;
+  }();
+  return points;
+}
+
+template <class T>
+std::shared_ptr<T> make(const ParameterSource& params = NoParameters()) {
+  auto s = std::make_shared<T>();
+  s->initialize("bench", params);
+  return s;
+}
+
+void runPipeline(benchmark::State& state, const Points2& pts, const Polygonizer& polygonizer) {
+  PolygonizerTiming sum;
+  size_t vertices = 0, polygons = 0;
+  for (auto _ : state) {
+    PolygonizerResult r = polygonizer.run(pts);
+    sum.cluster_ms += r.time_ms.cluster_ms;
+    sum.hull_ms += r.time_ms.hull_ms;
+    sum.smooth_ms += r.time_ms.smooth_ms;
+    vertices = 0;
+    for (const auto& p : r.polygons) vertices += p.vertices.size();
+    polygons = r.polygons.size();
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["cluster_ms"] = sum.cluster_ms / n;
+  state.counters["hull_ms"] = sum.hull_ms / n;
+  state.counters["smooth_ms"] = sum.smooth_ms / n;
+  state.counters["points"] = static_cast<double>(pts.size());
+  state.counters["polygons"] = static_cast<double>(polygons);
+  state.counters["vertices"] = static_cast<double>(vertices);
+}
+
+Polygonizer concavePipeline(double max_extent) {
+  return Polygonizer(make<DbscanClustering>(), make<ConcaveHull>(), SmoothingParams{}, 3, max_extent);
+}
+
+void PolygonizeKinect24k__ours(benchmark::State& s) { runPipeline(s, kinectPoints(1), concavePipeline(0.0)); }
+void PolygonizeKinect24kTiled__ours(benchmark::State& s) { runPipeline(s, kinectPoints(1), concavePipeline(1.5)); }
+void PolygonizeKinectRooms__ours(benchmark::State& s) {
+  runPipeline(s, kinectPoints(static_cast<int>(s.range(0) / 24000)), concavePipeline(0.0));
+}
+
+// The clusters of the 24k Kinect input with at least 3 points, as the pipeline hulls them.
+const std::vector<Points2>& kinectClusters() {
+  static const std::vector<Points2> clusters = [] {
+    const Points2& pts = kinectPoints(1);
+    const ClusteringResult r = make<DbscanClustering>()->cluster(pts);
+    std::vector<Points2> members(static_cast<size_t>(r.clusters));
+    for (size_t k = 0; k < pts.size(); ++k)
+      if (r.labels[k] >= 0) members[static_cast<size_t>(r.labels[k])].push_back(pts[k]);
+    std::vector<Points2> out;
+    for (auto& m : members)
+      if (m.size() >= 3) out.push_back(std::move(m));
+    return out;
+  }();
+  return clusters;
+}
+
+template <class F>
+void runHulls(benchmark::State& state, F&& hull) {
+  const auto& clusters = kinectClusters();
+  size_t vertices = 0, points = 0;
+  for (const auto& c : clusters) points += c.size();
+  for (auto _ : state) {
+    vertices = 0;
+    for (const auto& c : clusters) vertices += hull(c);
+  }
+  state.counters["clusters"] = static_cast<double>(clusters.size());
+  state.counters["points"] = static_cast<double>(points);
+  state.counters["vertices"] = static_cast<double>(vertices);
+}
+
+void HullKinect24k__ours(benchmark::State& s) {
+  runHulls(s, [](const Points2& c) { return concaveHull(c, kMaxEdge).size(); });
+}
+
+void HullKinect24k__cgal_alpha_shape(benchmark::State& s) {
+  runHulls(s, [](const Points2& c) { return alphaShapeHull(c, kMaxEdge / 2).size(); });
+}
+
+// As a PCL user would hull a cluster already in PCL form: the cloud conversion is outside the timing.
+void HullKinect24k__pcl_concave_hull(benchmark::State& s) {
+  std::vector<pcl::PointCloud<pcl::PointXYZ>::Ptr> clouds;
+  for (const auto& c : kinectClusters()) {
+    auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    for (const auto& p : c) cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.f));
+    clouds.push_back(cloud);
+  }
+  size_t k = 0;
+  runHulls(s, [&](const Points2&) {
+    pcl::ConcaveHull<pcl::PointXYZ> hull;
+    hull.setInputCloud(clouds[k++ % clouds.size()]);
+    hull.setAlpha(kMaxEdge / 2);
+    hull.setDimension(2);
+    pcl::PointCloud<pcl::PointXYZ> out;
+    hull.reconstruct(out);
+    return out.size();
+  });
+}
+
+template <class Hull>
+void polygonizeSynthetic(benchmark::State& state) {
+  runPipeline(state, syntheticPoints(), Polygonizer(make<DbscanClustering>(), make<Hull>()));
+}
+void Polygonize24kConvex__ours(benchmark::State& s) { polygonizeSynthetic<ConvexHull>(s); }
+void Polygonize24kConcave__ours(benchmark::State& s) { polygonizeSynthetic<ConcaveHull>(s); }
+void Polygonize24kAlpha__ours(benchmark::State& s) { polygonizeSynthetic<AlphaShape>(s); }
+
+}  // namespace
+
+BENCHMARK(PolygonizeKinect24k__ours)->Unit(benchmark::kMillisecond);
+BENCHMARK(PolygonizeKinect24kTiled__ours)->Unit(benchmark::kMillisecond);
+BENCHMARK(PolygonizeKinectRooms__ours)->Arg(24000)->Arg(48000)->Arg(96000)->Unit(benchmark::kMillisecond);
+BENCHMARK(HullKinect24k__ours)->Unit(benchmark::kMillisecond);
+BENCHMARK(HullKinect24k__pcl_concave_hull)->Unit(benchmark::kMillisecond);
+BENCHMARK(HullKinect24k__cgal_alpha_shape)->Unit(benchmark::kMillisecond);
+BENCHMARK(Polygonize24kConvex__ours)->Unit(benchmark::kMillisecond);
+BENCHMARK(Polygonize24kConcave__ours)->Unit(benchmark::kMillisecond);
+BENCHMARK(Polygonize24kAlpha__ours)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
