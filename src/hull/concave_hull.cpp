@@ -1,145 +1,154 @@
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <string>
-#include <unordered_map>
+#include <cstdint>
 #include <vector>
 
 #include "depth_polygon_nav/hull/concave_hull.hpp"
-#include "depth_polygon_nav/hull/convex_hull.hpp"
-#include "depth_polygon_nav/polygon/polygon_ops.hpp"
+#include "depth_polygon_nav/hull/point_grid.hpp"
+#include "depth_polygon_nav/polygon/indexed_ring.hpp"
 
 namespace depth_polygon_nav {
 
 namespace {
 
-// Buckets of point indices on a square grid, to visit only the points near an edge's start.
-class PointBuckets {
- public:
-  PointBuckets(const Points2& points, double cell) : points_(points) {
-    min_ = points.front();
-    Point2 max = points.front();
-    for (const auto& p : points) {
-      min_ = min_.cwiseMin(p);
-      max = max.cwiseMax(p);
-    }
-    // No more cells than about 4 per point, whatever max_edge is.
-    const Point2 extent = max - min_;
-    cell_ = std::max(cell, std::sqrt(extent.x() * extent.y() / (4.0 * static_cast<double>(points.size()))));
-    cell_ = std::max(cell_, 1e-9);
-    width_ = static_cast<long>(extent.x() / cell_) + 1;
-    height_ = static_cast<long>(extent.y() / cell_) + 1;
-    start_.assign(static_cast<size_t>(width_ * height_) + 1, 0);
-    std::vector<size_t> cell_of(points.size());
-    for (size_t k = 0; k < points.size(); ++k) ++start_[(cell_of[k] = cellOf(points[k])) + 1];
-    for (size_t c = 0; c + 1 < start_.size(); ++c) start_[c + 1] += start_[c];
-    index_.resize(points.size());
-    std::vector<size_t> fill(start_.begin(), start_.end() - 1);
-    for (size_t k = 0; k < points.size(); ++k) index_[fill[cell_of[k]]++] = k;
-  }
-
-  /// Calls f(k) for every point k in the cells that overlap the square of half-side r around c.
-  template <class F>
-  void forNear(const Point2& c, double r, F&& f) const {
-    const long x0 = clampX(std::floor((c.x() - r - min_.x()) / cell_)),
-               x1 = clampX(std::floor((c.x() + r - min_.x()) / cell_));
-    const long y0 = clampY(std::floor((c.y() - r - min_.y()) / cell_)),
-               y1 = clampY(std::floor((c.y() + r - min_.y()) / cell_));
-    for (long y = y0; y <= y1; ++y)
-      for (long x = x0; x <= x1; ++x) {
-        const auto cell = static_cast<size_t>(y * width_ + x);
-        for (size_t s = start_[cell]; s < start_[cell + 1]; ++s) f(index_[s]);
-      }
-  }
-
- private:
-  long clampX(double v) const { return static_cast<long>(std::clamp(v, 0.0, static_cast<double>(width_ - 1))); }
-  long clampY(double v) const { return static_cast<long>(std::clamp(v, 0.0, static_cast<double>(height_ - 1))); }
-  size_t cellOf(const Point2& p) const {
-    const long x = std::min(static_cast<long>((p.x() - min_.x()) / cell_), width_ - 1);
-    const long y = std::min(static_cast<long>((p.y() - min_.y()) / cell_), height_ - 1);
-    return static_cast<size_t>(y * width_ + x);
-  }
-
-  const Points2& points_;
-  Point2 min_;
-  double cell_ = 1.0;
-  long width_ = 1, height_ = 1;
-  std::vector<size_t> start_, index_;
-};
-
 // Monotone stand-in for the clockwise angle of (dot, cw) in [0, pi]: cheaper than atan2, same order.
 double pseudoAngle(double dot, double cw, double length) { return cw >= 0.0 ? 1.0 - dot / length : 3.0; }
 
-}  // namespace
+// Rounding of pseudoAngle stays far below this (its terms are bounded by 1).
+constexpr double kAngleSlack = 1e-12;
 
-Points2 concaveHull(const Points2& input, double max_edge) {
-  const Points2 points = distinctFinitePoints(input);
-  Points2 ring = convexHullWithBoundaryPoints(points);
-  if (ring.size() < 3) return ring;
-  // Carving works with squared lengths: points spread wider than a double can square (about 1e154 m) keep
-  // the convex hull, which still holds every point.
-  Point2 lo = points.front(), hi = points.front();
-  for (const Point2& p : points) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  if (!std::isfinite((hi - lo).squaredNorm())) return ring;
-  std::reverse(ring.begin(), ring.end());  // clockwise, as hullfit works: the interior is right of each edge
-
-  const PointBuckets buckets(points, max_edge);
-  std::vector<bool> on_hull(points.size(), false);
-  {
-    std::unordered_map<double, std::vector<size_t>> by_x;  // exact coordinates: the ring holds input points
-    for (size_t k = 0; k < points.size(); ++k) by_x[points[k].x()].push_back(k);
-    for (const auto& v : ring)
-      for (size_t k : by_x[v.x()])
-        if (points[k] == v) on_hull[k] = true;
+// hullfit's carving on the point grid, the ring clockwise (interior to the right of each edge) as hullfit works.
+class Carver {
+ public:
+  Carver(const PointGrid& grid, const std::vector<uint32_t>& clockwise, double max_edge)
+      : grid_(grid), points_(grid.points()), max2_(max_edge * max_edge), start_(clockwise.front()) {
+    ring_.reset(points_, clockwise, grid.layout());
+    on_ring_.assign(points_.size(), 0);
+    for (uint32_t v : clockwise) on_ring_[v] = 1;
+    visited_.assign(grid.layout().cells(), 0);
   }
 
-  const double max2 = max_edge * max_edge;
-  for (size_t i = 0; i < ring.size();) {
-    const size_t j = (i + 1) % ring.size();
-    const Point2 a = ring[i], b = ring[j];
-    const Point2 ab = b - a;
-    const double len2 = ab.squaredNorm();
-    if (len2 <= max2) {
-      ++i;
-      continue;
+  // Edge by edge from the start; after an insertion the same edge start again (the new edge may be too long).
+  void run() {
+    for (uint32_t v = start_;;) {
+      const uint32_t w = ring_.next(v);
+      const Point2 &a = points_[v], &b = points_[w];
+      if ((b - a).squaredNorm() > max2_) {
+        const uint32_t c = nextVertex(a, b);
+        // Guard: the two new edges may only meet the ring at a and b.
+        if (c != kNone && !ring_.crosses(a, points_[c], v, v) && !ring_.crosses(points_[c], b, w, w)) {
+          ring_.insertAfter(v, c);
+          on_ring_[c] = 1;
+          continue;
+        }
+      }
+      if (w == start_) break;
+      v = w;
     }
-    // The point with the smallest clockwise angle from a->b (0 .. pi), nearer to a than b is.
-    size_t best = points.size();
-    double best_angle = std::numeric_limits<double>::infinity(), best_d2 = 0.0;
-    buckets.forNear(a, std::sqrt(len2), [&](size_t k) {
-      if (on_hull[k]) return;
-      const Point2 ac = points[k] - a;
+  }
+
+  Points2 counterClockwise() const {
+    Points2 out = ring_.vertices(start_);
+    std::reverse(out.begin(), out.end());
+    return out;
+  }
+
+ private:
+  static constexpr uint32_t kNone = IndexedRing::kNone;
+
+  // The point not on the ring with the smallest clockwise angle from a->b at a (0 .. pi) that is nearer to a
+  // than b is; equal angles: the nearer, then the lower slot. Searched in widening regions around a->b (local
+  // frame: s along a->b, t inwards) that hold every point with a pseudo-angle up to tau, until the best point
+  // found is below tau: nothing outside can beat it. Once a point is found, the next region is the one just
+  // large enough for it, so a search takes two regions when the first holds a point, each scanned once.
+  uint32_t nextVertex(const Point2& a, const Point2& b) {
+    const Point2 ab = b - a;
+    const double len2 = ab.squaredNorm(), len = std::sqrt(len2);
+    const Point2 u = ab / len, w(u.y(), -u.x());
+    const double m = grid_.layout().margin();
+    uint32_t best = kNone;
+    double best_angle = HUGE_VAL, best_d2 = 0.0;
+    auto consider = [&](uint32_t k) {
+      if (on_ring_[k]) return;
+      const Point2 ac = points_[k] - a;
       const double d2 = ac.squaredNorm();
       if (d2 >= len2) return;
       const double cw = ab.y() * ac.x() - ab.x() * ac.y();  // > 0: right of a->b, inside
       const double angle = pseudoAngle(ab.dot(ac), cw, std::sqrt(len2 * d2));
       if (angle > 2.0) return;
-      if (angle < best_angle || (angle == best_angle && d2 < best_d2)) {
+      if (angle < best_angle || (angle == best_angle && (d2 < best_d2 || (d2 == best_d2 && k < best)))) {
         best = k;
         best_angle = angle;
         best_d2 = d2;
       }
-    });
-    if (best == points.size()) {
-      ++i;
-      continue;
+    };
+    if (++search_ == 0) {  // the stamps wrapped around
+      std::fill(visited_.begin(), visited_.end(), 0);
+      search_ = 1;
     }
-    const Point2 c = points[best];
-    // Guard: the two new edges may only meet the ring at a and b.
-    if (segmentCrossesRing(ring, a, c, i, i) || segmentCrossesRing(ring, c, b, j, j)) {
-      ++i;
-      continue;
+    auto scan = [&](size_t cell) {
+      if (visited_[cell] == search_) return false;
+      visited_[cell] = search_;
+      for (uint32_t k = grid_.begin(cell); k < grid_.end(cell); ++k) consider(k);
+      return false;
+    };
+    // First a sliver two cells high at the far end.
+    const double t0 = std::min(1.0, 2.0 * grid_.layout().cellSize() / len);
+    double tau = 1.0 - 1.0 / std::sqrt(1.0 + t0 * t0);
+    for (;;) {
+      Point2 region[4];
+      if (tau <= 1.0 - std::sqrt(0.5)) {  // up to 45 degrees: a trapezoid over the wedge
+        const double slope = std::sqrt(tau * (2.0 - tau)) / (1.0 - tau);
+        region[0] = local(a, u, w, -m, -m);
+        region[1] = local(a, u, w, len + m, -m);
+        region[2] = local(a, u, w, len + m, (len + m) * slope + m);
+        region[3] = local(a, u, w, -m, m);
+      } else {  // up to 90 degrees: the square ahead; beyond: the half disc's box
+        const double back = tau <= 1.0 ? m : len + m;
+        region[0] = local(a, u, w, -back, -m);
+        region[1] = local(a, u, w, len + m, -m);
+        region[2] = local(a, u, w, len + m, len + m);
+        region[3] = local(a, u, w, -back, len + m);
+      }
+      grid_.layout().forCellsCovering(region, 4, scan);
+      if (tau > 1.0 || (best != kNone && best_angle + kAngleSlack < tau)) break;
+      tau = best != kNone ? best_angle + 2.0 * kAngleSlack : std::min(2.0, 16.0 * tau);  // 16: four times the angle
+      if (tau > 1.0) tau = 2.0;
     }
-    ring.insert(ring.begin() + static_cast<long>(i) + 1, c);
-    on_hull[best] = true;
-    // Stay on i: the new edge a->c may itself be too long.
+    return best;
   }
-  std::reverse(ring.begin(), ring.end());
-  return ring;
+
+  static Point2 local(const Point2& a, const Point2& u, const Point2& w, double s, double t) {
+    return a + s * u + t * w;
+  }
+
+  const PointGrid& grid_;
+  const Points2& points_;
+  const double max2_;
+  const uint32_t start_;
+  IndexedRing ring_;
+  std::vector<uint8_t> on_ring_;
+  std::vector<uint32_t> visited_;  ///< per cell, the search that last scanned it
+  uint32_t search_ = 0;
+};
+
+}  // namespace
+
+Points2 concaveHull(const Points2& input, double max_edge) {
+  const PointGrid grid(input);
+  std::vector<uint32_t> ring = grid.convexRing();
+  // Carving works with squared lengths: points spread wider than a double can square (about 1e154 m) keep
+  // the convex hull, which still holds every point.
+  if (ring.size() < 3 || !grid.finiteExtent()) {
+    Points2 out;
+    for (uint32_t s : ring) out.push_back(grid.points()[s]);
+    return out;
+  }
+  std::reverse(ring.begin(), ring.end());  // clockwise
+  Carver carver(grid, ring, max_edge);
+  carver.run();
+  return carver.counterClockwise();
 }
 
 void ConcaveHull::onInitialize(const ParameterSource& params) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "depth_polygon_nav/hull/convex_hull.hpp"
+#include "depth_polygon_nav/hull/point_grid.hpp"
 
 namespace depth_polygon_nav {
 
@@ -38,26 +39,9 @@ Points2 convexHull(const Points2& points) {
 }
 
 Points2 convexHullWithBoundaryPoints(const Points2& points) {
-  const Points2 hull = convexHull(points);
-  if (hull.size() < 3) return hull;
+  const PointGrid grid(points);
   Points2 ring;
-  std::vector<std::pair<double, Point2>> on_edge;
-  for (size_t i = 0; i < hull.size(); ++i) {
-    const Point2& a = hull[i];
-    const Point2& b = hull[(i + 1) % hull.size()];
-    const Kernel::Point_2 ka(a.x(), a.y()), kb(b.x(), b.y());
-    on_edge.clear();
-    for (const auto& p : points) {
-      if (!isFinite(p)) continue;
-      const Kernel::Point_2 kp(p.x(), p.y());
-      if (CGAL::collinear(ka, kp, kb) && CGAL::collinear_are_strictly_ordered_along_line(ka, kp, kb))
-        on_edge.emplace_back((p - a).squaredNorm(), p);
-    }
-    std::sort(on_edge.begin(), on_edge.end(), [](const auto& l, const auto& r) { return l.first < r.first; });
-    ring.push_back(a);
-    for (const auto& [d, p] : on_edge)
-      if (p != ring.back()) ring.push_back(p);
-  }
+  for (uint32_t s : grid.convexRing()) ring.push_back(grid.points()[s]);
   return ring;
 }
 

@@ -1,6 +1,11 @@
 #include "depth_polygon_nav/polygon/polygon_ops.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <numeric>
+#include <vector>
+
+#include "depth_polygon_nav/polygon/indexed_ring.hpp"
 
 namespace depth_polygon_nav {
 
@@ -34,26 +39,27 @@ bool segmentsIntersect(const Point2& a, const Point2& b, const Point2& c, const 
 bool isSimplePolygon(const Points2& ring) {
   const size_t n = ring.size();
   if (n < 3 || signedArea2(ring) == 0.0) return false;
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = i + 1; j < n; ++j)
-      if (ring[i] == ring[j]) return false;
+  std::vector<uint32_t> ids(n);
+  std::iota(ids.begin(), ids.end(), 0u);
+  std::vector<uint32_t> by_xy = ids;
+  std::sort(by_xy.begin(), by_xy.end(), [&](uint32_t a, uint32_t b) {
+    return ring[a].x() < ring[b].x() || (ring[a].x() == ring[b].x() && ring[a].y() < ring[b].y());
+  });
+  for (size_t k = 1; k < n; ++k)
+    if (ring[by_xy[k]] == ring[by_xy[k - 1]]) return false;
+  // Adjacent edges share one vertex; they must not overlap (fold back along each other).
   for (size_t i = 0; i < n; ++i) {
-    const Point2& a = ring[i];
-    const Point2& b = ring[(i + 1) % n];
-    for (size_t j = i + 1; j < n; ++j) {
-      const Point2& c = ring[j];
-      const Point2& d = ring[(j + 1) % n];
-      const bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
-      if (!adjacent) {
-        if (segmentsIntersect(a, b, c, d)) return false;
-        continue;
-      }
-      // Adjacent edges share one vertex; they must not overlap (fold back along each other).
-      const Point2& shared = (j == i + 1) ? b : a;
-      const Point2& p = (j == i + 1) ? a : b;
-      const Point2& q = (j == i + 1) ? d : c;
-      if (cross(shared, p, q) == 0.0 && (p - shared).dot(q - shared) > 0.0) return false;
-    }
+    const Point2& shared = ring[(i + 1) % n];
+    const Point2& p = ring[i];
+    const Point2& q = ring[(i + 2) % n];
+    if (cross(shared, p, q) == 0.0 && (p - shared).dot(q - shared) > 0.0) return false;
+  }
+  // No two non-adjacent edges may touch.
+  IndexedRing index;
+  index.reset(ring, ids, ringLayout(ring));
+  for (uint32_t i = 0; i < n; ++i) {
+    const uint32_t j = static_cast<uint32_t>((i + 1) % n);
+    if (index.crosses(ring[i], ring[j], i, j)) return false;
   }
   return true;
 }

@@ -1,10 +1,12 @@
 #include "depth_polygon_nav/polygon/smoothing.hpp"
 
 #include <cmath>
-#include <functional>
+#include <cstdint>
+#include <numeric>
 #include <string>
 #include <vector>
 
+#include "depth_polygon_nav/polygon/indexed_ring.hpp"
 #include "depth_polygon_nav/polygon/polygon_ops.hpp"
 
 namespace depth_polygon_nav {
@@ -31,28 +33,50 @@ SmoothingParams SmoothingParams::from(const ParameterSource& params) {
 
 namespace {
 
-// Repeatedly drops vertex i when drop(prev, i, next) holds and the new edge prev->next crosses nothing.
-void dropVertices(Points2& ring, const std::function<bool(const Point2&, const Point2&, const Point2&)>& drop) {
-  double area2 = signedArea2(ring);
-  bool changed = true;
-  while (changed && ring.size() > 3) {
-    changed = false;
-    for (size_t i = 0; i < ring.size() && ring.size() > 3;) {
-      const size_t n = ring.size();
-      const size_t prev = (i + n - 1) % n, next = (i + 1) % n;
-      // Removing i takes the triangle (prev, i, next) off the area; the sign must stay (no folding over).
-      const double after = area2 - cross(ring[prev], ring[i], ring[next]);
-      if (drop(ring[prev], ring[i], ring[next]) && after != 0.0 && (after > 0) == (area2 > 0) &&
-          !chordCrossesRing(ring, prev, next)) {
-        ring.erase(ring.begin() + static_cast<long>(i));
-        area2 = after;
-        changed = true;
-        continue;
+// The ring being smoothed: ids into the input vertices, linked, with its edges indexed for the guard.
+class Reduction {
+ public:
+  explicit Reduction(const Points2& vertices) : vertices_(vertices) {
+    std::vector<uint32_t> ids(vertices.size());
+    std::iota(ids.begin(), ids.end(), 0u);
+    ring_.reset(vertices, ids, ringLayout(vertices));
+  }
+
+  /// Sweeps the ring from its first vertex, dropping vertex v when drop(prev, v, next) holds, the area keeps
+  /// its sign and the new edge prev -> next touches no other edge; repeats until a sweep drops nothing. Never
+  /// below 3 vertices. The arithmetic is that of erasing from a vector in ring order, so results match it bit
+  /// for bit.
+  template <class Drop>
+  void dropVertices(Drop&& drop) {
+    double area2 = signedArea2(points());
+    bool changed = true;
+    while (changed && ring_.size() > 3) {
+      changed = false;
+      for (uint32_t v = first_; ring_.size() > 3;) {
+        const uint32_t p = ring_.prev(v), n = ring_.next(v);
+        const bool last = n == first_;
+        const double after = area2 - cross(vertices_[p], vertices_[v], vertices_[n]);
+        if (drop(vertices_[p], vertices_[v], vertices_[n]) && after != 0.0 && (after > 0) == (area2 > 0) &&
+            !ring_.crosses(vertices_[p], vertices_[n], p, n)) {
+          ring_.erase(v);
+          if (v == first_) first_ = n;
+          area2 = after;
+          changed = true;
+        }
+        if (last) break;
+        v = n;
       }
-      ++i;
     }
   }
-}
+
+  /// The remaining vertices in ring order.
+  Points2 points() const { return ring_.vertices(first_); }
+
+ private:
+  const Points2& vertices_;
+  IndexedRing ring_;
+  uint32_t first_ = 0;
+};
 
 void douglasPeucker(const Points2& ring, size_t from, size_t to, double tol, std::vector<bool>& keep) {
   // Chain from..to (indices modulo n, to > from in unwrapped numbering).
@@ -91,22 +115,23 @@ Points2 douglasPeuckerRing(const Points2& ring, double tol) {
 }  // namespace
 
 Points2 smoothPolygon(const Points2& vertices, const SmoothingParams& params) {
-  Points2 ring = vertices;
-  if (ring.size() < 4) return ring;
-  const bool was_simple = isSimplePolygon(ring);
+  if (vertices.size() < 4) return vertices;
+  Reduction reduction(vertices);
   if (params.min_vertex_distance > 0.0) {
     const double d2 = params.min_vertex_distance * params.min_vertex_distance;
-    dropVertices(ring,
-                 [d2](const Point2& prev, const Point2& v, const Point2&) { return (v - prev).squaredNorm() < d2; });
+    reduction.dropVertices(
+        [d2](const Point2& prev, const Point2& v, const Point2&) { return (v - prev).squaredNorm() < d2; });
   }
   if (params.collinear_tolerance > 0.0) {
     const double tol = params.collinear_tolerance;
-    dropVertices(ring, [tol](const Point2& prev, const Point2& v, const Point2& next) {
+    reduction.dropVertices([tol](const Point2& prev, const Point2& v, const Point2& next) {
       return pointSegmentDistance(v, prev, next) < tol;
     });
   }
+  Points2 ring = reduction.points();
   if (params.douglas_peucker_tolerance > 0.0 && ring.size() > 3) {
     // Douglas-Peucker can make edges cross; retry with half the tolerance, then give up on this pass.
+    const bool was_simple = isSimplePolygon(vertices);
     double tol = params.douglas_peucker_tolerance;
     for (int attempt = 0; attempt < 6; ++attempt, tol *= 0.5) {
       Points2 reduced = douglasPeuckerRing(ring, tol);

@@ -10,11 +10,12 @@ namespace depth_polygon_nav {
 bool segmentsIntersect(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 
 /// Simple polygon: at least 3 vertices, no repeated vertex, no two non-adjacent edges touching, adjacent
-/// edges meeting only at their shared vertex, and non-zero area. O(n^2); fine for hulls of a few thousand.
+/// edges meeting only at their shared vertex, and non-zero area. Each edge is tested against the edges near it
+/// (indexed_ring.hpp): O(n log n) for rings whose edges are of similar length.
 bool isSimplePolygon(const Points2& ring);
 
 /// Whether the edge from ring[i] to ring[j] would cross or touch any edge of `ring` other than the edges
-/// incident to i or j. Used to guard vertex insertions and removals.
+/// incident to i or j. O(n): the reference the indexed guard (IndexedRing::crosses) is tested against.
 bool chordCrossesRing(const Points2& ring, size_t i, size_t j);
 /// Whether the segment (a, b) touches any edge of `ring` except the edges with an end in `skip` (indices).
 bool segmentCrossesRing(const Points2& ring, const Point2& a, const Point2& b, size_t skip1, size_t skip2,
