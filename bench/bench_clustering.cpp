@@ -4,6 +4,7 @@
 //                        tolerance = the same eps
 //   Cluster24kLinkage    the same with N_min 0 (every point core), i.e. the single-linkage clustering PCL does
 //   ClusterScaling/N     N = 10k..1M points: 10k points per room, k x k rooms, so density and eps stay fixed
+//   ClusterKinect24k     the world points of the thesis sweep (kinect_world.hpp): ragged walls, 1 cm dense patches
 // bench_polygonize.cpp times the whole pipeline (DBSCAN, hull, smoothing).
 // scripts/benchmark_report.py prints the ratios; scripts/scaling_slope.py the log-log slope of ClusterScaling.
 #include <benchmark/benchmark.h>
@@ -17,6 +18,7 @@
 
 #include "depth_polygon_nav/clustering/dbscan.hpp"
 #include "depth_polygon_nav/sim/synthetic_scene.hpp"
+#include "kinect_world.hpp"
 
 using namespace depth_polygon_nav;
 
@@ -89,6 +91,8 @@ const Points2& scalingPoints(const benchmark::State& s) {
   const auto k = static_cast<int>(std::lround(std::sqrt(static_cast<double>(s.range(0)) / 10000.0)));
   return roomPoints(10000, k);
 }
+void ClusterKinect24k__ours(benchmark::State& s) { runOurs(s, bench::kinectPoints(1), kMinPoints); }
+void ClusterKinect24k__pcl_euclidean(benchmark::State& s) { runPcl(s, bench::kinectPoints(1)); }
 void ClusterScaling__ours(benchmark::State& s) { runOurs(s, scalingPoints(s), kMinPoints); }
 void ClusterScaling__pcl_euclidean(benchmark::State& s) { runPcl(s, scalingPoints(s)); }
 
@@ -98,6 +102,8 @@ BENCHMARK(Cluster24k__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(Cluster24k__pcl_euclidean)->Unit(benchmark::kMillisecond);
 BENCHMARK(Cluster24kLinkage__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(Cluster24kLinkage__pcl_euclidean)->Unit(benchmark::kMillisecond);
+BENCHMARK(ClusterKinect24k__ours)->Unit(benchmark::kMillisecond);
+BENCHMARK(ClusterKinect24k__pcl_euclidean)->Unit(benchmark::kMillisecond);
 BENCHMARK(ClusterScaling__ours)
     ->Arg(10000)
     ->Arg(40000)

@@ -53,6 +53,11 @@ class CellGrid {
                        std::to_string(std::max(max_x - min_x, max_y - min_y)) + " m");
     width_ = static_cast<int64_t>(w);
     height_ = static_cast<int64_t>(h);
+    min_x_ = min_x;
+    min_y_ = min_y;
+    side_ = side;
+    // Cell borders and coordinates are rounded; the cell boxes used for pruning are widened far beyond that.
+    slack_ = 1e-9 * (side + std::abs(min_x) + std::abs(min_y) + std::abs(max_x) + std::abs(max_y));
 
     std::vector<uint64_t> key_of;
     key_of.reserve(points.size());
@@ -95,6 +100,12 @@ class CellGrid {
       }
     }
     begin_.push_back(static_cast<uint32_t>(order_.size()));
+    cell_x_.resize(keys_.size());
+    cell_y_.resize(keys_.size());
+    for (size_t c = 0; c < keys_.size(); ++c) {
+      cell_x_[c] = static_cast<int64_t>(keys_[c] % static_cast<uint64_t>(width_));
+      cell_y_[c] = static_cast<int64_t>(keys_[c] / static_cast<uint64_t>(width_));
+    }
     xs_.resize(order_.size());
     ys_.resize(order_.size());
     for (size_t k = 0; k < order_.size(); ++k) {
@@ -117,11 +128,10 @@ class CellGrid {
     std::swap(ys_[a], ys_[b]);
   }
 
-  /// Calls f(neighbour cell id) for every non-empty cell in the 5 x 5 block around c, c itself excluded.
+  /// Calls f(neighbour cell id) for every non-empty cell in the 5 x 5 block around c, c itself excluded, row by row.
   template <class F>
   void forNeighbours(size_t c, F&& f) const {
-    const auto ix = static_cast<int64_t>(keys_[c] % static_cast<uint64_t>(width_));
-    const auto iy = static_cast<int64_t>(keys_[c] / static_cast<uint64_t>(width_));
+    const int64_t ix = cell_x_[c], iy = cell_y_[c];
     for (int64_t y = std::max<int64_t>(iy - 2, 0); y <= std::min(iy + 2, height_ - 1); ++y) {
       for (int64_t x = std::max<int64_t>(ix - 2, 0); x <= std::min(ix + 2, width_ - 1); ++x) {
         if (x == ix && y == iy) continue;
@@ -129,6 +139,22 @@ class CellGrid {
         if (id >= 0) f(static_cast<size_t>(id));
       }
     }
+  }
+
+  /// The non-empty cell at offset (dx, dy) from c, or -1.
+  int64_t neighbour(size_t c, int dx, int dy) const {
+    const int64_t x = cell_x_[c] + dx, y = cell_y_[c] + dy;
+    if (x < 0 || y < 0 || x >= width_ || y >= height_) return -1;
+    return lookup(static_cast<uint64_t>(y * width_ + x));
+  }
+
+  /// A lower bound of the squared distance from (px, py) to any point of cell n (0 when unsure).
+  double gap2(size_t n, double px, double py) const {
+    const double x0 = min_x_ + static_cast<double>(cell_x_[n]) * side_;
+    const double y0 = min_y_ + static_cast<double>(cell_y_[n]) * side_;
+    const double gx = std::max({x0 - px, px - (x0 + side_), 0.0}) - slack_;
+    const double gy = std::max({y0 - py, py - (y0 + side_), 0.0}) - slack_;
+    return (gx > 0.0 ? gx * gx : 0.0) + (gy > 0.0 ? gy * gy : 0.0);
   }
 
  private:
@@ -139,13 +165,24 @@ class CellGrid {
   }
 
   int64_t width_ = 1, height_ = 1;
+  double min_x_ = 0.0, min_y_ = 0.0, side_ = 1.0, slack_ = 0.0;
   bool dense_ = true;
-  std::vector<int32_t> dense_id_;  // cell key -> cell id (dense mode)
-  std::vector<uint64_t> keys_;     // cell id -> key, ascending
-  std::vector<uint32_t> begin_;    // cell id -> first slot; one extra entry at the end
-  std::vector<uint32_t> order_;    // slot -> input index
-  std::vector<double> xs_, ys_;    // slot -> coordinates (cell-contiguous for cache locality)
+  std::vector<int32_t> dense_id_;         // cell key -> cell id (dense mode)
+  std::vector<uint64_t> keys_;            // cell id -> key, ascending
+  std::vector<int64_t> cell_x_, cell_y_;  // cell id -> column, row
+  std::vector<uint32_t> begin_;           // cell id -> first slot; one extra entry at the end
+  std::vector<uint32_t> order_;           // slot -> input index
+  std::vector<double> xs_, ys_;           // slot -> coordinates (cell-contiguous for cache locality)
 };
+
+// The 5 x 5 block around a cell without the cell, nearest first: a point's count of neighbours usually passes
+// N_min within the first ring, and two cells are usually joined through a nearer pair first.
+constexpr int kNearFirst[24][2] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1},  {1, 1}, {-1, 1}, {1, -1}, {-1, -1},
+                                   {2, 0}, {-2, 0}, {0, 2},  {0, -2},  {2, 1}, {2, -1}, {-2, 1}, {-2, -1},
+                                   {1, 2}, {-1, 2}, {1, -2}, {-1, -2}, {2, 2}, {-2, 2}, {2, -2}, {-2, -2}};
+// The 12 of them that come after the cell in row-major order, nearest first: each pair of cells once.
+constexpr int kForward[12][2] = {{1, 0}, {0, 1}, {-1, 1}, {1, 1}, {2, 0},  {-2, 1},
+                                 {2, 1}, {0, 2}, {-1, 2}, {1, 2}, {-2, 2}, {2, 2}};
 
 class DisjointSets {
  public:
@@ -181,24 +218,35 @@ ClusteringResult dbscan(const Points2& points, double eps, int min_points) {
   const auto need = static_cast<uint32_t>(min_points);  // core: more than `need` points in N_eps(p)
   std::vector<uint32_t> core_end(cells);                // slots [begin, core_end) of a cell are core points
 
-  // 1. Core points. A cell holding more than N_min points is all core (its points are mutual neighbours).
+  // 1. Core points. A cell holding more than N_min points is all core (its points are mutual neighbours); one
+  // whose whole 5 x 5 block holds no more has none. Otherwise each point counts its neighbours, nearest cells
+  // first, skipping cells whose box is out of reach, until it has enough.
   for (size_t c = 0; c < cells; ++c) {
     const uint32_t b = grid.begin(c), e = grid.end(c), own = e - b;
+    if (own > need) {
+      core_end[c] = e;
+      continue;
+    }
+    int64_t near[24];
+    uint32_t block = own;
+    for (int k = 0; k < 24; ++k) {
+      near[k] = grid.neighbour(c, kNearFirst[k][0], kNearFirst[k][1]);
+      if (near[k] >= 0) block += grid.end(static_cast<size_t>(near[k])) - grid.begin(static_cast<size_t>(near[k]));
+    }
     uint32_t next_core = b;
-    for (uint32_t s = b; s < e; ++s) {
-      bool core = own > need;
+    for (uint32_t s = b; s < e && block > need; ++s) {
       uint32_t count = own;
-      if (!core) {
-        const double px = grid.x(s), py = grid.y(s);
-        grid.forNeighbours(c, [&](size_t n) {
-          for (uint32_t t = grid.begin(n), te = grid.end(n); t < te && count <= need; ++t) {
-            const double dx = grid.x(t) - px, dy = grid.y(t) - py;
-            if (dx * dx + dy * dy < eps2) ++count;
-          }
-        });
-        core = count > need;
+      const double px = grid.x(s), py = grid.y(s);
+      for (int k = 0; k < 24 && count <= need; ++k) {
+        if (near[k] < 0) continue;
+        const auto n = static_cast<size_t>(near[k]);
+        if (grid.gap2(n, px, py) >= eps2) continue;
+        for (uint32_t t = grid.begin(n), te = grid.end(n); t < te && count <= need; ++t) {
+          const double dx = grid.x(t) - px, dy = grid.y(t) - py;
+          if (dx * dx + dy * dy < eps2) ++count;
+        }
       }
-      if (core) grid.swapSlots(s, next_core++);
+      if (count > need) grid.swapSlots(s, next_core++);
     }
     core_end[c] = next_core;
   }
@@ -207,27 +255,32 @@ ClusteringResult dbscan(const Points2& points, double eps, int min_points) {
   DisjointSets sets(cells);
   for (size_t c = 0; c < cells; ++c) {
     if (core_end[c] == grid.begin(c)) continue;
-    grid.forNeighbours(c, [&](size_t n) {
-      if (n < c || core_end[n] == grid.begin(n) || sets.find(c) == sets.find(n)) return;
-      for (uint32_t s = grid.begin(c); s < core_end[c]; ++s) {
-        for (uint32_t t = grid.begin(n); t < core_end[n]; ++t) {
-          const double dx = grid.x(t) - grid.x(s), dy = grid.y(t) - grid.y(s);
-          if (dx * dx + dy * dy < eps2) {
-            sets.unite(static_cast<uint32_t>(c), static_cast<uint32_t>(n));
-            return;
-          }
+    for (const auto& offset : kForward) {
+      const int64_t id = grid.neighbour(c, offset[0], offset[1]);
+      if (id < 0) continue;
+      const auto n = static_cast<size_t>(id);
+      if (core_end[n] == grid.begin(n) || sets.find(static_cast<uint32_t>(c)) == sets.find(static_cast<uint32_t>(n)))
+        continue;
+      bool joined = false;
+      for (uint32_t s = grid.begin(c); s < core_end[c] && !joined; ++s) {
+        const double px = grid.x(s), py = grid.y(s);
+        if (grid.gap2(n, px, py) >= eps2) continue;
+        for (uint32_t t = grid.begin(n); t < core_end[n] && !joined; ++t) {
+          const double dx = grid.x(t) - px, dy = grid.y(t) - py;
+          joined = dx * dx + dy * dy < eps2;
         }
       }
-    });
+      if (joined) sets.unite(static_cast<uint32_t>(c), static_cast<uint32_t>(n));
+    }
   }
 
   // 3. Labels: clusters numbered by their first core point in input order.
   std::vector<uint32_t> first_input(cells, std::numeric_limits<uint32_t>::max());
-  for (size_t c = 0; c < cells; ++c)
-    for (uint32_t s = grid.begin(c); s < core_end[c]; ++s) {
-      uint32_t& f = first_input[sets.find(static_cast<uint32_t>(c))];
-      f = std::min(f, grid.original(s));
-    }
+  for (size_t c = 0; c < cells; ++c) {
+    if (core_end[c] == grid.begin(c)) continue;
+    uint32_t& f = first_input[sets.find(static_cast<uint32_t>(c))];
+    for (uint32_t s = grid.begin(c); s < core_end[c]; ++s) f = std::min(f, grid.original(s));
+  }
   std::vector<uint32_t> roots;
   for (size_t c = 0; c < cells; ++c)
     if (first_input[c] != std::numeric_limits<uint32_t>::max()) roots.push_back(static_cast<uint32_t>(c));
@@ -246,6 +299,7 @@ ClusteringResult dbscan(const Points2& points, double eps, int min_points) {
       double best = eps2;
       int label = -1;
       auto consider = [&](size_t n) {
+        if (core_end[n] == grid.begin(n) || grid.gap2(n, grid.x(s), grid.y(s)) >= best) return;
         for (uint32_t t = grid.begin(n); t < core_end[n]; ++t) {
           const double dx = grid.x(t) - grid.x(s), dy = grid.y(t) - grid.y(s);
           const double d2 = dx * dx + dy * dy;

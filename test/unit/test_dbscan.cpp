@@ -159,6 +159,29 @@ TEST(Dbscan, SyntheticRoomMatchesDefinition) {
   expectMatchesDefinition(pts, estimateDbscanEps(pts, 10), 10);
 }
 
+TEST(Dbscan, KinectLikeWallsMatchDefinition) {
+  // What the world model holds after a sweep: walls a few centimetres thick and ragged (noise growing with the
+  // square of range), dense 1 cm patches near the robot, points on cell borders, exact duplicates.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  Points2 pts;
+  for (int k = 0; k < 2500; ++k) {
+    const double s = 8.0 * u(rng);
+    Point2 p = s < 5.0 ? Point2(s, 0.0) : Point2(5.0, s - 5.0);
+    const double range = (p - Point2(2.0, 2.0)).norm();
+    p.y() += 0.0015 * range * range * unit(rng);
+    pts.push_back(p);
+  }
+  for (int x = 0; x < 30; ++x)
+    for (int y = 0; y < 20; ++y) pts.emplace_back(1.0 + 0.01 * x, 1.0 + 0.01 * y);
+  for (int k = 0; k < 200; ++k) pts.push_back(pts[static_cast<size_t>(rng() % pts.size())]);
+  const double eps = estimateDbscanEps(pts, 10);
+  expectMatchesDefinition(pts, eps, 10);
+  expectMatchesDefinition(pts, 0.01 * std::sqrt(2.0), 3);  // lattice diagonals on the boundary of eps
+  expectMatchesDefinition(pts, 0.02, 10);
+}
+
 TEST(Dbscan, EpsEstimateIsEquation316) {
   // Unit square corners plus points: lambda = 2 * 3 = 6, m = 4, N_min = 10 -> eps = sqrt(6 * 10 / (4 pi)).
   const Points2 pts{Point2(0, 0), Point2(2, 0), Point2(0, 3), Point2(1, 1)};
