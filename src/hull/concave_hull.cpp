@@ -69,18 +69,22 @@ class Carver {
     const double m = grid_.layout().margin();
     uint32_t best = kNone;
     double best_angle = HUGE_VAL, best_d2 = 0.0;
+    double cos_floor = -1.0;  // a point whose cosine is surely below this cannot beat the best so far
     auto consider = [&](uint32_t k) {
       if (on_ring_[k]) return;
       const Point2 ac = points_[k] - a;
+      const double cw = ab.y() * ac.x() - ab.x() * ac.y();  // >= 0: right of a->b, inside
+      if (!(cw >= 0.0)) return;
       const double d2 = ac.squaredNorm();
       if (d2 >= len2) return;
-      const double cw = ab.y() * ac.x() - ab.x() * ac.y();  // > 0: right of a->b, inside
-      const double angle = pseudoAngle(ab.dot(ac), cw, std::sqrt(len2 * d2));
-      if (angle > 2.0) return;
+      const double dot = ab.dot(ac);
+      if (cos_floor > 0.0 && (dot <= 0.0 || dot * dot < cos_floor * cos_floor * (len2 * d2))) return;
+      const double angle = pseudoAngle(dot, cw, std::sqrt(len2 * d2));
       if (angle < best_angle || (angle == best_angle && (d2 < best_d2 || (d2 == best_d2 && k < best)))) {
         best = k;
         best_angle = angle;
         best_d2 = d2;
+        cos_floor = 1.0 - best_angle - kAngleSlack;
       }
     };
     if (++search_ == 0) {  // the stamps wrapped around

@@ -10,8 +10,6 @@ namespace depth_polygon_nav {
 
 namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-
-bool lessXY(const Point2& a, const Point2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); }
 }  // namespace
 
 PointGrid::PointGrid(const Points2& input) {
@@ -33,7 +31,7 @@ PointGrid::PointGrid(const Points2& input) {
     layout_ = GridLayout(lo, hi, cell, 4 * n + 16);
   }
 
-  // Counting sort by cell, then each cell sorted by (x, y) so that duplicates are neighbours.
+  // Counting sort by cell, then duplicates merged within each cell (equal points share a cell).
   std::vector<uint32_t> cell_of(input.size());
   start_.assign(layout_.cells() + 1, 0);
   for (size_t k = 0; k < input.size(); ++k) {
@@ -42,22 +40,32 @@ PointGrid::PointGrid(const Points2& input) {
     ++start_[cell_of[k] + 1];
   }
   for (size_t c = 0; c + 1 < start_.size(); ++c) start_[c + 1] += start_[c];
-  Points2 sorted(n);
+  points_.resize(n);
   {
     std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
     for (size_t k = 0; k < input.size(); ++k)
-      if (isFinite(input[k])) sorted[fill[cell_of[k]]++] = input[k];
+      if (isFinite(input[k])) points_[fill[cell_of[k]]++] = input[k];
   }
-  points_.reserve(n);
-  uint32_t from = 0;
+  constexpr uint32_t kCompareAll = 12;  // up to this many points a cell compares all pairs, beyond it sorts
+  uint32_t kept = 0, from = 0;
   for (size_t c = 0; c + 1 < start_.size(); ++c) {
     const uint32_t to = start_[c + 1];
-    std::sort(sorted.begin() + from, sorted.begin() + to, lessXY);
-    start_[c] = static_cast<uint32_t>(points_.size());
-    for (uint32_t s = from; s < to; ++s)
-      if (s == from || sorted[s] != sorted[s - 1]) points_.push_back(sorted[s]);
+    start_[c] = kept;
+    if (to - from > kCompareAll)
+      std::sort(points_.begin() + from, points_.begin() + to,
+                [](const Point2& a, const Point2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+    for (uint32_t s = from; s < to; ++s) {
+      const Point2 p = points_[s];
+      bool seen = false;
+      if (to - from > kCompareAll)
+        seen = s > from && p == points_[kept - 1];
+      else
+        for (uint32_t t = start_[c]; t < kept && !seen; ++t) seen = points_[t] == p;
+      if (!seen) points_[kept++] = p;
+    }
     from = to;
   }
+  points_.resize(kept);
   start_.back() = static_cast<uint32_t>(points_.size());
 }
 
@@ -68,10 +76,60 @@ uint32_t PointGrid::slotOf(const Point2& p) const {
   return static_cast<uint32_t>(points_.size());  // not reached for one of the points
 }
 
+std::vector<Kernel::Point_2> PointGrid::hullCandidates() const {
+  std::vector<Kernel::Point_2> out;
+  if (points_.empty()) return out;
+  // The extreme points in eight directions, counter-clockwise: a convex polygon inside the hull.
+  uint32_t best[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  double value[8];
+  auto projections = [](const Point2& p, double* v) {
+    v[0] = p.x(), v[1] = p.x() + p.y(), v[2] = p.y(), v[3] = p.y() - p.x();
+    for (int d = 0; d < 4; ++d) v[d + 4] = -v[d];
+  };
+  projections(points_[0], value);
+  for (uint32_t s = 1; s < points_.size(); ++s) {
+    double v[8];
+    projections(points_[s], v);
+    for (int d = 0; d < 8; ++d)
+      if (v[d] > value[d]) value[d] = v[d], best[d] = s;
+  }
+  Points2 octagon;
+  for (uint32_t b : best)
+    if (octagon.empty() || (points_[b] != octagon.back() && points_[b] != points_[best[0]]))
+      octagon.push_back(points_[b]);
+  // Strictly inside it by a margin far above the rounding: strictly inside the hull, so no hull vertex.
+  struct Line {
+    double nx, ny, c;  // inside: nx x + ny y > c
+  };
+  std::vector<Line> lines;
+  const Point2 lo = points_[best[4]].cwiseMin(points_[best[6]]), hi = points_[best[0]].cwiseMax(points_[best[2]]);
+  const double scale = (hi - lo).maxCoeff() + lo.cwiseAbs().maxCoeff() + hi.cwiseAbs().maxCoeff();
+  for (size_t i = 0; i < octagon.size() && octagon.size() >= 3; ++i) {
+    const Point2 &a = octagon[i], &b = octagon[(i + 1) % octagon.size()];
+    const Point2 n(a.y() - b.y(), b.x() - a.x());  // left normal of a->b
+    lines.push_back({n.x(), n.y(), n.dot(a) + 1e-9 * scale * scale});
+  }
+  auto inside = [&](const Point2& p) {
+    for (const Line& l : lines)
+      if (!(l.nx * p.x() + l.ny * p.y() > l.c)) return false;
+    return !lines.empty();
+  };
+  const double side = layout_.cellSize();
+  for (size_t cell = 0; cell < layout_.cells(); ++cell) {
+    if (begin(cell) == end(cell)) continue;
+    if (!layout_.onBorder(cell)) {
+      const Point2 c = layout_.cellCorner(cell);
+      if (inside(c) && inside(c + Point2(side, 0)) && inside(c + Point2(0, side)) && inside(c + Point2(side, side)))
+        continue;
+    }
+    for (uint32_t s = begin(cell); s < end(cell); ++s)
+      if (!inside(points_[s])) out.emplace_back(points_[s].x(), points_[s].y());
+  }
+  return out;
+}
+
 std::vector<uint32_t> PointGrid::convexRing() const {
-  std::vector<Kernel::Point_2> in, hull;
-  in.reserve(points_.size());
-  for (const auto& p : points_) in.emplace_back(p.x(), p.y());
+  std::vector<Kernel::Point_2> in = hullCandidates(), hull;
   CGAL::convex_hull_2(in.begin(), in.end(), std::back_inserter(hull));  // counter-clockwise
   std::vector<uint32_t> corners;
   corners.reserve(hull.size());

@@ -2,6 +2,8 @@
 // hulls' search for points on the convex hull's edges and the concave hull's search for its next vertex.
 #pragma once
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
 #include <cstdint>
 #include <vector>
 
@@ -31,6 +33,9 @@ class PointGrid {
   std::vector<uint32_t> convexRing() const;
 
  private:
+  /// The points that may be vertices of the convex hull: all but those strictly inside the polygon of the
+  /// extreme points in eight directions (cells wholly inside it are skipped at once).
+  std::vector<CGAL::Epick::Point_2> hullCandidates() const;
   /// The slot holding exactly p (p must be one of the points).
   uint32_t slotOf(const Point2& p) const;
 

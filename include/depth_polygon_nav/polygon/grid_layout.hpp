@@ -24,6 +24,17 @@ class GridLayout {
   /// computed here, so a region's cells hold every point the exact predicates could find touching it.
   double margin() const { return margin_; }
 
+  /// Whether the cell is on the border of the grid (border cells also hold the points beyond the box).
+  bool onBorder(size_t index) const {
+    const auto c = static_cast<int64_t>(index) % width_, r = static_cast<int64_t>(index) / width_;
+    return c == 0 || r == 0 || c == width_ - 1 || r == height_ - 1;
+  }
+  /// The lower left corner of a cell; its side is cellSize().
+  Point2 cellCorner(size_t index) const {
+    const auto c = static_cast<int64_t>(index) % width_, r = static_cast<int64_t>(index) / width_;
+    return Point2(lo_x_ + static_cast<double>(c) * cell_, lo_y_ + static_cast<double>(r) * cell_);
+  }
+
   /// Cell index of a point (points outside the box go to the nearest border cell).
   size_t indexOf(const Point2& p) const { return static_cast<size_t>(row(p.y()) * width_ + column(p.x())); }
 
