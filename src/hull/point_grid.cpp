@@ -46,7 +46,7 @@ PointGrid::PointGrid(const Points2& input) {
     for (size_t k = 0; k < input.size(); ++k)
       if (isFinite(input[k])) points_[fill[cell_of[k]]++] = input[k];
   }
-  constexpr uint32_t kCompareAll = 12;  // up to this many points a cell compares all pairs, beyond it sorts
+  constexpr uint32_t kCompareAll = 24;  // up to this many points a cell compares all pairs, beyond it sorts
   uint32_t kept = 0, from = 0;
   for (size_t c = 0; c + 1 < start_.size(); ++c) {
     const uint32_t to = start_[c + 1];

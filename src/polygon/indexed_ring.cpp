@@ -10,6 +10,9 @@ namespace {
 // An edge longer than this many cells is kept in the list every query tests, as long as that list stays short.
 constexpr double kLongCells = 8.0;
 constexpr size_t kMaxLongEdges = 64;
+// Cell entries allowed per cell and vertex: beyond it (rings of many long edges) edges join the list instead,
+// so memory stays linear and the guard degrades to testing them all, as the unindexed one does.
+constexpr size_t kEntriesPerItem = 8;
 }  // namespace
 
 GridLayout ringLayout(const Points2& vertices) {
@@ -35,6 +38,8 @@ void IndexedRing::reset(const Points2& points, const std::vector<uint32_t>& ring
   query_ = 0;
   head_.assign(layout_.cells(), -1);
   nodes_.clear();
+  filed_ = 0;
+  entry_budget_ = static_cast<double>(kEntriesPerItem * (layout_.cells() + points.size()));
   free_ = -1;
   long_.clear();
   size_ = ring.size();
@@ -52,13 +57,16 @@ bool IndexedRing::isLong(uint32_t e) const {
 }
 
 void IndexedRing::fileEdge(uint32_t e) {
-  if (long_.size() < kMaxLongEdges && isLong(e)) {
+  const Point2 ends[2] = {(*points_)[e], (*points_)[next_[e]]};
+  const Point2 d = (ends[1] - ends[0]).cwiseAbs();
+  const double cells = 3.0 * (d.x() + d.y()) / layout_.cellSize() + 9.0;  // at least what the raster visits
+  if ((long_.size() < kMaxLongEdges && isLong(e)) || static_cast<double>(filed_) + cells > entry_budget_) {
     long_slot_[e] = static_cast<uint32_t>(long_.size());
     long_.push_back(e);
     return;
   }
-  const Point2 ends[2] = {(*points_)[e], (*points_)[next_[e]]};
   layout_.forCellsCovering(ends, 2, [&](size_t cell) {
+    ++filed_;
     int32_t node = free_;
     if (node >= 0) {
       free_ = nodes_[static_cast<size_t>(node)].next;
@@ -87,6 +95,7 @@ void IndexedRing::unfileEdge(uint32_t e) {
       Node& node = nodes_[static_cast<size_t>(*link)];
       if (node.edge != e) continue;
       const int32_t unused = *link;
+      --filed_;
       *link = node.next;
       node.next = free_;
       free_ = unused;

@@ -56,10 +56,15 @@ Polygonizer::Polygonizer(std::shared_ptr<const ClusteringStrategy> clustering, s
   smoothing_.validate();
 }
 
-std::vector<Points2> Polygonizer::tiles(const Points2& cluster) const {
+std::vector<Points2> Polygonizer::tiles(Points2 cluster) const {
+  std::vector<Points2> out;
   Eigen::AlignedBox2d box;
-  for (const auto& p : cluster) box.extend(p);
-  if (max_extent_ <= 0.0 || box.sizes().maxCoeff() <= max_extent_) return {cluster};
+  if (max_extent_ > 0.0)
+    for (const auto& p : cluster) box.extend(p);
+  if (max_extent_ <= 0.0 || box.sizes().maxCoeff() <= max_extent_) {
+    out.push_back(std::move(cluster));
+    return out;
+  }
   // Square tiles anchored at the box corner; neighbouring tiles' hulls meet within one point spacing,
   // so the pieces still block what the whole cluster blocked, without closing off the space it encloses.
   std::map<std::pair<long, long>, Points2> by_tile;
@@ -67,7 +72,6 @@ std::vector<Points2> Polygonizer::tiles(const Points2& cluster) const {
     const Point2 rel = (p - box.min()) / max_extent_;
     by_tile[{static_cast<long>(std::floor(rel.x())), static_cast<long>(std::floor(rel.y()))}].push_back(p);
   }
-  std::vector<Points2> out;
   out.reserve(by_tile.size());
   for (auto& [key, pts] : by_tile) out.push_back(std::move(pts));
   return out;
@@ -75,36 +79,48 @@ std::vector<Points2> Polygonizer::tiles(const Points2& cluster) const {
 
 PolygonizerResult Polygonizer::run(const Points2& points) const {
   PolygonizerResult result;
-  // Non-finite points (a bad depth pixel that slipped through) are noise, not an error.
+  // Non-finite points (a bad depth pixel that slipped through) are noise, not an error; the clustering sees
+  // only the finite ones (copied only when there are others).
+  const bool all_finite = std::all_of(points.begin(), points.end(), [](const Point2& p) { return isFinite(p); });
   Points2 finite;
   std::vector<size_t> finite_index;
-  finite.reserve(points.size());
-  finite_index.reserve(points.size());
-  for (size_t i = 0; i < points.size(); ++i) {
-    if (isFinite(points[i])) {
+  if (!all_finite) {
+    for (size_t i = 0; i < points.size(); ++i) {
+      if (!isFinite(points[i])) continue;
       finite.push_back(points[i]);
       finite_index.push_back(i);
     }
   }
+  const Points2& clustered = all_finite ? points : finite;
 
   auto t0 = Clock::now();
-  ClusteringResult clusters = clustering_->cluster(finite);
+  ClusteringResult clusters = clustering_->cluster(clustered);
   result.time_ms.cluster_ms = msSince(t0);
 
   result.clustering.clusters = clusters.clusters;
   result.clustering.eps = clusters.eps;
-  result.clustering.labels.assign(points.size(), -1);
-  std::vector<Points2> members(static_cast<size_t>(std::max(clusters.clusters, 0)));
-  for (size_t k = 0; k < finite.size(); ++k) {
-    const int label = clusters.labels.at(k);
-    result.clustering.labels[finite_index[k]] = label;
-    if (label >= 0) members.at(static_cast<size_t>(label)).push_back(finite[k]);
+  if (clusters.labels.size() != clustered.size())
+    throw std::logic_error("clustering returned " + std::to_string(clusters.labels.size()) + " labels for " +
+                           std::to_string(clustered.size()) + " points");
+  const auto count = static_cast<size_t>(std::max(clusters.clusters, 0));
+  std::vector<size_t> sizes(count, 0);
+  for (int label : clusters.labels)
+    if (label >= 0) ++sizes.at(static_cast<size_t>(label));
+  std::vector<Points2> members(count);
+  for (size_t c = 0; c < count; ++c) members[c].reserve(sizes[c]);
+  for (size_t k = 0; k < clustered.size(); ++k)
+    if (clusters.labels[k] >= 0) members[static_cast<size_t>(clusters.labels[k])].push_back(clustered[k]);
+  if (all_finite) {
+    result.clustering.labels = std::move(clusters.labels);
+  } else {
+    result.clustering.labels.assign(points.size(), -1);
+    for (size_t k = 0; k < finite.size(); ++k) result.clustering.labels[finite_index[k]] = clusters.labels[k];
   }
 
   t0 = Clock::now();
   for (size_t c = 0; c < members.size(); ++c) {
     if (members[c].size() < min_cluster_size_ || members[c].empty()) continue;
-    for (const Points2& part : tiles(members[c])) {
+    for (const Points2& part : tiles(std::move(members[c]))) {
       Polygon poly = hull_->hull(part);
       poly.id = static_cast<int>(result.polygons.size());
       result.polygons.push_back(std::move(poly));

@@ -327,6 +327,34 @@ TEST(IndexedRing, StaysInStepThroughInsertionsAndRemovals) {
   EXPECT_GT(answers[false], 10000u);
 }
 
+TEST(IndexedRing, RingOfLongSpikesKeepsItsAnswers) {
+  // 2000 spikes across a 100 x 100 grid: far more cell entries than the index keeps, so most edges go to the
+  // list every query tests. The answers must not change, through edits either.
+  std::mt19937 rng(18);
+  Points2 points;
+  for (int k = 0; k < 2000; ++k) {
+    const double a = 2.0 * M_PI * k / 2000, r = k % 2 ? 2.9 : 0.05;
+    points.push_back(r * Point2(std::cos(a), std::sin(a)));
+  }
+  std::vector<uint32_t> order(points.size());
+  std::iota(order.begin(), order.end(), 0u);
+  IndexedRing index;
+  index.reset(points, order, GridLayout(Point2(-3, -3), Point2(3, 3), 0.06, 100000));
+  EXPECT_GT(index.listedEdges(), 200u);
+  size_t answers[2] = {0, 0};
+  for (int edit = 0; edit < 40; ++edit) {
+    const size_t i = rng() % order.size();
+    index.erase(order[i]);
+    order.erase(order.begin() + static_cast<long>(i));
+    Points2 mirror;
+    for (uint32_t v : order) mirror.push_back(points[v]);
+    expectSameAnswers(rng, index, mirror, order, 0.0, Point2(0, 0), 50, answers);
+    if (HasFatalFailure()) return;
+  }
+  EXPECT_GT(answers[true], 500u);
+  EXPECT_GT(answers[false], 20u);
+}
+
 TEST(IsSimplePolygon, DecidesAsTheTestOfAllPairs) {
   std::mt19937 rng(13);
   size_t simple = 0, not_simple = 0;

@@ -40,14 +40,22 @@ class GridLayout {
 
   /// Calls f(cell index) once for every cell that comes within margin() of the convex polygon v[0..n)
   /// (n = 1: a point, n = 2: a segment; vertices in either order), until f returns true; returns whether it did.
+  /// A region within 2 x 2 cells gets every cell of its bounding box; the same region always the same cells.
   template <class F>
   bool forCellsCovering(const Point2* v, int n, F&& f) const {
-    double y_lo = v[0].y(), y_hi = v[0].y();
+    Point2 lo = v[0], hi = v[0];
     for (int k = 1; k < n; ++k) {
-      y_lo = std::min(y_lo, v[k].y());
-      y_hi = std::max(y_hi, v[k].y());
+      lo = lo.cwiseMin(v[k]);
+      hi = hi.cwiseMax(v[k]);
     }
-    const int64_t r0 = row(y_lo - margin_), r1 = row(y_hi + margin_);
+    const int64_t r0 = row(lo.y() - margin_), r1 = row(hi.y() + margin_);
+    const int64_t bc0 = column(lo.x() - margin_), bc1 = column(hi.x() + margin_);
+    if ((r1 - r0 + 1) * (bc1 - bc0 + 1) <= 4) {  // a small region: its bounding box's cells
+      for (int64_t r = r0; r <= r1; ++r)
+        for (int64_t c = bc0; c <= bc1; ++c)
+          if (f(static_cast<size_t>(r * width_ + c))) return true;
+      return false;
+    }
     for (int64_t r = r0; r <= r1; ++r) {
       // The band of row r (widened by the margin) cuts the polygon in a convex piece whose x extent is that
       // of its edges' pieces inside the band; the first and last rows are open towards the outside.

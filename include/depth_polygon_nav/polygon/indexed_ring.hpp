@@ -31,6 +31,8 @@ class IndexedRing {
   void insertAfter(uint32_t v, uint32_t w);
   /// prev(v) -> next(v).
   void erase(uint32_t v);
+  /// How many edges every query tests (the long ones, and all that exceed the index's memory budget).
+  size_t listedEdges() const { return long_.size(); }
   /// The coordinates of the ring's vertices in order, starting at vertex `from`.
   Points2 vertices(uint32_t from) const;
 
@@ -56,6 +58,8 @@ class IndexedRing {
   std::vector<int32_t> head_;  ///< per cell, first node or -1
   std::vector<Node> nodes_;
   int32_t free_ = -1;  ///< chain of unused nodes
+  size_t filed_ = 0;   ///< nodes in use
+  double entry_budget_ = 0.0;
   /// Edges that would cover many cells are tested by every query instead (there are few: carving shortens them).
   std::vector<uint32_t> long_, long_slot_;
   std::vector<uint32_t> seen_;  ///< per edge, the query that last tested it

@@ -60,7 +60,7 @@ class Polygonizer {
 
  private:
   /// The cluster itself, or its points per tile when it is larger than max_extent.
-  std::vector<Points2> tiles(const Points2& cluster) const;
+  std::vector<Points2> tiles(Points2 cluster) const;
 
   std::shared_ptr<const ClusteringStrategy> clustering_;
   std::shared_ptr<const HullStrategy> hull_;
