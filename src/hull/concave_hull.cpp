@@ -97,9 +97,9 @@ class Carver {
       for (uint32_t k = grid_.begin(cell); k < grid_.end(cell); ++k) consider(k);
       return false;
     };
-    // First a sliver two cells high at the far end.
-    const double t0 = std::min(1.0, 2.0 * grid_.layout().cellSize() / len);
-    double tau = 1.0 - 1.0 / std::sqrt(1.0 + t0 * t0);
+    // First a sliver half a cell high at the far end: tau = 1 - cos(atan(t0)), written to keep its digits.
+    const double t0 = std::min(1.0, 0.5 * grid_.layout().cellSize() / len), root = std::sqrt(1.0 + t0 * t0);
+    double tau = t0 * t0 / (root * (root + 1.0));
     for (;;) {
       Point2 region[4];
       if (tau <= 1.0 - std::sqrt(0.5)) {  // up to 45 degrees: a trapezoid over the wedge
@@ -117,7 +117,8 @@ class Carver {
       }
       grid_.layout().forCellsCovering(region, 4, scan);
       if (tau > 1.0 || (best != kNone && best_angle + kAngleSlack < tau)) break;
-      tau = best != kNone ? best_angle + 2.0 * kAngleSlack : std::min(2.0, 16.0 * tau);  // 16: four times the angle
+      // 16: four times the angle; the floor keeps a sliver that held nothing from staying empty forever.
+      tau = best != kNone ? best_angle + 2.0 * kAngleSlack : std::min(2.0, std::max(16.0 * tau, 1e-9));
       if (tau > 1.0) tau = 2.0;
     }
     return best;

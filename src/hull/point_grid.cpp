@@ -78,52 +78,41 @@ uint32_t PointGrid::slotOf(const Point2& p) const {
 
 std::vector<Kernel::Point_2> PointGrid::hullCandidates() const {
   std::vector<Kernel::Point_2> out;
-  if (points_.empty()) return out;
-  // The extreme points in eight directions, counter-clockwise: a convex polygon inside the hull.
-  uint32_t best[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-  double value[8];
-  auto projections = [](const Point2& p, double* v) {
-    v[0] = p.x(), v[1] = p.x() + p.y(), v[2] = p.y(), v[3] = p.y() - p.x();
-    for (int d = 0; d < 4; ++d) v[d + 4] = -v[d];
-  };
-  projections(points_[0], value);
-  for (uint32_t s = 1; s < points_.size(); ++s) {
-    double v[8];
-    projections(points_[s], v);
-    for (int d = 0; d < 8; ++d)
-      if (v[d] > value[d]) value[d] = v[d], best[d] = s;
-  }
-  Points2 octagon;
-  for (uint32_t b : best)
-    if (octagon.empty() || (points_[b] != octagon.back() && points_[b] != points_[best[0]]))
-      octagon.push_back(points_[b]);
-  // Strictly inside it by a margin far above the rounding: strictly inside the hull, so no hull vertex.
-  struct Line {
-    double nx, ny, c;  // inside: nx x + ny y > c
-  };
-  std::vector<Line> lines;
-  const Point2 lo = points_[best[4]].cwiseMin(points_[best[6]]), hi = points_[best[0]].cwiseMax(points_[best[2]]);
-  const double scale = (hi - lo).maxCoeff() + lo.cwiseAbs().maxCoeff() + hi.cwiseAbs().maxCoeff();
-  for (size_t i = 0; i < octagon.size() && octagon.size() >= 3; ++i) {
-    const Point2 &a = octagon[i], &b = octagon[(i + 1) % octagon.size()];
-    const Point2 n(a.y() - b.y(), b.x() - a.x());  // left normal of a->b
-    lines.push_back({n.x(), n.y(), n.dot(a) + 1e-9 * scale * scale});
-  }
-  auto inside = [&](const Point2& p) {
-    for (const Line& l : lines)
-      if (!(l.nx * p.x() + l.ny * p.y() > l.c)) return false;
-    return !lines.empty();
-  };
-  const double side = layout_.cellSize();
+  const auto columns = static_cast<size_t>(layout_.columns()), rows = static_cast<size_t>(layout_.rows());
+  // The lowest and highest point of each column of cells, the leftmost and rightmost of each row.
+  constexpr uint32_t kNone = UINT32_MAX;
+  std::vector<uint32_t> bottom(columns, kNone), top(columns, kNone), left(rows, kNone), right(rows, kNone);
   for (size_t cell = 0; cell < layout_.cells(); ++cell) {
-    if (begin(cell) == end(cell)) continue;
-    if (!layout_.onBorder(cell)) {
-      const Point2 c = layout_.cellCorner(cell);
-      if (inside(c) && inside(c + Point2(side, 0)) && inside(c + Point2(0, side)) && inside(c + Point2(side, side)))
-        continue;
+    const size_t c = cell % columns, r = cell / columns;
+    for (uint32_t s = begin(cell); s < end(cell); ++s) {
+      const Point2& p = points_[s];
+      if (bottom[c] == kNone || p.y() < points_[bottom[c]].y()) bottom[c] = s;
+      if (top[c] == kNone || p.y() > points_[top[c]].y()) top[c] = s;
+      if (left[r] == kNone || p.x() < points_[left[r]].x()) left[r] = s;
+      if (right[r] == kNone || p.x() > points_[right[r]].x()) right[r] = s;
     }
-    for (uint32_t s = begin(cell); s < end(cell); ++s)
-      if (!inside(points_[s])) out.emplace_back(points_[s].x(), points_[s].y());
+  }
+  // A point strictly left of every edge of the closed path through four input points (by a margin far above
+  // the rounding) is strictly inside their convex hull, so neither a vertex of the hull nor on its boundary.
+  // The paths: the columns' extremes on either side of the point's column, and the rows' above and below.
+  const Point2 lo = layout_.cellCorner(0);
+  const double extent = layout_.cellSize() * static_cast<double>(std::max(columns, rows));
+  const double margin = 1e-9 * extent * (extent + lo.cwiseAbs().maxCoeff());  // cross() differences first
+  auto enclosed = [&](const Point2& p, uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
+    if (a == kNone || c == kNone) return false;  // b and d are set with them
+    const uint32_t path[4] = {a, b, c, d};
+    for (int k = 0; k < 4; ++k)
+      if (!(cross(points_[path[k]], points_[path[(k + 1) % 4]], p) > margin)) return false;
+    return true;
+  };
+  for (size_t cell = 0; cell < layout_.cells(); ++cell) {
+    const size_t c = cell % columns, r = cell / columns;
+    for (uint32_t s = begin(cell); s < end(cell); ++s) {
+      const Point2& p = points_[s];
+      if (c > 0 && c + 1 < columns && enclosed(p, bottom[c - 1], bottom[c + 1], top[c + 1], top[c - 1])) continue;
+      if (r > 0 && r + 1 < rows && enclosed(p, left[r - 1], right[r - 1], right[r + 1], left[r + 1])) continue;
+      out.emplace_back(p.x(), p.y());
+    }
   }
   return out;
 }

@@ -402,6 +402,10 @@ TEST(ConcaveHull, SameAsTheScanOfEveryPointPerStep) {
   for (int trial = 0; trial < 240; ++trial) {
     Points2 pts = randomCluster(rng, trial);
     if (trial % 7 == 0) pts.push_back(Point2(NAN, 1.0));
+    if (trial % 5 == 0)  // far from the origin: coordinates with fewer digits to spare
+      for (auto& p : pts) p += Point2(1e4, -3e3);
+    if (trial % 11 == 0)  // and a second group far away: very long edges over a fine grid
+      for (size_t k = 0, n = pts.size(); k < n; k += 3) pts.push_back(pts[k] + Point2(300.0, 40.0));
     const double max_edge = std::array<double, 4>{0.02, 0.05, 0.1, 0.3}[trial % 4];
     const Points2 hull = concaveHull(pts, max_edge);
     ASSERT_EQ(hull, reference::concaveHull(pts, max_edge)) << "trial " << trial << " max_edge " << max_edge;

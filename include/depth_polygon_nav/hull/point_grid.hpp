@@ -33,8 +33,8 @@ class PointGrid {
   std::vector<uint32_t> convexRing() const;
 
  private:
-  /// The points that may be vertices of the convex hull: all but those strictly inside the polygon of the
-  /// extreme points in eight directions (cells wholly inside it are skipped at once).
+  /// The points that may be vertices of the convex hull: all but those found strictly inside the hull of the
+  /// extreme points of the neighbouring columns or rows of cells.
   std::vector<CGAL::Epick::Point_2> hullCandidates() const;
   /// The slot holding exactly p (p must be one of the points).
   uint32_t slotOf(const Point2& p) const;

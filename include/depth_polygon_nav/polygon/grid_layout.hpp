@@ -19,16 +19,13 @@ class GridLayout {
   GridLayout(const Point2& lo, const Point2& hi, double cell, size_t max_cells);
 
   size_t cells() const { return static_cast<size_t>(width_ * height_); }
+  int64_t columns() const { return width_; }
+  int64_t rows() const { return height_; }
   double cellSize() const { return cell_; }
   /// Slack around every covered region, far above the rounding of segmentsIntersect and of the coordinates
   /// computed here, so a region's cells hold every point the exact predicates could find touching it.
   double margin() const { return margin_; }
 
-  /// Whether the cell is on the border of the grid (border cells also hold the points beyond the box).
-  bool onBorder(size_t index) const {
-    const auto c = static_cast<int64_t>(index) % width_, r = static_cast<int64_t>(index) / width_;
-    return c == 0 || r == 0 || c == width_ - 1 || r == height_ - 1;
-  }
   /// The lower left corner of a cell; its side is cellSize().
   Point2 cellCorner(size_t index) const {
     const auto c = static_cast<int64_t>(index) % width_, r = static_cast<int64_t>(index) / width_;
