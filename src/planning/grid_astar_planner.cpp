@@ -30,6 +30,7 @@ struct Grid {
 
 void rasterize(Grid& g, const ObstacleField& field, double inflate) {
   for (const auto& e : field.edges()) {
+    if (e.polygon < 0) continue;  // a free slot's
     const Point2 lo = e.a.cwiseMin(e.b) - Point2::Constant(inflate), hi = e.a.cwiseMax(e.b) + Point2::Constant(inflate);
     const int i0 = std::max(0, static_cast<int>(std::floor((lo.x() - g.origin.x()) / g.h)));
     const int i1 = std::min(g.nx - 1, static_cast<int>(std::floor((hi.x() - g.origin.x()) / g.h)));
@@ -42,7 +43,7 @@ void rasterize(Grid& g, const ObstacleField& field, double inflate) {
   // Interiors: even-odd scanlines through the cell centres.
   std::vector<double> xs;
   for (const auto& poly : field.polygons()) {
-    if (poly.degenerate) continue;
+    if (poly.degenerate || !poly.live()) continue;
     const auto& v = poly.vertices;
     const int j0 = std::max(0, static_cast<int>(std::floor((poly.box.min.y() - g.origin.y()) / g.h)));
     const int j1 = std::min(g.ny - 1, static_cast<int>(std::floor((poly.box.max.y() - g.origin.y()) / g.h)));

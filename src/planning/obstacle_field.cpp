@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 
@@ -29,6 +30,19 @@ CleanPolygon cleanPolygon(const Polygon& in) {
   return out;
 }
 
+uint64_t hashVertices(const Points2& v) {
+  uint64_t h = 1469598103934665603ull;  // FNV-1a over the coordinates' bits
+  for (const Point2& p : v)
+    for (double x : {p.x(), p.y()}) {
+      uint64_t bits;
+      std::memcpy(&bits, &x, sizeof bits);
+      h = (h ^ bits) * 1099511628211ull;
+    }
+  return h;
+}
+
+Box2 segmentBox(const Point2& a, const Point2& b) { return Box2{a.cwiseMin(b), a.cwiseMax(b)}; }
+
 }  // namespace
 
 std::string findBadInput(const Polygons& polygons, const Point2& start, const Point2& goal, double radius) {
@@ -50,55 +64,169 @@ std::string findBadInput(const Polygons& polygons, const Point2& start, const Po
 
 ObstacleField::ObstacleField(const Polygons& polygons, double max_radius, const Points2& extra)
     : max_radius_(std::max(0.0, max_radius)) {
+  build(polygons, extra);
+}
+
+void ObstacleField::build(const Polygons& polygons, const Points2& extra) {
+  polygons_.clear();
+  edges_.clear();
+  raw_.clear();
+  slot_edges_.clear();
+  by_hash_.clear();
+  free_slots_.clear();
+  free_edges_.clear();
   for (const auto& poly : polygons) {
     CleanPolygon c = cleanPolygon(poly);
     if (c.vertices.empty()) continue;
-    const int index = static_cast<int>(polygons_.size());
-    const size_t n = c.vertices.size();
-    if (n == 1) edges_.push_back({c.vertices[0], c.vertices[0], index});
-    if (n == 2) edges_.push_back({c.vertices[0], c.vertices[1], index});
-    if (n >= 3)
-      for (size_t i = 0; i < n; ++i) edges_.push_back({c.vertices[i], c.vertices[(i + 1) % n], index});
-    bounds_.extend(c.box.min);
-    bounds_.extend(c.box.max);
+    const int slot = static_cast<int>(polygons_.size());
+    slot_edges_.emplace_back();
+    forEachEdge(c.vertices, [&](const Point2& a, const Point2& b) {
+      slot_edges_.back().push_back(static_cast<int>(edges_.size()));
+      edges_.push_back({a, b, slot});
+    });
+    by_hash_.emplace(hashVertices(poly.vertices), slot);
+    raw_.push_back(poly.vertices);
     polygons_.push_back(std::move(c));
   }
-  for (const Point2& p : extra) bounds_.extend(p);
-  if (!bounds_.valid()) bounds_.extend(Point2::Zero());
+  live_edges_ = built_edges_ = edges_.size();
+  outside_edges_ = 0;
+  updateBounds(extra);
 
-  // About two cells per edge, never smaller than the robot radius (an edge then spans few cells).
-  const Point2 size = bounds_.max - bounds_.min;
-  const double area = std::max(size.x(), 1e-3) * std::max(size.y(), 1e-3);
-  cell_ = std::max({std::sqrt(area / (2.0 * edges_.size() + 1.0)), max_radius_, 1e-3});
-  cell_ = std::max({cell_, size.x() / 1024.0, size.y() / 1024.0});
-  const double margin = max_radius_ + cell_;
-  origin_ = bounds_.min - Point2::Constant(margin);
-  nx_ = static_cast<int>(std::ceil((size.x() + 2 * margin) / cell_)) + 1;
-  ny_ = static_cast<int>(std::ceil((size.y() + 2 * margin) / cell_)) + 1;
+  // Edge grid: about two cells per edge, never smaller than the robot radius (an edge then spans few cells).
+  // Polygon grid: about one polygon per cell, and at least two edge cells wide.
+  const Box2 area = bounds_;
+  const Point2 size = area.max - area.min;
+  const double extent = std::max(size.x(), 1e-3) * std::max(size.y(), 1e-3);
+  double cell = std::max({std::sqrt(extent / (2.0 * edges_.size() + 1.0)), max_radius_, 1e-3});
+  cell = std::max({cell, size.x() / 1024.0, size.y() / 1024.0});
+  const double margin = max_radius_ + cell;
+  edge_grid_ = UniformGrid(area.grown(margin), cell);
+  double coarse = std::max(2.0 * cell, std::sqrt(extent / (polygons_.size() + 1.0)));
+  coarse = std::max({coarse, size.x() / 256.0, size.y() / 256.0});
+  polygon_grid_ = UniformGrid(area.grown(margin), coarse);
 
-  std::vector<int> count(static_cast<size_t>(nx_) * ny_ + 1, 0);
-  auto forCells = [&](const Edge& e, auto&& f) {
-    const int i0 = cellX(std::min(e.a.x(), e.b.x()) - max_radius_),
-              i1 = cellX(std::max(e.a.x(), e.b.x()) + max_radius_);
-    const int j0 = cellY(std::min(e.a.y(), e.b.y()) - max_radius_),
-              j1 = cellY(std::max(e.a.y(), e.b.y()) + max_radius_);
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) f(j * nx_ + i);
-  };
-  for (const auto& e : edges_) forCells(e, [&](int c) { ++count[c + 1]; });
-  for (size_t c = 1; c < count.size(); ++c) count[c] += count[c - 1];
-  cell_start_ = count;
-  cell_edges_.assign(count.back(), 0);
-  for (size_t k = 0; k < edges_.size(); ++k)
-    forCells(edges_[k], [&](int c) { cell_edges_[count[c]++] = static_cast<int>(k); });
+  std::vector<Box2> boxes(edges_.size());
+  for (size_t k = 0; k < edges_.size(); ++k) boxes[k] = edgeBox(edges_[k]);
+  edge_grid_.assign(boxes);
+  boxes.resize(polygons_.size());
+  for (size_t s = 0; s < polygons_.size(); ++s) boxes[s] = polygons_[s].box.grown(max_radius_);
+  polygon_grid_.assign(boxes);
   stamp_.assign(edges_.size(), 0);
 }
 
-int ObstacleField::cellX(double x) const {
-  return std::clamp(static_cast<int>(std::floor((x - origin_.x()) / cell_)), 0, nx_ - 1);
+Box2 ObstacleField::edgeBox(const Edge& e) const { return segmentBox(e.a, e.b).grown(max_radius_); }
+
+void ObstacleField::updateBounds(const Points2& extra) {
+  obstacle_bounds_ = Box2();
+  for (const auto& p : polygons_) obstacle_bounds_.extend(p.box);
+  bounds_ = obstacle_bounds_;
+  for (const Point2& p : extra) bounds_.extend(p);
+  if (!bounds_.valid()) bounds_.extend(Point2::Zero());
 }
-int ObstacleField::cellY(double y) const {
-  return std::clamp(static_cast<int>(std::floor((y - origin_.y()) / cell_)), 0, ny_ - 1);
+
+int ObstacleField::addPolygon(const Polygon& polygon) {
+  CleanPolygon c = cleanPolygon(polygon);
+  if (c.vertices.empty()) return -1;
+  int slot;
+  if (!free_slots_.empty()) {
+    slot = free_slots_.back();
+    free_slots_.pop_back();
+  } else {
+    slot = static_cast<int>(polygons_.size());
+    polygons_.emplace_back();
+    raw_.emplace_back();
+    slot_edges_.emplace_back();
+  }
+  auto& ids = slot_edges_[slot];
+  ids.clear();
+  const Box2& area = edge_grid_.area();
+  forEachEdge(c.vertices, [&](const Point2& a, const Point2& b) {
+    int e;
+    if (!free_edges_.empty()) {
+      e = free_edges_.back();
+      free_edges_.pop_back();
+    } else {
+      e = static_cast<int>(edges_.size());
+      edges_.emplace_back();
+      stamp_.push_back(0);
+    }
+    edges_[e] = Edge{a, b, slot};
+    edge_grid_.insert(e, edgeBox(edges_[e]));
+    if (!area.contains(a) || !area.contains(b)) ++outside_edges_;
+    ids.push_back(e);
+  });
+  live_edges_ += ids.size();
+  polygon_grid_.insert(slot, c.box.grown(max_radius_));
+  by_hash_.emplace(hashVertices(polygon.vertices), slot);
+  raw_[slot] = polygon.vertices;
+  polygons_[slot] = std::move(c);
+  return slot;
+}
+
+void ObstacleField::removePolygon(int slot) {
+  const Box2& area = edge_grid_.area();
+  for (int e : slot_edges_[slot]) {
+    Edge& edge = edges_[e];
+    edge_grid_.erase(e, edgeBox(edge));
+    if (!area.contains(edge.a) || !area.contains(edge.b)) --outside_edges_;
+    edge = Edge{};
+    free_edges_.push_back(e);
+  }
+  live_edges_ -= slot_edges_[slot].size();
+  slot_edges_[slot].clear();
+  polygon_grid_.erase(slot, polygons_[slot].box.grown(max_radius_));
+  const auto range = by_hash_.equal_range(hashVertices(raw_[slot]));
+  for (auto it = range.first; it != range.second; ++it)
+    if (it->second == slot) {
+      by_hash_.erase(it);
+      break;
+    }
+  raw_[slot].clear();
+  polygons_[slot] = CleanPolygon{};
+  free_slots_.push_back(slot);
+}
+
+bool ObstacleField::outgrown() const {
+  // Correct either way (the grids clamp); this only keeps the cells about the size they were built for.
+  return live_edges_ > 4 * built_edges_ + 256 || 4 * live_edges_ + 256 < built_edges_ ||
+         outside_edges_ > live_edges_ / 8 + 64;
+}
+
+FieldChange ObstacleField::update(const Polygons& polygons, const Points2& extra) {
+  FieldChange change;
+  std::vector<char> keep(polygons_.size(), 0);
+  std::vector<size_t> fresh;
+  for (size_t i = 0; i < polygons.size(); ++i) {
+    const Points2& v = polygons[i].vertices;
+    if (v.empty()) continue;
+    int found = -1;
+    const auto range = by_hash_.equal_range(hashVertices(v));
+    for (auto it = range.first; it != range.second && found < 0; ++it)
+      if (!keep[it->second] && raw_[it->second] == v) found = it->second;
+    if (found < 0) {
+      fresh.push_back(i);
+      continue;
+    }
+    keep[found] = 1;
+    polygons_[found].id = polygons[i].id;
+  }
+  for (size_t s = 0; s < keep.size(); ++s)
+    if (!keep[s] && polygons_[s].live()) {
+      change.removed.push_back(static_cast<int>(s));
+      change.removed_boxes.push_back(polygons_[s].box);
+      removePolygon(static_cast<int>(s));
+    }
+  for (size_t i : fresh) {
+    const int slot = addPolygon(polygons[i]);
+    if (slot >= 0) change.added.push_back(slot);
+  }
+  updateBounds(extra);
+  if (outgrown()) {
+    build(polygons, extra);
+    change = FieldChange();
+    change.rebuilt = true;
+  }
+  return change;
 }
 
 void ObstacleField::beginQuery() const {
@@ -108,12 +236,11 @@ void ObstacleField::beginQuery() const {
   }
 }
 
-// Calls f once per query for each edge of cell (i, j); false when f asked to stop.
+// Calls f once per query for each edge of cell c; false when f asked to stop.
 template <class F>
-bool ObstacleField::visitCell(int i, int j, F& f) const {
-  const int c = j * nx_ + i;
-  for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-    const int e = cell_edges_[k];
+bool ObstacleField::visitCell(int c, F& f) const {
+  for (const int* it = edge_grid_.begin(c); it != edge_grid_.end(c); ++it) {
+    const int e = *it;
     if (stamp_[e] == query_) continue;
     stamp_[e] = query_;
     if (!f(e)) return false;
@@ -122,42 +249,48 @@ bool ObstacleField::visitCell(int i, int j, F& f) const {
 }
 
 template <class F>
-bool ObstacleField::forEdgesInBox(const Point2& lo, const Point2& hi, F&& f) const {
+bool ObstacleField::forEdgesInBox(const Box2& box, F&& f) const {
   beginQuery();
-  const int i0 = cellX(lo.x()), i1 = cellX(hi.x()), j0 = cellY(lo.y()), j1 = cellY(hi.y());
+  const UniformGrid& g = edge_grid_;
+  const int i0 = g.cellX(box.min.x()), i1 = g.cellX(box.max.x()), j0 = g.cellY(box.min.y()), j1 = g.cellY(box.max.y());
   for (int j = j0; j <= j1; ++j)
     for (int i = i0; i <= i1; ++i)
-      if (!visitCell(i, j, f)) return false;
+      if (!visitCell(g.index(i, j), f)) return false;
   return true;
 }
 
-// Visits the edges of every cell the segment passes through, column by column.
+// Visits the edges of every cell the segment passes through, column by column. The border columns and rows
+// reach to infinity, like the clamped boxes stored in them.
 template <class F>
 bool ObstacleField::forEdgesNearSegment(const Point2& a, const Point2& b, F&& f) const {
   beginQuery();
+  const UniformGrid& g = edge_grid_;
   const Point2 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
-  const Point2 top = origin_ + cell_ * Point2(nx_, ny_);
-  if (hi.x() < origin_.x() || hi.y() < origin_.y() || lo.x() > top.x() || lo.y() > top.y()) return true;
-  const int i0 = cellX(lo.x()), i1 = cellX(hi.x());
+  const int i0 = g.cellX(lo.x()), i1 = g.cellX(hi.x());
   const double dx = b.x() - a.x();
-  const double slack = 1e-9 * cell_;
+  const double slack = 1e-9 * g.cellSize();
+  const double x0 = g.area().min.x(), h = g.cellSize();
   for (int i = i0; i <= i1; ++i) {
     double ylo = lo.y(), yhi = hi.y();
     if (i0 != i1 && dx != 0.0) {
-      const double xs = std::max(lo.x(), origin_.x() + i * cell_), xe = std::min(hi.x(), origin_.x() + (i + 1) * cell_);
+      const double xs = i == 0 ? lo.x() : std::max(lo.x(), x0 + i * h);
+      const double xe = i == g.nx() - 1 ? hi.x() : std::min(hi.x(), x0 + (i + 1) * h);
       const double ys = a.y() + (xs - a.x()) / dx * (b.y() - a.y());
       const double ye = a.y() + (xe - a.x()) / dx * (b.y() - a.y());
       ylo = std::max(lo.y(), std::min(ys, ye) - slack);
       yhi = std::min(hi.y(), std::max(ys, ye) + slack);
     }
-    for (int j = cellY(ylo), j1 = cellY(yhi); j <= j1; ++j)
-      if (!visitCell(i, j, f)) return false;
+    for (int j = g.cellY(ylo), j1 = g.cellY(yhi); j <= j1; ++j)
+      if (!visitCell(g.index(i, j), f)) return false;
   }
   return true;
 }
 
 bool ObstacleField::insideAny(const Point2& p) const {
-  for (const auto& poly : polygons_) {
+  const UniformGrid& g = polygon_grid_;
+  const int c = g.index(g.cellX(p.x()), g.cellY(p.y()));
+  for (const int* it = g.begin(c); it != g.end(c); ++it) {
+    const CleanPolygon& poly = polygons_[*it];
     if (poly.degenerate || !poly.box.contains(p)) continue;
     if (pointInPolygon(p, poly.vertices) && pointPolygonBoundaryDistance(p, poly.vertices) > kTolerance) return true;
   }
@@ -165,8 +298,8 @@ bool ObstacleField::insideAny(const Point2& p) const {
 }
 
 bool ObstacleField::pointFree(const Point2& p, double r) const {
-  const bool ok =
-      forEdgesInBox(p, p, [&](int e) { return pointSegmentDistance(p, edges_[e].a, edges_[e].b) >= r - kTolerance; });
+  const bool ok = forEdgesInBox(
+      Box2{p, p}, [&](int e) { return pointSegmentDistance(p, edges_[e].a, edges_[e].b) >= r - kTolerance; });
   return ok && !insideAny(p);
 }
 
@@ -196,13 +329,23 @@ bool ObstacleField::touchesOnlyAtBoundary(const Point2& a, const Point2& b, cons
 
 bool ObstacleField::segmentFree(const Point2& a, const Point2& b, double r) const {
   const bool zero = r <= kTolerance;
+  // Most edges near the segment's cells lie wholly on one side of its line, farther than r: two dot products
+  // settle those before the exact distance.
+  const Point2 ab = b - a;
+  const double len = ab.norm();
+  const Point2 normal = len > 0.0 ? Point2(-ab.y() / len, ab.x() / len) : Point2::Zero();
+  const double reach = r + 1e-9 * (1.0 + a.cwiseAbs().maxCoeff() + len);
   std::vector<int> touching;
   const bool ok = forEdgesNearSegment(a, b, [&](int e) {
-    const double d = segmentSegmentDistance(a, b, edges_[e].a, edges_[e].b);
+    const Point2 &c = edges_[e].a, &q = edges_[e].b;
+    if (len > 0.0) {
+      const double sc = normal.dot(c - a), sq = normal.dot(q - a);
+      if ((sc > reach && sq > reach) || (sc < -reach && sq < -reach)) return true;
+    }
+    const double d = segmentSegmentDistance(a, b, c, q);
     if (d < r - kTolerance) return false;
     if (zero && d <= kTolerance) {
       // Crossing an edge (also of a wall without area) is never allowed, touching it is.
-      const Point2 &c = edges_[e].a, &q = edges_[e].b;
       if (cross(a, b, c) * cross(a, b, q) < 0.0 && cross(c, q, a) * cross(c, q, b) < 0.0) return false;
       touching.push_back(e);
     }
@@ -216,44 +359,47 @@ bool ObstacleField::segmentFree(const Point2& a, const Point2& b, double r) cons
 bool ObstacleField::arcFree(const ArcSpan& arc, double r) const {
   if (arc.radius <= 0.0 || arc.sweep <= 0.0) return pointFree(arc.first(), r);
   const Point2 ext = Point2::Constant(arc.radius);
-  const bool ok = forEdgesInBox(arc.center - ext, arc.center + ext, [&](int e) {
+  const double reach = arc.radius + r + 1e-9 * (1.0 + arc.center.cwiseAbs().maxCoeff() + arc.radius);
+  const bool ok = forEdgesInBox(Box2{arc.center - ext, arc.center + ext}, [&](int e) {
+    // An edge farther than radius + r from the centre cannot come within r of the circle.
+    if (pointSegmentDistance(arc.center, edges_[e].a, edges_[e].b) > reach) return true;
     return arcSegmentDistance(arc, edges_[e].a, edges_[e].b) >= r - kTolerance;
   });
   return ok && !insideAny(arc.pointAt(0.5 * arc.sweep));
 }
 
-namespace {
-/// Distance between two axis-aligned boxes: a lower bound of the distance between anything inside them.
-double boxGap(const Point2& lo1, const Point2& hi1, const Point2& lo2, const Point2& hi2) {
-  const double dx = std::max({0.0, lo2.x() - hi1.x(), lo1.x() - hi2.x()});
-  const double dy = std::max({0.0, lo2.y() - hi1.y(), lo1.y() - hi2.y()});
-  return std::hypot(dx, dy);
+// Every edge within distance m of the piece lies in the piece's box grown by m: grow m until the nearest edge
+// found is no farther than m, or the box holds every obstacle.
+template <class Exact>
+double ObstacleField::nearestEdge(const Box2& box, Exact&& exact) const {
+  double d = std::numeric_limits<double>::infinity();
+  for (double m = edge_grid_.cellSize();; m *= 4.0) {
+    const Box2 query = box.grown(m);
+    forEdgesInBox(query, [&](int e) {
+      if (boxGap(box, segmentBox(edges_[e].a, edges_[e].b)) < d) d = std::min(d, exact(edges_[e]));
+      return true;
+    });
+    const bool all =
+        !obstacle_bounds_.valid() || (query.contains(obstacle_bounds_.min) && query.contains(obstacle_bounds_.max));
+    if (d <= m || all) return d;
+  }
 }
-}  // namespace
 
 double ObstacleField::clearance(const PathPiece& piece) const {
-  double d = std::numeric_limits<double>::infinity();
-  // Every edge is looked at, but the exact distance only where the boxes can beat the best so far.
-  auto scan = [&](const Point2& lo, const Point2& hi, auto&& exact) {
-    for (const auto& e : edges_)
-      if (boxGap(lo, hi, e.a.cwiseMin(e.b), e.a.cwiseMax(e.b)) < d) d = std::min(d, exact(e));
-  };
   if (const auto* s = std::get_if<Segment>(&piece)) {
     if (insideAny(0.5 * (s->from + s->to))) return 0.0;
-    scan(s->from.cwiseMin(s->to), s->from.cwiseMax(s->to),
-         [&](const Edge& e) { return segmentSegmentDistance(s->from, s->to, e.a, e.b); });
-  } else {
-    const ArcSpan span = ArcSpan::fromArc(std::get<Arc>(piece));
-    if (insideAny(span.pointAt(0.5 * span.sweep))) return 0.0;
-    const Point2 ext = Point2::Constant(span.radius);
-    scan(span.center - ext, span.center + ext, [&](const Edge& e) { return arcSegmentDistance(span, e.a, e.b); });
+    return nearestEdge(segmentBox(s->from, s->to),
+                       [s](const Edge& e) { return segmentSegmentDistance(s->from, s->to, e.a, e.b); });
   }
-  return d;
+  const ArcSpan span = ArcSpan::fromArc(std::get<Arc>(piece));
+  if (insideAny(span.pointAt(0.5 * span.sweep))) return 0.0;
+  return nearestEdge(Box2{span.center, span.center}.grown(span.radius),
+                     [&span](const Edge& e) { return arcSegmentDistance(span, e.a, e.b); });
 }
 
 std::vector<int> ObstacleField::edgesNear(const Point2& lo, const Point2& hi) const {
   std::vector<int> out;
-  forEdgesInBox(lo, hi, [&](int e) {
+  forEdgesInBox(Box2{lo, hi}, [&](int e) {
     out.push_back(e);
     return true;
   });

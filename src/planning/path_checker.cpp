@@ -9,18 +9,6 @@
 
 namespace depth_polygon_nav {
 
-namespace {
-// Edges of a polygon as the checker sees them: a point, one segment, or the closed ring.
-template <class F>
-void forEachEdge(const Points2& v, F&& f) {
-  const size_t n = v.size();
-  if (n == 1) f(v[0], v[0]);
-  if (n == 2) f(v[0], v[1]);
-  if (n >= 3)
-    for (size_t i = 0; i < n; ++i) f(v[i], v[(i + 1) % n]);
-}
-}  // namespace
-
 PathChecker::PathChecker(Polygons polygons, double tolerance) : polygons_(std::move(polygons)), tol_(tolerance) {}
 
 bool PathChecker::strictlyInside(const Point2& p, const Points2& poly) const {

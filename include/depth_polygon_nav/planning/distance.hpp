@@ -36,4 +36,15 @@ bool pointInPolygon(const Point2& p, const Points2& poly);
 /// point, a 2-vertex one a segment).
 double pointPolygonBoundaryDistance(const Point2& p, const Points2& poly);
 
+/// Calls f(a, b) for every edge of a polygon's vertices as planners and checker see them: a point, one
+/// segment, or the closed ring.
+template <class F>
+void forEachEdge(const Points2& v, F&& f) {
+  const size_t n = v.size();
+  if (n == 1) f(v[0], v[0]);
+  if (n == 2) f(v[0], v[1]);
+  if (n >= 3)
+    for (size_t i = 0; i < n; ++i) f(v[i], v[(i + 1) % n]);
+}
+
 }  // namespace depth_polygon_nav

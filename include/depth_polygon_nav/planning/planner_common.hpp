@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <optional>
+#include <utility>
 
 #include "depth_polygon_nav/planning/obstacle_field.hpp"
 #include "depth_polygon_nav/planning/planner_strategy.hpp"
@@ -26,14 +27,11 @@ void finishResult(PlanResult& result, const ObstacleField& field, const Point2& 
                   Clock::time_point t0);
 double secondsSince(Clock::time_point t0);
 
-/// The frame of every planner: rejects bad requests and blocked ends with their status, builds the obstacle
-/// field, answers start == goal with an empty path, and otherwise lets `search(field, t0, result)` set the
-/// status and path; then fills length, clearance and time.
+/// The frame of every planner on a field it holds: rejects blocked ends with their status, answers
+/// start == goal with an empty path, and otherwise lets `search(field, t0, result)` set the status and path;
+/// then fills length, clearance and time. The request must have passed rejectInput.
 template <class Search>
-PlanResult runPlanner(const PlanRequest& request, Search&& search) {
-  const auto t0 = Clock::now();
-  if (auto bad = rejectInput(request)) return *bad;
-  const ObstacleField field(request.polygons, request.radius, {request.start, request.goal});
+PlanResult planOn(const PlanRequest& request, const ObstacleField& field, Clock::time_point t0, Search&& search) {
   if (auto bad = rejectEndpoints(request, field)) return *bad;
   PlanResult result;
   if ((request.start - request.goal).norm() <= 1e-12)
@@ -42,6 +40,15 @@ PlanResult runPlanner(const PlanRequest& request, Search&& search) {
     search(field, t0, result);
   finishResult(result, field, request.start, request.max_path_length, t0);
   return result;
+}
+
+/// The frame of every planner: rejects bad requests, builds the obstacle field and plans on it (planOn).
+template <class Search>
+PlanResult runPlanner(const PlanRequest& request, Search&& search) {
+  const auto t0 = Clock::now();
+  if (auto bad = rejectInput(request)) return *bad;
+  const ObstacleField field(request.polygons, request.radius, {request.start, request.goal});
+  return planOn(request, field, t0, std::forward<Search>(search));
 }
 
 }  // namespace depth_polygon_nav::planning
