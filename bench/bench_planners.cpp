@@ -1,9 +1,14 @@
 // Planner benchmarks: the tangent visibility planner ("ours") against grid A* and OMPL on the same worlds.
-//   ThesisMap:     30 polygons in 10 m x 10 m (the thesis' scale), corner to corner
-//   Vertices1000:  about 1,000 polygon vertices in 40 m x 40 m, corner to corner
-//   Scaling/N:     ours alone on worlds of about N vertices (how time grows with the vertex count)
-// Counters: length (m) and clearance (m) of the path, vertices of the world. OMPL runs with a 1 s budget,
-// so its time is the budget and its length is what it reaches in that second.
+//   ThesisMap:        30 polygons in 10 m x 10 m (the thesis' scale), corner to corner
+//   Vertices1000:     about 1,000 polygon vertices in 40 m x 40 m, corner to corner
+//   TangentFresh/N:   a fresh plan on a world of about N vertices at the same density (40 m x 40 m per 1,000
+//                     vertices), corner to corner; "full" is the same search over the full tangent graph
+//                     (every tangent of every expanded circle, visibility_pruning false)
+//   Replan/N:         the same worlds, one frame after another, each moving or adding 1-3 polygons near the
+//                     path: "ours" keeps field and graph between the frames, "fresh" plans every frame anew
+// Counters: length (m) and clearance (m) of the path, vertices of the world, the search's counters. Every
+// "ours" outside Replan plans afresh each iteration (a repeated request would otherwise be all cache). OMPL
+// runs with a 1 s budget, so its time is the budget and its length is what it reaches in that second.
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -11,9 +16,10 @@
 #include <random>
 
 #include "depth_polygon_nav/planning/grid_astar_planner.hpp"
+#include "depth_polygon_nav/planning/obstacle_field.hpp"
 #include "depth_polygon_nav/planning/ompl_planner.hpp"
-#include "depth_polygon_nav/sim/random_world.hpp"
 #include "depth_polygon_nav/planning/tangent_visibility_planner.hpp"
+#include "depth_polygon_nav/sim/random_world.hpp"
 
 using namespace depth_polygon_nav;
 
@@ -49,6 +55,9 @@ PlanRequest world(size_t vertices, double extent, unsigned seed) {
   return req;
 }
 
+/// The world of about n vertices at the density of Vertices1000.
+PlanRequest densityWorld(size_t n) { return world(n, 40.0 * std::sqrt(static_cast<double>(n) / 1000.0), 5); }
+
 PlanRequest thesisMap() {
   std::mt19937 rng(11);
   RandomWorldOptions o;
@@ -71,18 +80,27 @@ std::shared_ptr<Planner> make(std::map<std::string, std::string> params = {}) {
   return p;
 }
 
+std::shared_ptr<TangentVisibilityPlanner> freshTangent(std::map<std::string, std::string> params = {}) {
+  params["incremental"] = "false";
+  return make<TangentVisibilityPlanner>(params);
+}
+
+void report(benchmark::State& state, const PlanRequest& req, const PlanResult& res) {
+  if (res.status != PlanStatus::kOk) state.SkipWithError(("status " + toString(res.status)).c_str());
+  state.counters["length"] = res.length;
+  state.counters["clearance"] = res.clearance;
+  state.counters["vertices"] = static_cast<double>(vertexCount(req));
+  for (const char* k : {"circles", "states_closed", "entries_pushed", "segment_checks", "lists_built"})
+    if (res.stats.count(k)) state.counters[k] = res.stats.at(k);
+}
+
 void runPlanner(benchmark::State& state, const PlannerStrategy& planner, PlanRequest req) {
   PlanResult res;
   for (auto _ : state) {
     res = planner.plan(req);
     benchmark::DoNotOptimize(res.path.pieces.data());
   }
-  if (res.status != PlanStatus::kOk) state.SkipWithError(("status " + toString(res.status)).c_str());
-  state.counters["length"] = res.length;
-  state.counters["clearance"] = res.clearance;
-  state.counters["vertices"] = static_cast<double>(vertexCount(req));
-  for (const char* k : {"circles", "states_closed", "entries_pushed", "segment_checks"})
-    if (res.stats.count(k)) state.counters[k] = res.stats.at(k);
+  report(state, req, res);
 }
 
 const PlanRequest& thesis() {
@@ -94,7 +112,7 @@ const PlanRequest& big() {
   return r;
 }
 
-void BM_ThesisMap__ours(benchmark::State& s) { runPlanner(s, *make<TangentVisibilityPlanner>(), thesis()); }
+void BM_ThesisMap__ours(benchmark::State& s) { runPlanner(s, *freshTangent(), thesis()); }
 void BM_ThesisMap__grid_astar(benchmark::State& s) {
   runPlanner(s, *make<GridAStarPlanner>({{"resolution", "0.05"}}), thesis());
 }
@@ -109,18 +127,94 @@ void BM_ThesisMap__ompl_bitstar(benchmark::State& s) { ompl(s, "BITstar", thesis
 void BM_ThesisMap__ompl_prmstar(benchmark::State& s) { ompl(s, "PRMstar", thesis()); }
 void BM_ThesisMap__ompl_rrtconnect(benchmark::State& s) { ompl(s, "RRTConnect", thesis()); }
 
-void BM_Vertices1000__ours(benchmark::State& s) { runPlanner(s, *make<TangentVisibilityPlanner>(), big()); }
+void BM_Vertices1000__ours(benchmark::State& s) { runPlanner(s, *freshTangent(), big()); }
 void BM_Vertices1000__grid_astar(benchmark::State& s) {
   runPlanner(s, *make<GridAStarPlanner>({{"resolution", "0.05"}}), big());
 }
 void BM_Vertices1000__ompl_rrtstar(benchmark::State& s) { ompl(s, "RRTstar", big()); }
 void BM_Vertices1000__ompl_bitstar(benchmark::State& s) { ompl(s, "BITstar", big()); }
 
-void BM_Scaling__ours(benchmark::State& s) {
-  const size_t n = static_cast<size_t>(s.range(0));
-  const double extent = 40.0 * std::sqrt(static_cast<double>(n) / 1000.0);
-  runPlanner(s, *make<TangentVisibilityPlanner>(), world(n, extent, 5));
+void BM_TangentFresh__ours(benchmark::State& s) {
+  runPlanner(s, *freshTangent(), densityWorld(static_cast<size_t>(s.range(0))));
 }
+void BM_TangentFresh__full(benchmark::State& s) {
+  PlanRequest req = densityWorld(static_cast<size_t>(s.range(0)));
+  req.time_budget = 60.0;  // the full graph needs seconds at 10,000 vertices
+  runPlanner(s, *freshTangent({{"visibility_pruning", "false"}}), req);
+}
+
+/// Frames of a changing world: from the density world, each frame moves (0.2-0.8 m) or adds one to three
+/// polygons within 2 m of the first frame's path, keeping start and goal free. Played forth and back, so that
+/// every step between two consecutive frames is one frame's change.
+std::vector<PlanRequest> makeFrames(size_t n) {
+  const PlanRequest base = densityWorld(n);
+  const PlanResult first = freshTangent()->plan(base);
+  const Points2 path = first.path.sample(0.5);
+  std::mt19937 rng(n);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto nearPath = [&](const Box2& box) {
+    for (const Point2& p : path)
+      if (pointBoxDistance(p, box) < 2.0) return true;
+    return false;
+  };
+  std::vector<PlanRequest> frames{base};
+  while (frames.size() < 12) {
+    PlanRequest next = frames.back();
+    const int changes = 1 + static_cast<int>(3.0 * unit(rng)) % 3;
+    for (int k = 0; k < changes; ++k) {
+      if (unit(rng) < 0.5) {
+        std::vector<size_t> near;
+        for (size_t i = 0; i < next.polygons.size(); ++i) {
+          Box2 box;
+          for (const Point2& v : next.polygons[i].vertices) box.extend(v);
+          if (box.valid() && nearPath(box)) near.push_back(i);
+        }
+        if (near.empty()) continue;
+        const double step = 0.2 + 0.6 * unit(rng), a = 2.0 * M_PI * unit(rng);
+        for (Point2& v : next.polygons[near[static_cast<size_t>(unit(rng) * near.size()) % near.size()]].vertices)
+          v += step * Point2(std::cos(a), std::sin(a));
+      } else {
+        const Point2 at = path[static_cast<size_t>(unit(rng) * path.size()) % path.size()];
+        const double size = 0.3 + 0.5 * unit(rng), a = 2.0 * M_PI * unit(rng);
+        const Point2 c = at + (0.5 + unit(rng)) * Point2(std::cos(a), std::sin(a));
+        Polygon p{static_cast<int>(100000 + frames.size() * 10 + k), {}};
+        for (int j = 0; j < 5; ++j)
+          p.vertices.push_back(c + size * Point2(std::cos(a + 2.0 * M_PI * j / 5), std::sin(a + 2.0 * M_PI * j / 5)));
+        next.polygons.push_back(p);
+      }
+    }
+    const ObstacleField field(next.polygons, next.radius);
+    if (field.pointFree(next.start, next.radius) && field.pointFree(next.goal, next.radius)) frames.push_back(next);
+  }
+  for (size_t k = frames.size() - 2; k > 0; --k) frames.push_back(frames[k]);
+  return frames;
+}
+
+const std::vector<PlanRequest>& frames(size_t n) {
+  static std::map<size_t, std::vector<PlanRequest>> cache;
+  auto it = cache.find(n);
+  if (it == cache.end()) it = cache.emplace(n, makeFrames(n)).first;
+  return it->second;
+}
+
+void replan(benchmark::State& state, const PlannerStrategy& planner) {
+  const auto& fs = frames(static_cast<size_t>(state.range(0)));
+  planner.plan(fs.front());  // the frame before the first one timed
+  size_t k = 0;
+  PlanResult res;
+  double lists = 0.0;
+  for (auto _ : state) {
+    k = (k + 1) % fs.size();
+    res = planner.plan(fs[k]);
+    lists += res.stats.count("lists_built") ? res.stats.at("lists_built") : 0.0;
+    benchmark::DoNotOptimize(res.path.pieces.data());
+  }
+  report(state, fs[k], res);
+  state.counters["lists_built"] = lists / static_cast<double>(state.iterations());
+}
+
+void BM_Replan__ours(benchmark::State& s) { replan(s, *make<TangentVisibilityPlanner>()); }
+void BM_Replan__fresh(benchmark::State& s) { replan(s, *freshTangent()); }
 
 }  // namespace
 
@@ -135,13 +229,9 @@ BENCHMARK(BM_Vertices1000__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Vertices1000__grid_astar)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Vertices1000__ompl_rrtstar)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Vertices1000__ompl_bitstar)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Scaling__ours)
-    ->Arg(100)
-    ->Arg(250)
-    ->Arg(500)
-    ->Arg(1000)
-    ->Arg(2000)
-    ->Arg(4000)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TangentFresh__ours)->Arg(100)->Arg(300)->Arg(1000)->Arg(3000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TangentFresh__full)->Arg(100)->Arg(300)->Arg(1000)->Arg(3000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Replan__ours)->Arg(1000)->Arg(3000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Replan__fresh)->Arg(1000)->Arg(3000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
