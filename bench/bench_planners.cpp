@@ -148,8 +148,12 @@ void BM_TangentFresh__full(benchmark::State& s) {
 /// every step between two consecutive frames is one frame's change.
 std::vector<PlanRequest> makeFrames(size_t n) {
   const PlanRequest base = densityWorld(n);
-  const PlanResult first = freshTangent()->plan(base);
-  const Points2 path = first.path.sample(0.5);
+  PlanRequest unhurried = base;
+  unhurried.time_budget = 600.0;
+  const PlanResult first = freshTangent()->plan(unhurried);
+  Path line;
+  line.addSegment(base.start, base.goal);
+  const Points2 path = (first.path.empty() ? line : first.path).sample(0.5);
   std::mt19937 rng(n);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto nearPath = [&](const Box2& box) {

@@ -32,24 +32,37 @@ double segmentSegmentDistance(const Point2& a, const Point2& b, const Point2& c,
                   std::min(pointSegmentDistance(c, a, b), pointSegmentDistance(d, a, b)));
 }
 
-double pointArcDistance(const Point2& p, const ArcSpan& arc) {
+namespace {
+// pointArcDistance with the arc's ends given (the values first() and last() return).
+double pointArcDistance(const Point2& p, const ArcSpan& arc, const Point2& first, const Point2& last) {
   const Point2 v = p - arc.center;
   const double r = v.norm();
   if (arc.radius <= 0.0) return r;
   if (r > 0.0 && arc.containsAngle(std::atan2(v.y(), v.x()))) return std::abs(r - arc.radius);
   if (r == 0.0) return arc.radius;
-  return std::min((p - arc.first()).norm(), (p - arc.last()).norm());
+  return std::min((p - first).norm(), (p - last).norm());
+}
+}  // namespace
+
+double pointArcDistance(const Point2& p, const ArcSpan& arc) {
+  return pointArcDistance(p, arc, arc.first(), arc.last());
 }
 
 double arcSegmentDistance(const ArcSpan& arc, const Point2& a, const Point2& b) {
   if (arc.radius <= 0.0) return pointSegmentDistance(arc.center, a, b);
+  return arcSegmentDistance(arc, arc.first(), arc.last(), a, b);
+}
+
+double arcSegmentDistance(const ArcSpan& arc, const Point2& first, const Point2& last, const Point2& a,
+                          const Point2& b) {
+  if (arc.radius <= 0.0) return pointSegmentDistance(arc.center, a, b);
   const Point2 ab = b - a;
   const double len = ab.norm();
-  if (len <= 0.0) return pointArcDistance(a, arc);
+  if (len <= 0.0) return pointArcDistance(a, arc, first, last);
   // Candidates: the arc's ends against the segment, the segment's ends against the arc, the two circle
   // points where the distance to the segment's line is extremal, and crossings of circle and segment.
-  double d = std::min(std::min(pointSegmentDistance(arc.first(), a, b), pointSegmentDistance(arc.last(), a, b)),
-                      std::min(pointArcDistance(a, arc), pointArcDistance(b, arc)));
+  double d = std::min(std::min(pointSegmentDistance(first, a, b), pointSegmentDistance(last, a, b)),
+                      std::min(pointArcDistance(a, arc, first, last), pointArcDistance(b, arc, first, last)));
   const Point2 u = ab / len;
   const Point2 n(-u.y(), u.x());
   for (double sgn : {1.0, -1.0}) {

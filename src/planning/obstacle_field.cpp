@@ -360,10 +360,11 @@ bool ObstacleField::arcFree(const ArcSpan& arc, double r) const {
   if (arc.radius <= 0.0 || arc.sweep <= 0.0) return pointFree(arc.first(), r);
   const Point2 ext = Point2::Constant(arc.radius);
   const double reach = arc.radius + r + 1e-9 * (1.0 + arc.center.cwiseAbs().maxCoeff() + arc.radius);
+  const Point2 first = arc.first(), last = arc.last();
   const bool ok = forEdgesInBox(Box2{arc.center - ext, arc.center + ext}, [&](int e) {
     // An edge farther than radius + r from the centre cannot come within r of the circle.
     if (pointSegmentDistance(arc.center, edges_[e].a, edges_[e].b) > reach) return true;
-    return arcSegmentDistance(arc, edges_[e].a, edges_[e].b) >= r - kTolerance;
+    return arcSegmentDistance(arc, first, last, edges_[e].a, edges_[e].b) >= r - kTolerance;
   });
   return ok && !insideAny(arc.pointAt(0.5 * arc.sweep));
 }

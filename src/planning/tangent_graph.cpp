@@ -307,7 +307,7 @@ void TangentGraph::build(const VertexCircle& from, int self, int side, std::vect
     candidates_.push_back(slot);
     const CleanPolygon& poly = polygons[slot];
     if (pruning_ && horizon_.mayLower(0.5 * (poly.box.min + poly.box.max), 0.5 * (poly.box.max - poly.box.min).norm()))
-      horizon_.addObstacle(poly.vertices, !poly.degenerate);
+      horizon_.addObstacle(poly.vertices, !poly.degenerate, pointBoxDistance(from.c, poly.box));
   };
   if (pruning_) {
     const UniformGrid& grid = field_.polygonGrid();

@@ -53,10 +53,8 @@ PlanStatus TangentSearch::run(PlanResult& out) {
     if (d.closed == serial_) continue;
     const State& parent = states_[e.parent];
     const VertexCircle& pc = node(parent.node);
-    if (e.sweep > 0.0 && pc.rho > 0.0) {
-      ++arc_checks_;
-      if (!field_.arcFree(ArcSpan{pc.c, pc.rho, parent.angle, e.sweep, parent.side > 0}, req_.radius)) continue;
-    }
+    if (e.sweep > 0.0 && pc.rho > 0.0 && !arcFree(d, e.dep != kGoalDep && e.list != kStartList, parent, pc, e.sweep))
+      continue;
     if (!d.checked) {
       ++segment_checks_;
       d.checked = true;
@@ -73,6 +71,20 @@ PlanStatus TangentSearch::run(PlanResult& out) {
     expand(static_cast<int>(states_.size()) - 1);
   }
   return finish(out, PlanStatus::kNoPath);
+}
+
+bool TangentSearch::arcFree(Departure& d, bool keep, const State& from, const VertexCircle& c, double sweep) {
+  if (keep)
+    for (const auto& [angle, free] : d.arcs)
+      if (angle == from.angle) return free;
+  ++arc_checks_;
+  const bool free = field_.arcFree(ArcSpan{c.c, c.rho, from.angle, sweep, from.side > 0}, req_.radius);
+  // A few arrivals per departure are common; arrivals from a start that moves are not worth keeping long.
+  if (keep) {
+    if (d.arcs.size() >= 4) d.arcs.erase(d.arcs.begin());
+    d.arcs.emplace_back(from.angle, free);
+  }
+  return free;
 }
 
 void TangentSearch::expand(int si) {

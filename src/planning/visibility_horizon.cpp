@@ -80,13 +80,30 @@ void VisibilityHorizon::cover(double lo, double hi, double distance) {
   }
 }
 
-void VisibilityHorizon::addObstacle(const Points2& vertices, bool solid) {
+void VisibilityHorizon::addObstacle(const Points2& vertices, bool solid, double near) {
   const size_t n = vertices.size();
   vertices_.resize(n);
   if (n == 0) return;
+  // A solid ring far from c shows c only its front edges (those facing c); its other edges lie behind them
+  // and are skipped with the vertices only they touch. Near c the departure lines run beside c and may see
+  // any edge.
+  const bool cull = solid && n >= 3 && near > 4.0 * keep_out_;
+  for (size_t k = 0; k < n; ++k) vertices_[k].d = vertices[k] - c_;
+  if (cull) {
+    for (size_t k = 0; k < n; ++k) vertices_[k].front = false;
+    for (size_t k = 0; k < n; ++k) {
+      // Outward normal of a counter-clockwise edge a -> b is (b - a) turned clockwise.
+      const size_t next = (k + 1) % n;
+      const Point2 e = vertices_[next].d - vertices_[k].d;
+      const bool facing = -vertices_[k].d.dot(Point2(e.y(), -e.x())) > 0.0;
+      vertices_[k].facing = facing;
+      if (facing) vertices_[k].front = vertices_[next].front = true;
+    }
+  }
   for (size_t k = 0; k < n; ++k) {
     Vertex& v = vertices_[k];
-    v.d = vertices[k] - c_;
+    v.usable = false;
+    if (cull && !v.front) continue;
     v.dist = v.d.norm();
     v.usable = v.dist > keep_out_;
     if (!v.usable) continue;
@@ -101,15 +118,16 @@ void VisibilityHorizon::addObstacle(const Points2& vertices, bool solid) {
   Interval iv;
   if (n == 1) {
     double p = vertices_[0].p;
-    if (edgeInterval(0, 0, p, iv)) cover(iv.lo + iv.mu, iv.hi - iv.mu, iv.far);
+    if (vertices_[0].usable && edgeInterval(0, 0, p, iv)) cover(iv.lo + iv.mu, iv.hi - iv.mu, iv.far);
     return;
   }
-  // Each edge covers its own interval with its own distance - but for a solid ring only the edges facing c:
-  // its other edges lie behind them, and the ring's union stands in for them. Consecutive edges share a
-  // vertex, so the union of a chain of them is one interval; covering it also closes the gaps where no
-  // single edge covers a whole bin.
+  // Each edge covers its own interval with its own distance. Consecutive edges share a vertex, so the union
+  // of a chain of them is one interval: covering it too closes the gaps where no single edge covers a whole
+  // bin.
   const size_t edges = n == 2 ? 1 : n;
-  auto usable = [&](size_t k) { return vertices_[k].usable && vertices_[(k + 1) % n].usable; };
+  auto usable = [&](size_t k) {
+    return vertices_[k].usable && vertices_[(k + 1) % n].usable && (!cull || vertices_[k].facing);
+  };
   size_t first = 0;
   for (size_t k = 0; k < edges; ++k)
     if (!usable((k + edges - 1) % edges)) {
@@ -133,9 +151,7 @@ void VisibilityHorizon::addObstacle(const Points2& vertices, bool solid) {
       flush();
       continue;
     }
-    // Outward normal of a counter-clockwise edge a -> b is (b - a) turned clockwise.
-    const Point2 e = vertices_[next].d - vertices_[k].d;
-    if (!solid || -vertices_[k].d.dot(Point2(e.y(), -e.x())) > 0.0) cover(iv.lo + iv.mu, iv.hi - iv.mu, iv.far);
+    cover(iv.lo + iv.mu, iv.hi - iv.mu, iv.far);
     lo = chain == 0 ? iv.lo : std::min(lo, iv.lo);
     hi = chain == 0 ? iv.hi : std::max(hi, iv.hi);
     far = chain == 0 ? iv.far : std::max(far, iv.far);

@@ -1,6 +1,8 @@
 // Fuzz target: every planner (tangent visibility, OMPL, grid A*), constructed directly, on fuzzed worlds of a few
 // polygons that touch, overlap, share edges, repeat vertices or lie on one line, at tiny, unit and huge scales.
-// Promise checked: an ok path is accepted by the independent PathChecker and its length is the path's.
+// Promise checked: an ok path is accepted by the independent PathChecker and its length is the path's; a
+// tangent planner that keeps its cache from input to input answers as the fresh one (same status, same
+// length), so every input is also a change of the previous world.
 #include <cmath>
 #include <memory>
 #include <string>
@@ -81,6 +83,22 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   fuzz::allowRefusal([&] {
     planner->initialize("planner", params);
     const PlanResult result = planner->plan(req);
+    if (dynamic_cast<TangentVisibilityPlanner*>(planner.get())) {
+      static std::unique_ptr<TangentVisibilityPlanner> incremental[2];
+      const bool safeguard = params.get("safeguard", true);
+      auto& kept = incremental[safeguard];
+      if (!kept) {
+        kept = std::make_unique<TangentVisibilityPlanner>();
+        kept->initialize("incremental", MapParameterSource({{"safeguard", safeguard ? "true" : "false"}}));
+      }
+      const PlanResult again = kept->plan(req);
+      // Budgets may run out on either side; every other answer must agree.
+      const bool comparable = result.status != PlanStatus::kTimeout && again.status != PlanStatus::kTimeout;
+      if (comparable &&
+          (again.status != result.status || !(std::abs(again.length - result.length) <= 1e-9 * (1.0 + result.length))))
+        fuzz::fuzzFail("incremental plan differs: " + toString(again.status) + " " + std::to_string(again.length) +
+                       " vs " + toString(result.status) + " " + std::to_string(result.length));
+    }
     if (result.status != PlanStatus::kOk) return;
     const PathCheckReport report = PathChecker(req.polygons).check(result.path, req.start, req.goal, req.radius);
     if (!report.valid) fuzz::fuzzFail(planner->name() + " ok path rejected by the checker: " + report.problem);

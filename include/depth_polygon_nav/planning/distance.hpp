@@ -27,6 +27,10 @@ struct ArcSpan {
 double segmentSegmentDistance(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 double pointArcDistance(const Point2& p, const ArcSpan& arc);
 double arcSegmentDistance(const ArcSpan& arc, const Point2& a, const Point2& b);
+/// The same, with the arc's end points (arc.first(), arc.last()) computed once by a caller testing many
+/// segments against one arc.
+double arcSegmentDistance(const ArcSpan& arc, const Point2& first, const Point2& last, const Point2& a,
+                          const Point2& b);
 
 /// Even-odd point-in-polygon test; independent of vertex order. Polygons with fewer than 3 vertices
 /// contain nothing. Points on the boundary may go either way: combine with a distance test.

@@ -6,8 +6,8 @@
 // The graph outlives a plan. Each departure list remembers the polygon-grid cells its walk visited; when the
 // field changes (ObstacleField::update), a list whose cells meet a changed polygon is dropped, and so are the
 // circles of changed polygons (and, with the safeguard, of polygons near them, whose grown radii depend on
-// them). Every other list - with the segment tests already done on it - stays valid: a polygon in a cell
-// the walk skipped lies behind blockers that have not changed.
+// them). Every other list - with the segment and arc tests already done on it - stays valid: a polygon in a
+// cell the walk skipped lies behind blockers that have not changed.
 #pragma once
 
 #include <cstdint>
@@ -49,6 +49,9 @@ struct Departure {
   double angle1 = 0.0, angle2 = 0.0;   ///< outward directions at the two tangent points
   bool checked = false, free = false;  ///< the segment test, done once while the list lives
   uint32_t closed = 0;                 ///< serial of the search that closed this tangent
+  /// Tests of the arc on the departure's circle that leads to it: (angle the arc starts at, free). The arc
+  /// stays within the cells the list's walk starts from, so these live as long as the list.
+  std::vector<std::pair<double, bool>> arcs;
 };
 
 class TangentGraph {

@@ -3,7 +3,8 @@
 // the first goal state popped is optimal). A state's successors are the departures of its circle and side
 // (TangentGraph::departures, built when first expanded) and the tangent to the goal. Arcs and tangents are
 // collision-checked lazily, when popped, which checks only what could still beat the optimum; a tangent's
-// segment test is kept with its departure list, so later searches on the same graph reuse it.
+// segment test and the tests of the arcs leading to it are kept with its departure list, so later searches on
+// the same graph reuse them.
 #pragma once
 
 #include <queue>
@@ -47,6 +48,8 @@ class TangentSearch {
   Departure& departure(int list, int dep);
   /// The tangent from (node, side) to the goal, nullptr when it leaves outside the cone.
   Departure* goalDeparture(int list, const VertexCircle& from, int side);
+  /// The arc test before departure d from state `from` on circle c, kept with d when `keep`.
+  bool arcFree(Departure& d, bool keep, const State& from, const VertexCircle& c, double sweep);
   void expand(int state);
   void consider(const State& s, int si, const VertexCircle& c, int list, int dep, const Departure& d);
   void reconstruct(int state, Path& path);

@@ -54,8 +54,9 @@ class VisibilityHorizon {
   /// False when nothing within the circle (center, radius) can lower the horizon (it lies behind it).
   bool mayLower(const Point2& center, double radius) const;
   /// Adds the edges of an obstacle (forEachEdge of its vertices); `solid`: a counter-clockwise ring with
-  /// interior. Edges too close to c to be handled exactly are skipped.
-  void addObstacle(const Points2& vertices, bool solid);
+  /// interior; `near`: a lower bound of its distance from c. Edges too close to c to be handled exactly are
+  /// skipped.
+  void addObstacle(const Points2& vertices, bool solid, double near);
   /// True when a departure along `direction` (any length) that is `length` long is certainly blocked.
   bool blocked(const Point2& direction, double length) const { return length > limit(binOf(pseudoAngle(direction))); }
   /// False when no departure that ends on the circle (center, radius) can be free (a cheap superset test).
@@ -94,7 +95,9 @@ class VisibilityHorizon {
     Point2 d;        ///< vertex - c
     double dist, p;  ///< distance and pseudo-angle from c
     double lo, hi;   ///< lifted pseudo-angles of the band's two offset lines through it, relative to p
-    bool usable;     ///< farther than keep_out_
+    bool usable;     ///< looked at, and farther than keep_out_
+    bool front;      ///< touches an edge that faces c (solid rings far from c)
+    bool facing;     ///< the edge from this vertex faces c
   };
   std::vector<Vertex> vertices_;
   double turn(const Vertex& v, double o, double inward) const;
