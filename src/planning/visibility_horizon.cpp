@@ -70,11 +70,9 @@ void VisibilityHorizon::cover(double lo, double hi, double distance) {
       for (int k = 0; k < kGroup; ++k) bins_[g * kGroup + k] = std::min(bins_[g * kGroup + k], distance);
       groups_[g] = std::min(groups_[g], distance);
     } else {
+      // Part of a group: bins only decrease, so the group's old largest value stays an upper bound.
       const long stop = std::min(group_end, end);
       for (long k = b; k < stop; ++k) bins_[k & (kBins - 1)] = std::min(bins_[k & (kBins - 1)], distance);
-      double m = bins_[g * kGroup];
-      for (int k = 1; k < kGroup; ++k) m = std::max(m, bins_[g * kGroup + k]);
-      groups_[g] = m;
     }
     b = group_end;
   }

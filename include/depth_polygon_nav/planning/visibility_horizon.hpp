@@ -90,7 +90,7 @@ class VisibilityHorizon {
   double scale_ = 1.0;              ///< coordinate magnitude, for rounding margins
   static constexpr int kGroup = 8;  ///< bins per entry of groups_
   std::array<double, kBins> bins_{};
-  std::array<double, kBins / kGroup> groups_{};  ///< the largest bin of each group
+  std::array<double, kBins / kGroup> groups_{};  ///< at least the largest bin of each group
   struct Vertex {
     Point2 d;        ///< vertex - c
     double dist, p;  ///< distance and pseudo-angle from c
@@ -123,15 +123,16 @@ void VisibilityHorizon::sweep(const UniformGrid& grid, Visit&& visit) {
     const int i = cell % grid.nx(), j = cell / grid.nx();
     if (cell != start && !mayReach(grid.cellReach(i, j).grown(target_rho_))) continue;
     visit(cell);
-    for (int dj = -1; dj <= 1; ++dj)
-      for (int di = -1; di <= 1; ++di) {
-        const int ni = i + di, nj = j + dj;
-        if (ni < 0 || nj < 0 || ni >= grid.nx() || nj >= grid.ny()) continue;
-        const int n = grid.index(ni, nj);
-        if (seen_[n] == serial_) continue;
-        seen_[n] = serial_;
-        queue_.push_back(n);
-      }
+    // Side neighbours suffice: a segment through a corner also touches the cells beside it (closed boxes).
+    constexpr int kSteps[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (const auto& step : kSteps) {
+      const int ni = i + step[0], nj = j + step[1];
+      if (ni < 0 || nj < 0 || ni >= grid.nx() || nj >= grid.ny()) continue;
+      const int n = grid.index(ni, nj);
+      if (seen_[n] == serial_) continue;
+      seen_[n] = serial_;
+      queue_.push_back(n);
+    }
   }
 }
 
