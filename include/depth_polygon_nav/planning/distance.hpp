@@ -27,6 +27,10 @@ struct ArcSpan {
 double segmentSegmentDistance(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 double pointArcDistance(const Point2& p, const ArcSpan& arc);
 double arcSegmentDistance(const ArcSpan& arc, const Point2& a, const Point2& b);
+/// The same, with the arc's end points (arc.first(), arc.last()) computed once by a caller testing many
+/// segments against one arc.
+double arcSegmentDistance(const ArcSpan& arc, const Point2& first, const Point2& last, const Point2& a,
+                          const Point2& b);
 
 /// Even-odd point-in-polygon test; independent of vertex order. Polygons with fewer than 3 vertices
 /// contain nothing. Points on the boundary may go either way: combine with a distance test.
@@ -35,5 +39,16 @@ bool pointInPolygon(const Point2& p, const Points2& poly);
 /// Distance from p to the polygon's boundary (its edges, the closing one included; a 1-vertex polygon is a
 /// point, a 2-vertex one a segment).
 double pointPolygonBoundaryDistance(const Point2& p, const Points2& poly);
+
+/// Calls f(a, b) for every edge of a polygon's vertices as planners and checker see them: a point, one
+/// segment, or the closed ring.
+template <class F>
+void forEachEdge(const Points2& v, F&& f) {
+  const size_t n = v.size();
+  if (n == 1) f(v[0], v[0]);
+  if (n == 2) f(v[0], v[1]);
+  if (n >= 3)
+    for (size_t i = 0; i < n; ++i) f(v[i], v[(i + 1) % n]);
+}
 
 }  // namespace depth_polygon_nav
