@@ -3,6 +3,7 @@
 // Promise checked: an ok path is accepted by the independent PathChecker and its length is the path's; a
 // tangent planner that keeps its cache from input to input answers as the fresh one (same status, same
 // length), so every input is also a change of the previous world.
+#include <map>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -89,7 +90,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       auto& kept = incremental[safeguard];
       if (!kept) {
         kept = std::make_unique<TangentVisibilityPlanner>();
-        kept->initialize("incremental", MapParameterSource({{"safeguard", safeguard ? "true" : "false"}}));
+        kept->initialize("incremental",
+                         MapParameterSource(std::map<std::string, std::string>{{"safeguard", safeguard ? "true" : "false"}}));
       }
       const PlanResult again = kept->plan(req);
       // Budgets may run out on either side; every other answer must agree.
