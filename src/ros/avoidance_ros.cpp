@@ -40,11 +40,7 @@ bool isZero(const geometry_msgs::Twist& t) { return t.linear.x == 0.0 && t.angul
 }  // namespace
 
 AvoidanceRos::AvoidanceRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
-    : nh_(nh),
-      pnh_(pnh),
-      name_(name),
-      diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)),
-      time_jumps_(nh, diagnostics_, name) {
+    : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)) {
   time_jumps_.onJump([this] {
     tf_buffer_.clear();
     const ros::Time now = ros::Time::now();

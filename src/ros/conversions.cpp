@@ -33,12 +33,21 @@ sensor_msgs::PointCloud2 toCloud(const Points2& points, const std_msgs::Header& 
 Points2 fromCloud(const sensor_msgs::PointCloud2& cloud) {
   bool has_x = false, has_y = false;
   for (const auto& f : cloud.fields) {
-    has_x |= f.name == "x" && f.datatype == sensor_msgs::PointField::FLOAT32;
-    has_y |= f.name == "y" && f.datatype == sensor_msgs::PointField::FLOAT32;
+    // A field must lie inside each point: the iterators read it at its offset from every point_step.
+    const bool inside = static_cast<uint64_t>(f.offset) + sizeof(float) <= cloud.point_step;
+    has_x |= f.name == "x" && f.datatype == sensor_msgs::PointField::FLOAT32 && inside;
+    has_y |= f.name == "y" && f.datatype == sensor_msgs::PointField::FLOAT32 && inside;
   }
-  if (!has_x || !has_y) throw InputError("point cloud has no float32 x and y fields");
+  if (!has_x || !has_y) throw InputError("point cloud has no float32 x and y fields inside its point_step");
+  // The iterators walk the data in steps of point_step up to its end: it must hold exactly width x height points.
+  const uint64_t points = static_cast<uint64_t>(cloud.width) * cloud.height;
+  if (points * cloud.point_step != cloud.data.size())
+    throw InputError("point cloud of " + std::to_string(cloud.width) + "x" + std::to_string(cloud.height) +
+                     " points of " + std::to_string(cloud.point_step) + " bytes has " +
+                     std::to_string(cloud.data.size()) + " bytes of data");
   Points2 out;
-  out.reserve(static_cast<size_t>(cloud.width) * cloud.height);
+  if (points == 0) return out;  // an iterator over no data would bind a reference to its null begin
+  out.reserve(static_cast<size_t>(points));
   sensor_msgs::PointCloud2ConstIterator<float> x(cloud, "x"), y(cloud, "y");
   for (; x != x.end(); ++x, ++y)
     if (std::isfinite(*x) && std::isfinite(*y)) out.emplace_back(*x, *y);

@@ -7,11 +7,7 @@
 namespace depth_polygon_nav {
 
 HeadTfRos::HeadTfRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
-    : nh_(nh),
-      pnh_(pnh),
-      name_(name),
-      diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)),
-      time_jumps_(nh, diagnostics_, name) {
+    : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)) {
   diagnostics_.setState([this](diagnostic_updater::DiagnosticStatusWrapper& status) {
     std::lock_guard<std::mutex> lock(mutex_);
     status.add("joint states of other joints", other_joints_);

@@ -29,11 +29,7 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
-    : nh_(nh),
-      pnh_(pnh),
-      name_(name),
-      diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)),
-      time_jumps_(nh, diagnostics_, name) {
+    : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)) {
   time_jumps_.onJump([this] {
     tf_buffer_.clear();
     std::lock_guard<std::mutex> lock(mutex_);

@@ -57,11 +57,7 @@ void seedFromNamespace(const ros::NodeHandle& pnh, const std::string& ns, const 
 }  // namespace
 
 PolygonizerRos::PolygonizerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
-    : nh_(nh),
-      pnh_(pnh),
-      name_(name),
-      diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)),
-      time_jumps_(nh, diagnostics_, name) {
+    : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)) {
   time_jumps_.onJump([this] {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_.reset();

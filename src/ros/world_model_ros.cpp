@@ -11,11 +11,7 @@
 namespace depth_polygon_nav {
 
 WorldModelRos::WorldModelRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
-    : nh_(nh),
-      pnh_(pnh),
-      name_(name),
-      diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)),
-      time_jumps_(nh, diagnostics_, name) {
+    : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)) {
   time_jumps_.onJump([this] {
     std::lock_guard<std::mutex> lock(mutex_);
     tf_buffer_.clear();

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "depth_polygon_nav/common/errors.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
 #include "depth_polygon_nav/ros/polygon_markers.hpp"
 #include "depth_polygon_nav/ros/robot_position.hpp"
@@ -72,6 +73,31 @@ TEST(CloudConversions, PointsRoundTripAndAnEmptyWorldIsAnEmptyCloud) {
   EXPECT_EQ(empty.fields.size(), cloud.fields.size());
   EXPECT_TRUE(empty.data.empty());
   EXPECT_TRUE(ros_conv::fromCloud(empty).empty());
+}
+
+TEST(CloudConversions, ACloudWhoseDataDoesNotMatchItsShapeIsRefusedBeforeAnythingIsRead) {
+  std_msgs::Header h;
+  const sensor_msgs::PointCloud2 good = ros_conv::toCloud(Points2{Point2(1, 2), Point2(3, 4)}, h);
+  auto refused = [](const sensor_msgs::PointCloud2& c, const std::string& what) {
+    EXPECT_THROW(ros_conv::fromCloud(c), InputError) << what;
+  };
+  sensor_msgs::PointCloud2 c = good;
+  c.data.resize(c.data.size() - 1);  // not a whole number of points: the iterators would step past the end
+  refused(c, "short data");
+  c = good;
+  c.width = 100000;
+  c.height = 100000;  // 10^10 points claimed, 24 bytes sent
+  refused(c, "huge width x height");
+  c = good;
+  c.point_step = 0;  // the iterators would never advance
+  refused(c, "point_step 0");
+  c = good;
+  c.fields[1].offset = c.point_step;  // y beyond each point
+  refused(c, "field outside the point");
+  c = good;
+  c.width = 0;
+  c.data.clear();
+  EXPECT_TRUE(ros_conv::fromCloud(c).empty());
 }
 
 TEST(StrategyNamespace, ClassNamesInSnakeCase) {

@@ -136,7 +136,7 @@ class AvoidanceRos {
   bool moving_ = false;  ///< the last published command was not zero: one zero follows when it is
 
   StageDiagnostics diagnostics_;
-  TimeJumpWatch time_jumps_;
+  TimeJumpWatch time_jumps_{nh_, diagnostics_, name_};
   ros::Publisher cmd_pub_, state_pub_, goal_pub_, action_goal_pub_;
   ros::Subscriber path_sub_, status_sub_, points_sub_, scan_sub_, virtual_scan_sub_, simple_goal_sub_;
   ros::Timer timer_;

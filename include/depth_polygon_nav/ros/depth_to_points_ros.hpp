@@ -64,7 +64,7 @@ class DepthToPointsRos {
   DepthProjectionParams params_;
   StageDiagnostics diagnostics_;
   tf2_ros::Buffer tf_buffer_{ros::Duration(30.0)};
-  TimeJumpWatch time_jumps_;  // after what its reset clears
+  TimeJumpWatch time_jumps_{nh_, diagnostics_, name_};  // after what its reset clears
   std::unique_ptr<ros_conv::TfWakeListener> tf_listener_;
   std::unique_ptr<image_transport::ImageTransport> it_;
   image_transport::CameraSubscriber camera_sub_;

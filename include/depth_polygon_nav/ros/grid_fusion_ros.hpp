@@ -74,7 +74,7 @@ class GridFusionRos {
   VirtualScanParams virtual_params_;
   StageDiagnostics diagnostics_;
   tf2_ros::Buffer tf_buffer_{ros::Duration(30.0)};
-  TimeJumpWatch time_jumps_;  // after what its reset clears
+  TimeJumpWatch time_jumps_{nh_, diagnostics_, name_};  // after what its reset clears
   std::unique_ptr<ros_conv::TfWakeListener> tf_listener_;
   ros::Subscriber scan_sub_;
   message_filters::Subscriber<sensor_msgs::PointCloud2> points_sub_;

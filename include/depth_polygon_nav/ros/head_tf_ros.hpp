@@ -49,7 +49,7 @@ class HeadTfRos {
   ros_conv::PanTilt joints_;
   uint64_t other_joints_ = 0;     ///< joint states of another mechanism on the same topic
   StageDiagnostics diagnostics_;  // after what its state callback reads: its timer stops first
-  TimeJumpWatch time_jumps_;
+  TimeJumpWatch time_jumps_{nh_, diagnostics_, name_};
   std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_broadcaster_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;
   ros::Subscriber joints_sub_;

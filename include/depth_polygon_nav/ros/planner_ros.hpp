@@ -118,7 +118,7 @@ class PlannerRos {
 
   // After what its state callback reads, so its timer stops before those are destroyed.
   StageDiagnostics diagnostics_;
-  TimeJumpWatch time_jumps_;
+  TimeJumpWatch time_jumps_{nh_, diagnostics_, name_};
   std::unique_ptr<LiveParameters<PlannerConfig>> live_;  // last: its callback uses everything above
 };
 

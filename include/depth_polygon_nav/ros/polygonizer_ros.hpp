@@ -67,7 +67,7 @@ class PolygonizerRos {
   PolygonizerResult last_;
 
   StageDiagnostics diagnostics_;
-  TimeJumpWatch time_jumps_;
+  TimeJumpWatch time_jumps_{nh_, diagnostics_, name_};
   ros::Subscriber cloud_sub_;
   ros::Publisher polygons_pub_, markers_pub_;
   ros::Timer timer_;

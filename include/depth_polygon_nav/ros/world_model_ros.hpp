@@ -108,7 +108,7 @@ class WorldModelRos {
 
   StageDiagnostics diagnostics_;
   tf2_ros::Buffer tf_buffer_{ros::Duration(30.0)};
-  TimeJumpWatch time_jumps_;  // after what its reset clears
+  TimeJumpWatch time_jumps_{nh_, diagnostics_, name_};  // after what its reset clears
   std::unique_ptr<ros_conv::TfWakeListener> tf_listener_;
   std::unique_ptr<RobotPosition> robot_;
   std::unique_ptr<ros_conv::TfWaitQueue<Frame>> pending_;  ///< frames waiting for the robot pose
