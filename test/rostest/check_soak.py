@@ -26,7 +26,7 @@ import rostest
 from catkin.find_in_workspaces import find_in_workspaces
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from live_parameter_checks import DiagnosticsWatch, node_pid, rss_kb, scaled, subscriptions, wait_for  # noqa: E402
+from live_parameter_checks import node_pid, rss_kb, scaled, subscriptions, wait_for  # noqa: E402
 
 MANAGER = "/dpn_manager"
 INPUTS = {"/camera/depth/image_raw", "/tf", "/obstacle_points", "/world_points"}
@@ -64,7 +64,6 @@ class Soak(unittest.TestCase):
         rospy.Subscriber("/camera/depth/camera_info", rospy.AnyMsg, lambda m: cls.record(cls.frames, m, None))
         rospy.Subscriber("/obstacle_points", rospy.AnyMsg, lambda m: cls.record(cls.points, m, MANAGER))
         rospy.Subscriber("/polygons", rospy.AnyMsg, lambda m: cls.record(cls.polygons, m, MANAGER))
-        cls.diagnostics = DiagnosticsWatch()
         cls.player = None
 
     @classmethod
@@ -136,11 +135,6 @@ class Soak(unittest.TestCase):
             chosen = rate
         return chosen, lines
 
-    def stage_counts(self, name):
-        v = self.diagnostics.values(name)
-        return f"{name} received {v.get('received', '?')} processed {v.get('processed', '?')} " \
-               f"dropped for tf {v.get('dropped for tf', '?')}"
-
     def test_soak(self):
         # Simulated time stands at 0 until the bag plays (no nodelet reports yet): wait for the subscriptions.
         self.assertTrue(wait_for(lambda: INPUTS <= subscriptions(MANAGER), 60), "the pipeline did not subscribe")
@@ -181,8 +175,6 @@ class Soak(unittest.TestCase):
         print(f"soak: latency frame -> obstacle_points p50 {percentile(points_ms, 50):.1f} ms, "
               f"p95 {percentile(points_ms, 95):.1f} ms; frame -> polygons p50 {percentile(polygons_ms, 50):.1f} ms, "
               f"p95 {percentile(polygons_ms, 95):.1f} ms ({len(polygons_ms)} polygon sets)", flush=True)
-        print(f"soak: {self.stage_counts('/depth_to_points')}; {self.stage_counts('/world_model')}", flush=True)
-
         def median_rss(middle):
             """MB, the median of the readings within window / 2 of `middle`, kept inside the measurement."""
             middle = min(max(middle, measure_from + window / 2), end - window / 2)
