@@ -55,13 +55,11 @@ PointGrid::PointGrid(const Points2& input) {
       std::sort(points_.begin() + from, points_.begin() + to,
                 [](const Point2& a, const Point2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
     for (uint32_t s = from; s < to; ++s) {
-      const Point2 p = points_[s];
+      const double x = points_[s].x(), y = points_[s].y();
       bool seen = false;
-      if (to - from > kCompareAll)
-        seen = s > from && p == points_[kept - 1];
-      else
-        for (uint32_t t = start_[c]; t < kept && !seen; ++t) seen = points_[t] == p;
-      if (!seen) points_[kept++] = p;
+      for (uint32_t t = to - from > kCompareAll && kept > start_[c] ? kept - 1 : start_[c]; t < kept && !seen; ++t)
+        seen = points_[t].x() == x && points_[t].y() == y;
+      if (!seen) points_[kept++] = Point2(x, y);
     }
     from = to;
   }
@@ -97,22 +95,36 @@ std::vector<Kernel::Point_2> PointGrid::hullCandidates() const {
   // The paths: the columns' extremes on either side of the point's column, and the rows' above and below.
   const Point2 lo = layout_.cellCorner(0);
   const double extent = layout_.cellSize() * static_cast<double>(std::max(columns, rows));
-  const double margin = 1e-9 * extent * (extent + lo.cwiseAbs().maxCoeff());  // cross() differences first
-  auto enclosed = [&](const Point2& p, uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
-    if (a == kNone || c == kNone) return false;  // b and d are set with them
-    const uint32_t path[4] = {a, b, c, d};
-    for (int k = 0; k < 4; ++k)
-      if (!(cross(points_[path[k]], points_[path[(k + 1) % 4]], p) > margin)) return false;
-    return true;
+  const double margin = 1e-9 * extent * (extent + lo.cwiseAbs().maxCoeff());
+  struct Path {
+    double nx[4], ny[4], c[4];  // inside: nx x + ny y > c for each edge
+    bool set = false;
   };
-  for (size_t cell = 0; cell < layout_.cells(); ++cell) {
-    const size_t c = cell % columns, r = cell / columns;
-    for (uint32_t s = begin(cell); s < end(cell); ++s) {
-      const Point2& p = points_[s];
-      if (c > 0 && c + 1 < columns && enclosed(p, bottom[c - 1], bottom[c + 1], top[c + 1], top[c - 1])) continue;
-      if (r > 0 && r + 1 < rows && enclosed(p, left[r - 1], right[r - 1], right[r + 1], left[r + 1])) continue;
-      out.emplace_back(p.x(), p.y());
+  auto path = [&](uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
+    Path out;
+    if (a == kNone || c == kNone) return out;  // b and d are set with them
+    const uint32_t v[4] = {a, b, c, d};
+    for (int k = 0; k < 4; ++k) {
+      const Point2 &p = points_[v[k]], &q = points_[v[(k + 1) % 4]];
+      out.nx[k] = p.y() - q.y();  // left normal of p -> q: cross(p, q, x) = n . (x - p)
+      out.ny[k] = q.x() - p.x();
+      out.c[k] = out.nx[k] * p.x() + out.ny[k] * p.y() + margin;
     }
+    out.set = true;
+    return out;
+  };
+  auto encloses = [](const Path& path, const Point2& p) {
+    bool in = path.set;
+    for (int k = 0; k < 4; ++k) in = in && path.nx[k] * p.x() + path.ny[k] * p.y() > path.c[k];
+    return in;
+  };
+  std::vector<Path> by_column(columns), by_row(rows);
+  for (size_t c = 1; c + 1 < columns; ++c) by_column[c] = path(bottom[c - 1], bottom[c + 1], top[c + 1], top[c - 1]);
+  for (size_t r = 1; r + 1 < rows; ++r) by_row[r] = path(left[r - 1], right[r - 1], right[r + 1], left[r + 1]);
+  for (size_t cell = 0; cell < layout_.cells(); ++cell) {
+    const Path &column = by_column[cell % columns], &row = by_row[cell / columns];
+    for (uint32_t s = begin(cell); s < end(cell); ++s)
+      if (!encloses(column, points_[s]) && !encloses(row, points_[s])) out.emplace_back(points_[s].x(), points_[s].y());
   }
   return out;
 }
