@@ -4,7 +4,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <string>
 #include <chrono>
 #include <stdexcept>
@@ -67,13 +66,31 @@ std::vector<Points2> Polygonizer::tiles(Points2 cluster) const {
   }
   // Square tiles anchored at the box corner; neighbouring tiles' hulls meet within one point spacing,
   // so the pieces still block what the whole cluster blocked, without closing off the space it encloses.
-  std::map<std::pair<long, long>, Points2> by_tile;
-  for (const auto& p : cluster) {
-    const Point2 rel = (p - box.min()) / max_extent_;
-    by_tile[{static_cast<long>(std::floor(rel.x())), static_cast<long>(std::floor(rel.y()))}].push_back(p);
+  // Tiles in order of (column, row); the points of a tile in their order in the cluster.
+  const Eigen::Array2d span = (box.sizes() / max_extent_).array().floor() + 1.0;
+  auto tileOf = [&](const Point2& p) {
+    const Eigen::Array2d rel = ((p - box.min()) / max_extent_).array().floor();
+    return std::make_pair(std::min(rel.x(), span.x() - 1.0), std::min(rel.y(), span.y() - 1.0));
+  };
+  if (span.x() * span.y() <= static_cast<double>(cluster.size()) + 16.0) {
+    const auto rows = static_cast<size_t>(span.y());
+    std::vector<Points2> by_tile(static_cast<size_t>(span.x() * span.y()));
+    for (const auto& p : cluster) {
+      const auto [c, r] = tileOf(p);
+      by_tile[static_cast<size_t>(c) * rows + static_cast<size_t>(r)].push_back(p);
+    }
+    for (auto& pts : by_tile)
+      if (!pts.empty()) out.push_back(std::move(pts));
+    return out;
   }
-  out.reserve(by_tile.size());
-  for (auto& [key, pts] : by_tile) out.push_back(std::move(pts));
+  // More tiles than points (a tiny extent): grouped by sorting instead of one bucket per tile.
+  std::vector<std::pair<std::pair<double, double>, size_t>> keyed(cluster.size());
+  for (size_t k = 0; k < cluster.size(); ++k) keyed[k] = {tileOf(cluster[k]), k};
+  std::sort(keyed.begin(), keyed.end());
+  for (size_t k = 0; k < keyed.size(); ++k) {
+    if (k == 0 || keyed[k].first != keyed[k - 1].first) out.emplace_back();
+    out.back().push_back(cluster[keyed[k].second]);
+  }
   return out;
 }
 

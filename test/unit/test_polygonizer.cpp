@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <memory>
+#include <random>
 #include <Eigen/Geometry>
 
 #include "depth_polygon_nav/clustering/dbscan.hpp"
@@ -199,4 +200,31 @@ TEST(Polygonizer, TilingKeepsTheRoomInsideTheWallsFree) {
   }
   EXPECT_EQ(outside, 0u);
   EXPECT_THROW(Polygonizer(make<DbscanClustering>(), make<ConvexHull>(), SmoothingParams(), 3, -1.0), ParameterError);
+}
+
+TEST(Polygonizer, TilesAreSquaresOfMaxExtentInColumnThenRowOrder) {
+  // One cluster (eps larger than the spread) hulled per tile, against grouping by the tile's (column, row).
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Points2 pts;
+  for (int k = 0; k < 400; ++k) pts.emplace_back(3.0 * u(rng), 2.0 * u(rng));
+  SmoothingParams none;
+  none.min_vertex_distance = none.collinear_tolerance = 0.0;
+  // 0.7 m: a few tiles, one bucket each; 0.01 m: more tiles than points, grouped by sorting.
+  for (double extent : {0.7, 0.01}) {
+    SCOPED_TRACE(extent);
+    const Polygonizer tiled(make<DbscanClustering>(MapParameterSource(Settings{{"eps", "10"}, {"min_points", "0"}})),
+                            make<ConvexHull>(), none, 3, extent);
+    const PolygonizerResult r = tiled.run(pts);
+    Eigen::AlignedBox2d box;
+    for (const auto& p : pts) box.extend(p);
+    std::map<std::pair<long, long>, Points2> by_tile;
+    for (const auto& p : pts) {
+      const Point2 rel = (p - box.min()) / extent;
+      by_tile[{static_cast<long>(std::floor(rel.x())), static_cast<long>(std::floor(rel.y()))}].push_back(p);
+    }
+    ASSERT_EQ(r.polygons.size(), by_tile.size());
+    size_t i = 0;
+    for (const auto& [key, tile] : by_tile) EXPECT_EQ(r.polygons[i++].vertices, convexHull(tile));
+  }
 }
