@@ -7,6 +7,7 @@
 //   HullKinect24k__ours                the hull stage alone on the DBSCAN clusters of the 24k input; next to it
 //   HullKinect24k__pcl_concave_hull    pcl::ConcaveHull (qhull Delaunay, alpha = max_edge / 2) on the same clusters
 //   HullKinect24k__cgal_alpha_shape    CGAL's alpha shape with the same radius (our AlphaShape plugin)
+//   SmoothKinect24k__ours              the smoothing stage alone (default settings) on those concave hulls
 // Input "synthetic": the furnished room of sim/synthetic_scene.hpp (24k points, 1 cm noise).
 //   Polygonize24k{Convex,Concave,Alpha}__ours   the pipeline with each hull
 #include <benchmark/benchmark.h>
@@ -118,6 +119,16 @@ void HullKinect24k__cgal_alpha_shape(benchmark::State& s) {
   runHulls(s, [](const Points2& c) { return alphaShapeHull(c, kMaxEdge / 2).size(); });
 }
 
+void SmoothKinect24k__ours(benchmark::State& s) {
+  static const std::vector<Points2> hulls = [] {
+    std::vector<Points2> out;
+    for (const auto& c : kinectClusters()) out.push_back(concaveHull(c, kMaxEdge));
+    return out;
+  }();
+  size_t k = 0;
+  runHulls(s, [&](const Points2&) { return smoothPolygon(hulls[k++ % hulls.size()], SmoothingParams{}).size(); });
+}
+
 // As a PCL user would hull a cluster already in PCL form: the cloud conversion is outside the timing.
 void HullKinect24k__pcl_concave_hull(benchmark::State& s) {
   std::vector<pcl::PointCloud<pcl::PointXYZ>::Ptr> clouds;
@@ -150,10 +161,11 @@ void Polygonize24kAlpha__ours(benchmark::State& s) { polygonizeSynthetic<AlphaSh
 
 BENCHMARK(PolygonizeKinect24k__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(PolygonizeKinect24kTiled__ours)->Unit(benchmark::kMillisecond);
-BENCHMARK(PolygonizeKinectRooms__ours)->Arg(24000)->Arg(48000)->Arg(96000)->Unit(benchmark::kMillisecond);
+BENCHMARK(PolygonizeKinectRooms__ours)->Arg(24000)->Arg(48000)->Arg(96000)->Arg(120000)->Unit(benchmark::kMillisecond);
 BENCHMARK(HullKinect24k__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(HullKinect24k__pcl_concave_hull)->Unit(benchmark::kMillisecond);
 BENCHMARK(HullKinect24k__cgal_alpha_shape)->Unit(benchmark::kMillisecond);
+BENCHMARK(SmoothKinect24k__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(Polygonize24kConvex__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(Polygonize24kConcave__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(Polygonize24kAlpha__ours)->Unit(benchmark::kMillisecond);
