@@ -8,6 +8,10 @@
 //   HullKinect24k__pcl_concave_hull    pcl::ConcaveHull (qhull Delaunay, alpha = max_edge / 2) on the same clusters
 //   HullKinect24k__cgal_alpha_shape    CGAL's alpha shape with the same radius (our AlphaShape plugin)
 //   SmoothKinect24k__ours              the smoothing stage alone (default settings) on those concave hulls
+// Input "long wall": one straight wall N / 300 m long as the world model holds it after driving along it (range
+// noise of the Kinect at 2-3.5 m, one point per 1 cm cell): a single outline of thousands of vertices.
+//   PolygonizeLongWall__ours/N         the pipeline; its slope shows how the hull and smoothing grow with outline
+//   length
 // Input "synthetic": the furnished room of sim/synthetic_scene.hpp (24k points, 1 cm noise).
 //   Polygonize24k{Convex,Concave,Alpha}__ours   the pipeline with each hull
 #include <benchmark/benchmark.h>
@@ -18,6 +22,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <random>
 
 #include "depth_polygon_nav/clustering/dbscan.hpp"
 #include "depth_polygon_nav/hull/alpha_shape.hpp"
@@ -25,6 +30,7 @@
 #include "depth_polygon_nav/hull/convex_hull.hpp"
 #include "depth_polygon_nav/polygon/polygonizer.hpp"
 #include "depth_polygon_nav/sim/synthetic_scene.hpp"
+#include "depth_polygon_nav/world/world_model.hpp"
 #include "kinect_world.hpp"
 
 using namespace depth_polygon_nav;
@@ -41,6 +47,31 @@ const Points2& syntheticPoints() {
     return makeSyntheticScene(p).points;
   }();
   return points;
+}
+
+const Points2& longWall(size_t n) {
+  static std::map<size_t, Points2> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  const double length = static_cast<double>(n) / 300.0;
+  std::mt19937 rng(static_cast<unsigned>(n));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  WorldModelParams p;
+  p.mode = WorldUpdateMode::kAWR;
+  p.window_radius = 0.0;
+  WorldModel world(p);
+  while (world.size() < n) {
+    Points2 batch;
+    for (int k = 0; k < 1000; ++k) {
+      const double range = 2.0 + 1.5 * u(rng);  // the Kinect's disparity noise: about 1.5 mm r^2
+      batch.emplace_back(length * u(rng), 0.0015 * range * range * unit(rng));
+    }
+    world.update(batch, ViewFootprint{}, Point2::Zero());
+  }
+  Points2 pts = world.points();
+  pts.resize(n);
+  return cache.emplace(n, std::move(pts)).first->second;
 }
 
 template <class T>
@@ -79,6 +110,10 @@ void PolygonizeKinect24k__ours(benchmark::State& s) { runPipeline(s, kinectPoint
 void PolygonizeKinect24kTiled__ours(benchmark::State& s) { runPipeline(s, kinectPoints(1), concavePipeline(1.5)); }
 void PolygonizeKinectRooms__ours(benchmark::State& s) {
   runPipeline(s, kinectPoints(static_cast<int>(s.range(0) / 24000)), concavePipeline(0.0));
+}
+
+void PolygonizeLongWall__ours(benchmark::State& s) {
+  runPipeline(s, longWall(static_cast<size_t>(s.range(0))), concavePipeline(0.0));
 }
 
 // The clusters of the 24k Kinect input with at least 3 points, as the pipeline hulls them.
@@ -162,6 +197,7 @@ void Polygonize24kAlpha__ours(benchmark::State& s) { polygonizeSynthetic<AlphaSh
 BENCHMARK(PolygonizeKinect24k__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(PolygonizeKinect24kTiled__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(PolygonizeKinectRooms__ours)->Arg(24000)->Arg(48000)->Arg(96000)->Arg(120000)->Unit(benchmark::kMillisecond);
+BENCHMARK(PolygonizeLongWall__ours)->Arg(3000)->Arg(6000)->Arg(12000)->Arg(24000)->Unit(benchmark::kMillisecond);
 BENCHMARK(HullKinect24k__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(HullKinect24k__pcl_concave_hull)->Unit(benchmark::kMillisecond);
 BENCHMARK(HullKinect24k__cgal_alpha_shape)->Unit(benchmark::kMillisecond);
