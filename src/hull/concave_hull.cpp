@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <cmath>
-#include <string>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "depth_polygon_nav/hull/concave_hull.hpp"
@@ -12,8 +12,9 @@ namespace depth_polygon_nav {
 
 namespace {
 
-// Monotone stand-in for the clockwise angle of (dot, cw) in [0, pi]: cheaper than atan2, same order.
-double pseudoAngle(double dot, double cw, double length) { return cw >= 0.0 ? 1.0 - dot / length : 3.0; }
+// Monotone stand-in for the clockwise angle in [0, pi] of a point right of the edge (1 - cos): cheaper than
+// atan2, same order.
+double pseudoAngle(double dot, double length) { return 1.0 - dot / length; }
 
 // Rounding of pseudoAngle stays far below this (its terms are bounded by 1).
 constexpr double kAngleSlack = 1e-12;
@@ -79,7 +80,7 @@ class Carver {
       if (d2 >= len2) return;
       const double dot = ab.dot(ac);
       if (cos_floor > 0.0 && (dot <= 0.0 || dot * dot < cos_floor * cos_floor * (len2 * d2))) return;
-      const double angle = pseudoAngle(dot, cw, std::sqrt(len2 * d2));
+      const double angle = pseudoAngle(dot, std::sqrt(len2 * d2));
       if (angle < best_angle || (angle == best_angle && (d2 < best_d2 || (d2 == best_d2 && k < best)))) {
         best = k;
         best_angle = angle;

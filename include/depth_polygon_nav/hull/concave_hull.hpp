@@ -14,6 +14,10 @@ namespace depth_polygon_nav {
 /// method): a cluster that encloses free space, such as all four walls of a room seen as one cluster, keeps that space
 /// inside, because no point across the opening is nearer than the edge is long; AlphaShape with an explicit
 /// alpha_radius gives such a cluster its thin outline instead.
+/// Cost: the points sit on a uniform grid (hull/point_grid.hpp); a step scans only the cells of a thin wedge
+/// along the edge, widened until it provably holds the best point, and tests the two new edges against the ring
+/// edges in the cells they cross (polygon/indexed_ring.hpp), so it grows with the edge's length, not with the
+/// cluster. The result is that of scanning every point and every ring edge at each step.
 Points2 concaveHull(const Points2& points, double max_edge);
 
 /// Plugin depth_polygon_nav/ConcaveHull. Parameter: max_edge [m] (default 0.1).

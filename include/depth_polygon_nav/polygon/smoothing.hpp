@@ -22,7 +22,8 @@ struct SmoothingParams {
 };
 
 /// Smooths one polygon (any orientation; the orientation is kept). The result is simple when the input is
-/// simple: a removal that would make two edges cross is skipped. A polygon is never reduced below 3 vertices;
+/// simple: a removal that would make two edges cross is skipped (tested against the edges near the new one,
+/// polygon/indexed_ring.hpp, with the decision of testing all). A polygon is never reduced below 3 vertices;
 /// inputs with fewer than 3 vertices are returned unchanged. Removing vertices may leave some of the
 /// cluster's points slightly outside (by at most the tolerances for the first two passes).
 Points2 smoothPolygon(const Points2& vertices, const SmoothingParams& params);
