@@ -26,6 +26,19 @@ CleanPolygon cleanPolygon(const Polygon& in) {
   const double area2 = n >= 3 ? signedArea2(out.vertices) : 0.0;
   out.degenerate = n < 3 || std::abs(area2) <= 1e-12 * perimeter * perimeter;
   if (!out.degenerate && area2 < 0.0) std::reverse(out.vertices.begin(), out.vertices.end());
+  if (!out.degenerate) {
+    // Left (or straight) turns only, and the edge directions go round once: no pentagram.
+    double turned = 0.0;
+    out.convex = true;
+    for (size_t i = 0; i < n && out.convex; ++i) {
+      const Point2 e0 = out.vertices[(i + 1) % n] - out.vertices[i];
+      const Point2 e1 = out.vertices[(i + 2) % n] - out.vertices[(i + 1) % n];
+      const double crs = e0.x() * e1.y() - e0.y() * e1.x();
+      out.convex = crs >= 0.0;
+      turned += std::atan2(crs, e0.dot(e1));
+    }
+    out.convex = out.convex && std::abs(turned - 2.0 * M_PI) < 1e-6;
+  }
   for (const Point2& p : out.vertices) out.box.extend(p);
   return out;
 }
@@ -127,29 +140,21 @@ void ObstacleField::updateBounds(const Points2& extra) {
 int ObstacleField::addPolygon(const Polygon& polygon) {
   CleanPolygon c = cleanPolygon(polygon);
   if (c.vertices.empty()) return -1;
-  int slot;
-  if (!free_slots_.empty()) {
-    slot = free_slots_.back();
-    free_slots_.pop_back();
-  } else {
-    slot = static_cast<int>(polygons_.size());
+  const int slot = reuseOrGrow(free_slots_, [&] {
     polygons_.emplace_back();
     raw_.emplace_back();
     slot_edges_.emplace_back();
-  }
+    return static_cast<int>(polygons_.size()) - 1;
+  });
   auto& ids = slot_edges_[slot];
   ids.clear();
   const Box2& area = edge_grid_.area();
   forEachEdge(c.vertices, [&](const Point2& a, const Point2& b) {
-    int e;
-    if (!free_edges_.empty()) {
-      e = free_edges_.back();
-      free_edges_.pop_back();
-    } else {
-      e = static_cast<int>(edges_.size());
+    const int e = reuseOrGrow(free_edges_, [&] {
       edges_.emplace_back();
       stamp_.push_back(0);
-    }
+      return static_cast<int>(edges_.size()) - 1;
+    });
     edges_[e] = Edge{a, b, slot};
     edge_grid_.insert(e, edgeBox(edges_[e]));
     if (!area.contains(a) || !area.contains(b)) ++outside_edges_;

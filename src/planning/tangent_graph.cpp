@@ -224,15 +224,11 @@ void TangentGraph::ensureCircles(int slot) {
   for (const auto& c : circles) radii.push_back(grow_ ? safeguardRadius(c, field_, r_, safety_) : r_);
   setRadii(circles, radii, poly, r_);
   for (const auto& c : circles) {
-    int id;
-    if (!free_circles_.empty()) {
-      id = free_circles_.back();
-      free_circles_.pop_back();
-    } else {
-      id = static_cast<int>(circles_.size());
+    const int id = reuseOrGrow(free_circles_, [&] {
       circles_.emplace_back();
       lists_.resize(2 * circles_.size());
-    }
+      return static_cast<int>(circles_.size()) - 1;
+    });
     circles_[id] = c;
     slot_circles_[slot].push_back(id);
   }
@@ -307,7 +303,7 @@ void TangentGraph::build(const VertexCircle& from, int self, int side, std::vect
     candidates_.push_back(slot);
     const CleanPolygon& poly = polygons[slot];
     if (pruning_ && horizon_.mayLower(0.5 * (poly.box.min + poly.box.max), 0.5 * (poly.box.max - poly.box.min).norm()))
-      horizon_.addObstacle(poly.vertices, !poly.degenerate, pointBoxDistance(from.c, poly.box));
+      horizon_.addObstacle(poly.vertices, !poly.degenerate, poly.convex, pointBoxDistance(from.c, poly.box));
   };
   if (pruning_) {
     const UniformGrid& grid = field_.polygonGrid();

@@ -22,16 +22,6 @@ UniformGrid::UniformGrid(const Box2& area, double cell) : area_(area), reach_(ar
   cells_.assign(static_cast<size_t>(nx_) * ny_, Cell{});
 }
 
-int UniformGrid::cellX(double x) const {
-  const double f = std::floor((x - area_.min.x()) / cell_);
-  return f <= 0.0 ? 0 : f >= nx_ - 1 ? nx_ - 1 : static_cast<int>(f);
-}
-
-int UniformGrid::cellY(double y) const {
-  const double f = std::floor((y - area_.min.y()) / cell_);
-  return f <= 0.0 ? 0 : f >= ny_ - 1 ? ny_ - 1 : static_cast<int>(f);
-}
-
 Box2 UniformGrid::cellReach(int i, int j) const {
   Box2 b{area_.min + cell_ * Point2(i, j), area_.min + cell_ * Point2(i + 1, j + 1)};
   if (i == 0) b.min.x() = reach_.min.x();

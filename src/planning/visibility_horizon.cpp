@@ -78,7 +78,7 @@ void VisibilityHorizon::cover(double lo, double hi, double distance) {
   }
 }
 
-void VisibilityHorizon::addObstacle(const Points2& vertices, bool solid, double near) {
+void VisibilityHorizon::addObstacle(const Points2& vertices, bool solid, bool convex, double near) {
   const size_t n = vertices.size();
   vertices_.resize(n);
   if (n == 0) return;
@@ -87,6 +87,32 @@ void VisibilityHorizon::addObstacle(const Points2& vertices, bool solid, double 
   // any edge.
   const bool cull = solid && n >= 3 && near > 4.0 * keep_out_;
   for (size_t k = 0; k < n; ++k) vertices_[k].d = vertices[k] - c_;
+  if (cull && convex) {
+    // The chord between the vertices seen at the extreme directions lies inside the polygon and covers its
+    // whole silhouette: an obstacle point as good as its edges, for two vertices' work.
+    size_t lo = 0, hi = 0;
+    double p = pseudoAngle(vertices_[0].d), p_lo = p, p_hi = p, prev = p;
+    for (size_t k = 1; k < n; ++k) {
+      const double q = pseudoAngle(vertices_[k].d);
+      p += wrapPseudo(q - prev);
+      prev = q;
+      if (p < p_lo) p_lo = p, lo = k;
+      if (p > p_hi) p_hi = p, hi = k;
+    }
+    for (size_t k : {lo, hi}) {
+      Vertex& v = vertices_[k];
+      v.dist = v.d.norm();
+      v.usable = v.dist > keep_out_;
+      v.p = pseudoAngle(v.d);
+      v.lo = band_ ? turn(v, o_hi_, 1.0) : (o_ == 0.0 ? 0.0 : shifted(v.d, v.p, o_) - v.p);
+      v.hi = band_ ? turn(v, o_lo_, -1.0) : v.lo;
+    }
+    Interval iv;
+    p = vertices_[lo].p;
+    if (vertices_[lo].usable && vertices_[hi].usable && edgeInterval(static_cast<int>(lo), static_cast<int>(hi), p, iv))
+      cover(iv.lo + iv.mu, iv.hi - iv.mu, iv.far);
+    return;
+  }
   if (cull) {
     for (size_t k = 0; k < n; ++k) vertices_[k].front = false;
     for (size_t k = 0; k < n; ++k) {

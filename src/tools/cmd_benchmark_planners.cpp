@@ -45,7 +45,11 @@ struct PlannerSpec {
 };
 
 PlannerSpec specFor(const std::string& label, const std::string& resolution) {
-  if (label == "ours") return {label, "depth_polygon_nav/TangentVisibilityPlanner", {}, true};
+  // Repeats of one request would otherwise time the planner's cache: every repeat plans afresh.
+  if (label == "ours") {
+    const std::map<std::string, std::string> fresh{{"incremental", "false"}};
+    return {label, "depth_polygon_nav/TangentVisibilityPlanner", MapParameterSource(fresh), true};
+  }
   if (label == "grid_astar")
     return {label, "depth_polygon_nav/GridAStarPlanner", MapParameterSource({{"resolution", resolution}}), true};
   static const std::map<std::string, std::string> ompl{{"ompl_rrtstar", "RRTstar"},

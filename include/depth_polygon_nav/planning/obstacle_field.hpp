@@ -22,6 +22,7 @@ struct CleanPolygon {
   int id = -1;
   Points2 vertices;
   bool degenerate = false;  ///< a point, a segment or a zero-area ring: an obstacle without interior
+  bool convex = false;      ///< a ring with interior that turns left at every vertex, once around
   Box2 box;
   bool live() const { return !vertices.empty(); }
 };
@@ -111,6 +112,15 @@ class ObstacleField {
   mutable std::vector<unsigned> stamp_;
   mutable unsigned query_ = 0;
 };
+
+/// An id freed before (the last one first) or, when there is none, the one grow() makes.
+template <class Grow>
+int reuseOrGrow(std::vector<int>& free, Grow&& grow) {
+  if (free.empty()) return grow();
+  const int id = free.back();
+  free.pop_back();
+  return id;
+}
 
 /// Largest coordinate or radius a request may hold (m): far beyond any world, small enough that the obstacle
 /// grid and squared distances stay finite.

@@ -43,8 +43,8 @@ class UniformGrid {
   int nx() const { return nx_; }
   int ny() const { return ny_; }
   double cellSize() const { return cell_; }
-  int cellX(double x) const;
-  int cellY(double y) const;
+  int cellX(double x) const { return clampCell((x - area_.min.x()) / cell_, nx_); }
+  int cellY(double y) const { return clampCell((y - area_.min.y()) / cell_, ny_); }
   int index(int i, int j) const { return j * nx_ + i; }
   int cellCount() const { return nx_ * ny_; }
   /// The cells' own area, without the border cells' reach beyond it.
@@ -72,6 +72,8 @@ class UniformGrid {
   struct Cell {
     int start = 0, size = 0, cap = 0;
   };
+  /// floor(f) clamped to [0, n - 1] (NaN to 0); truncation is floor once f is known to be positive.
+  static int clampCell(double f, int n) { return !(f > 0.0) ? 0 : f >= n - 1 ? n - 1 : static_cast<int>(f); }
   void push(int c, int id);
   void compact();
 

@@ -54,9 +54,9 @@ class VisibilityHorizon {
   /// False when nothing within the circle (center, radius) can lower the horizon (it lies behind it).
   bool mayLower(const Point2& center, double radius) const;
   /// Adds the edges of an obstacle (forEachEdge of its vertices); `solid`: a counter-clockwise ring with
-  /// interior; `near`: a lower bound of its distance from c. Edges too close to c to be handled exactly are
-  /// skipped.
-  void addObstacle(const Points2& vertices, bool solid, double near);
+  /// interior, `convex`: and convex; `near`: a lower bound of its distance from c. Edges too close to c to be
+  /// handled exactly are skipped.
+  void addObstacle(const Points2& vertices, bool solid, bool convex, double near);
   /// True when a departure along `direction` (any length) that is `length` long is certainly blocked.
   bool blocked(const Point2& direction, double length) const { return length > limit(binOf(pseudoAngle(direction))); }
   /// False when no departure that ends on the circle (center, radius) can be free (a cheap superset test).
