@@ -4,6 +4,7 @@
 // tangent planner that keeps its cache from input to input answers as the fresh one (same status, same
 // length), so every input is also a change of the previous world.
 #include <cmath>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -89,7 +90,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       auto& kept = incremental[safeguard];
       if (!kept) {
         kept = std::make_unique<TangentVisibilityPlanner>();
-        kept->initialize("incremental", MapParameterSource({{"safeguard", safeguard ? "true" : "false"}}));
+        const std::map<std::string, std::string> values{{"safeguard", safeguard ? "true" : "false"}};
+        kept->initialize("incremental", MapParameterSource(values));
       }
       const PlanResult again = kept->plan(req);
       // Budgets may run out on either side; every other answer must agree.
