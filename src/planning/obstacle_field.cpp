@@ -75,8 +75,8 @@ std::string findBadInput(const Polygons& polygons, const Point2& start, const Po
   return "";
 }
 
-ObstacleField::ObstacleField(const Polygons& polygons, double max_radius, const Points2& extra)
-    : max_radius_(std::max(0.0, max_radius)) {
+ObstacleField::ObstacleField(const Polygons& polygons, double max_radius, const Points2& extra, bool followed)
+    : max_radius_(std::max(0.0, max_radius)), followed_(followed) {
   build(polygons, extra);
 }
 
@@ -97,8 +97,10 @@ void ObstacleField::build(const Polygons& polygons, const Points2& extra) {
       slot_edges_.back().push_back(static_cast<int>(edges_.size()));
       edges_.push_back({a, b, slot});
     });
-    by_hash_.emplace(hashVertices(poly.vertices), slot);
-    raw_.push_back(poly.vertices);
+    if (followed_) {
+      by_hash_.emplace(hashVertices(poly.vertices), slot);
+      raw_.push_back(poly.vertices);
+    }
     polygons_.push_back(std::move(c));
   }
   live_edges_ = built_edges_ = edges_.size();
@@ -199,6 +201,12 @@ bool ObstacleField::outgrown() const {
 
 FieldChange ObstacleField::update(const Polygons& polygons, const Points2& extra) {
   FieldChange change;
+  if (!followed_) {
+    followed_ = true;
+    build(polygons, extra);
+    change.rebuilt = true;
+    return change;
+  }
   std::vector<char> keep(polygons_.size(), 0);
   std::vector<size_t> fresh;
   for (size_t i = 0; i < polygons.size(); ++i) {

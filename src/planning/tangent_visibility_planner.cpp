@@ -17,7 +17,8 @@ struct TangentVisibilityPlanner::Cache {
   double radius = -1.0, safety = -1.0;
 
   /// Makes the cache hold the request's world; reports whether it followed a change (rather than starting).
-  bool follow(const PlanRequest& req) {
+  /// `keep`: the cache outlives this plan.
+  bool follow(const PlanRequest& req, bool keep) {
     const Points2 ends{req.start, req.goal};
     if (field && req.radius == radius && req.safety_radius == safety) {
       const FieldChange change = field->update(req.polygons, ends);
@@ -26,7 +27,7 @@ struct TangentVisibilityPlanner::Cache {
       return true;
     }
     for (auto& g : graphs) g.reset();
-    field = std::make_unique<ObstacleField>(req.polygons, req.radius, ends);
+    field = std::make_unique<ObstacleField>(req.polygons, req.radius, ends, keep);
     radius = req.radius;
     safety = req.safety_radius;
     return false;
@@ -68,7 +69,7 @@ PlanResult TangentVisibilityPlanner::plan(const PlanRequest& req) const {
 
 PlanResult TangentVisibilityPlanner::planWith(Cache& cache, const PlanRequest& req,
                                               planning::Clock::time_point t0) const {
-  const bool followed = cache.follow(req);
+  const bool followed = cache.follow(req, &cache == cache_.get());
   return planning::planOn(req, *cache.field, t0,
                           [&](const ObstacleField& field, planning::Clock::time_point t0, PlanResult& result) {
                             const bool grow = safeguard_ && req.safety_radius > req.radius + kEps;

@@ -251,7 +251,7 @@ TEST(ObstacleFieldUpdate, AnswersAsAFieldBuiltFromTheSamePolygons) {
     const double extent = std::uniform_real_distribution<double>(5.0, 20.0)(rng);
     const double r = sequence % 4 == 0 ? 0.0 : 0.25;
     PlanRequest req = spreadWorld(rng, 40, extent, r, 0.0);
-    ObstacleField field(req.polygons, r, {req.start, req.goal});
+    ObstacleField field(req.polygons, r, {req.start, req.goal}, true);
     for (int frame = 0; frame < 8; ++frame) {
       changeFrame(req, rng, extent);
       const FieldChange change = field.update(req.polygons, {req.start, req.goal});

@@ -45,11 +45,12 @@ class ObstacleField {
  public:
   /// `max_radius` is the largest robot radius the queries will use (the grid is built for it); `extra`
   /// points (start, goal) widen the bounds. Non-finite vertices must be rejected before (see findBadInput).
-  ObstacleField(const Polygons& polygons, double max_radius, const Points2& extra = {});
+  /// `followed`: update() will be called, so the input vertices are kept to recognise unchanged polygons.
+  ObstacleField(const Polygons& polygons, double max_radius, const Points2& extra = {}, bool followed = false);
 
   /// Makes the field hold `polygons` (same rules as the constructor). A polygon whose vertices equal, number
   /// for number, those of one already held keeps its slot; the others are removed and added. The grids are
-  /// built anew only when the obstacles outgrow them.
+  /// built anew only when the obstacles outgrow them (or the field was not built to be followed).
   FieldChange update(const Polygons& polygons, const Points2& extra = {});
 
   /// Polygon slots (free slots have no vertices; a field built by the constructor has none).
@@ -109,6 +110,7 @@ class ObstacleField {
   std::unordered_multimap<uint64_t, int> by_hash_;
   std::vector<int> free_slots_, free_edges_;
   size_t live_edges_ = 0, built_edges_ = 0, outside_edges_ = 0;
+  bool followed_ = false;
   mutable std::vector<unsigned> stamp_;
   mutable unsigned query_ = 0;
 };
