@@ -244,10 +244,18 @@ option(DPN_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
 option(DPN_FUZZ "Build the libFuzzer targets of test/fuzz/ (clang)" OFF)
 if(DPN_SANITIZE)
   set(DPN_SANITIZE_FLAGS "-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined")
+  # GCC's flow analysis under the sanitizers' instrumentation warns of uninitialized reads that are not there
+  # (Eigen and std::optional members); the warning stays on in the ordinary build.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    string(APPEND DPN_SANITIZE_FLAGS " -Wno-maybe-uninitialized")
+  endif()
   string(APPEND CMAKE_C_FLAGS " ${DPN_SANITIZE_FLAGS}")
   string(APPEND CMAKE_CXX_FLAGS " ${DPN_SANITIZE_FLAGS}")
+  # Debian's GCC links --as-needed except with -fsanitize: without it every library of catkin_LIBRARIES is loaded,
+  # liborocos-kdl (tf2_geometry_msgs's) among them, whose copies of Eigen's templates then stand in for OMPL's own
+  # (BIT*'s informed sampler crashed in one). --as-needed links what the ordinary build links.
   foreach(kind EXE SHARED MODULE)
-    string(APPEND CMAKE_${kind}_LINKER_FLAGS " -fsanitize=address,undefined")
+    string(APPEND CMAKE_${kind}_LINKER_FLAGS " -fsanitize=address,undefined -Wl,--as-needed")
   endforeach()
 endif()
 if(DPN_FUZZ)

@@ -3,11 +3,20 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_set>
 
 #include "depth_polygon_nav/common/errors.hpp"
 #include "depth_polygon_nav/polygon/polygon_ops.hpp"  // pointSegmentDistance
 
 namespace depth_polygon_nav {
+
+namespace {
+// s: a control step shorter than this still counts as this long when checking one more step ahead.
+constexpr double kMinStep = 0.1;
+// s: someone about to walk into the standing robot this soon is escaped by driving on (when that meets them
+// later); a conflict further ahead is waited out standing, the prediction of it is too uncertain to act on.
+constexpr double kImminent = 1.5;
+}  // namespace
 
 std::string toString(AvoidanceState s) {
   switch (s) {
@@ -38,7 +47,8 @@ void SupervisorParams::validate() const {
                                     {replan_timeout, "replan_timeout"},
                                     {stopped_speed, "stopped_speed"},
                                     {yaw_goal_tolerance, "yaw_goal_tolerance"},
-                                    {wait_time, "wait_time"}}) {
+                                    {wait_time, "wait_time"},
+                                    {prediction_time, "prediction_time"}}) {
     if (!(value >= 0.0) || !std::isfinite(value))
       throw ParameterError(std::string("avoidance supervisor: ") + name + " must be >= 0, got " +
                            std::to_string(value));
@@ -55,7 +65,8 @@ SupervisorParams SupervisorParams::from(const ParameterSource& src) {
                              {&p.replan_timeout, "replan_timeout"},
                              {&p.stopped_speed, "stopped_speed"},
                              {&p.yaw_goal_tolerance, "yaw_goal_tolerance"},
-                             {&p.wait_time, "wait_time"}})
+                             {&p.wait_time, "wait_time"},
+                             {&p.prediction_time, "prediction_time"}})
     *field = src.get(name, *field);
   p.validate();
   return p;
@@ -67,6 +78,9 @@ AvoidanceSupervisor::AvoidanceSupervisor(const SupervisorParams& params) : param
 
 void AvoidanceSupervisor::setPath(const Path& path) {
   if (path.empty()) return;  // no path found: keep the previous one (checked before it is driven)
+  // The goal's position is reached: the planner's replans of it (from where the robot stands) would restart
+  // following on every plan and keep interrupting the turn on the spot.
+  if (state_ == AvoidanceState::kTurning) return;
   if (stoppedForBlocker() && last_time_ - state_since_ < params_.wait_time) {
     held_path_ = path;  // the blocker may walk on: the old path gets wait_time to clear first
     return;
@@ -90,8 +104,46 @@ void AvoidanceSupervisor::cancel() {
   state_ = AvoidanceState::kIdle;
 }
 
-bool AvoidanceSupervisor::pathBlocked() const {
-  if (!follower_.hasPath() || obstacles_.empty()) return false;
+void AvoidanceSupervisor::setObstacles(const Points2& points, const Points2& velocities) {
+  obstacles_.clear();
+  moving_.clear();
+  const bool predict = params_.prediction_time > 0.0 && velocities.size() == points.size();
+  // A walking person gives thousands of depth points: one per cell is enough to predict where they go.
+  constexpr double kCell = 0.05;
+  std::unordered_set<int64_t> cells;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (!predict || velocities[i].isZero() || !isFinite(velocities[i])) {
+      obstacles_.push_back(points[i]);
+      continue;
+    }
+    const double cx = std::floor(points[i].x() / kCell), cy = std::floor(points[i].y() / kCell);
+    if (!(std::abs(cx) < 1e9 && std::abs(cy) < 1e9)) continue;  // not finite or absurdly far: cannot reach us
+    if (cells.insert(static_cast<int64_t>(cx) * 2000000001LL + static_cast<int64_t>(cy)).second)
+      moving_.push_back({points[i], velocities[i]});
+  }
+  for (MovingPoint& m : moving_)
+    m.turn_after = turnDistance(m.position, m.velocity, obstacles_, m.velocity.norm() * params_.prediction_time);
+}
+
+double AvoidanceSupervisor::conflictIf(double drive_time) const {
+  if (moving_.empty() || !follower_.hasPath()) return kNoConflict;
+  return firstConflict(follower_.track(), follower_.progress(), follower_.lastCommand().linear, drive_time,
+                       params_.follower, moving_, params_.robot_radius + params_.margin, params_.prediction_time);
+}
+
+bool AvoidanceSupervisor::walkerAllowsStep(double dt) const {
+  return conflictIf(std::max(dt, kMinStep)) == kNoConflict || conflictIf(params_.prediction_time) == kNoConflict;
+}
+
+bool AvoidanceSupervisor::escapes() const {
+  const double stay = conflictIf(0.0);
+  return stay < kImminent && conflictIf(params_.prediction_time) > stay;
+}
+
+bool AvoidanceSupervisor::pathBlocked() const { return pathBlockedBy(obstacles_); }
+
+bool AvoidanceSupervisor::pathBlockedBy(const Points2& obstacles) const {
+  if (!follower_.hasPath() || obstacles.empty()) return false;
   const double s0 = follower_.progress();
   const Points2 ahead = follower_.track().slice(s0, s0 + params_.check_distance);
   const double r = params_.robot_radius + params_.margin;
@@ -103,7 +155,7 @@ bool AvoidanceSupervisor::pathBlocked() const {
   }
   lo.array() -= r;
   hi.array() += r;
-  for (const auto& q : obstacles_) {
+  for (const auto& q : obstacles) {
     if (!isFinite(q) || (q.array() < lo.array()).any() || (q.array() > hi.array()).any()) continue;
     for (size_t i = 0; i + 1 < ahead.size(); ++i)  // slice() gives at least two points
       if (pointSegmentDistance(q, ahead[i], ahead[i + 1]) < r) return true;
@@ -154,6 +206,14 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
         out.command = follower_.brake(dt);
         break;
       }
+      // Someone walking: go on while a stop after the next step would still keep clear of them; else stop,
+      // unless standing still is what meets them sooner (then drive on out of their way).
+      if (!walkerAllowsStep(dt) && !escapes()) {
+        enter(AvoidanceState::kBlocked, now);
+        clear_since_ = now - params_.clear_time;  // the static points were clear: only the walker has to pass
+        out.command = follower_.brake(dt);
+        break;
+      }
       out.command = cmd;
       break;
     }
@@ -189,11 +249,15 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
         out.request_replan = true;
       }
       // A blockage that went away (a person walked past) or a new path around it: drive after clear_time.
+      // Someone walking: drive as soon as driving on keeps clear of them, or at once when they would walk into
+      // the standing robot and driving on gets it out of their way.
       if (pathBlocked()) {
         clear_since_ = -1.0;
       } else {
         if (clear_since_ < 0.0) clear_since_ = now;
-        if (now - clear_since_ >= params_.clear_time) {
+        // From a standstill only a way through counts: edging forward while they pass closes in on their lane.
+        const bool walkers_let_through = conflictIf(params_.prediction_time) == kNoConflict;
+        if ((walkers_let_through && now - clear_since_ >= params_.clear_time) || escapes()) {
           held_path_.reset();  // the old path cleared first: resume it
           enter(AvoidanceState::kFollowing, now);
           break;

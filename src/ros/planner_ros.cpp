@@ -29,7 +29,18 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
-    : nh_(nh), pnh_(pnh), name_(name), diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)) {
+    : nh_(nh),
+      pnh_(pnh),
+      name_(name),
+      diagnostics_(nh, pnh, name, pnh.param("expected_rate", 0.0)),
+      time_jumps_(nh, diagnostics_, name) {
+  time_jumps_.onJump([this] {
+    tf_buffer_.clear();
+    std::lock_guard<std::mutex> lock(mutex_);
+    waiting_since_.reset();  // the goal's wait for tf starts over at the new time
+    wait_counted_ = false;
+    wakeLocked();
+  });
   default_planner_ = pnh_.param<std::string>("planner", "depth_polygon_nav/TangentVisibilityPlanner");
   robot_frame_ = pnh_.param<std::string>("robot_frame", "base_footprint");
   tf_timeout_ = pnh_.param("tf_timeout", 0.2);
@@ -57,8 +68,10 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::strin
 }
 
 PlannerRos::~PlannerRos() {
+  tf_listener_.reset();
   polygons_sub_.shutdown();
   goal_sub_.shutdown();
+  clear_goal_sub_.shutdown();
   service_.shutdown();
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -99,7 +112,7 @@ void PlannerRos::start() {
     if (started_) return;
     started_ = true;
   }
-  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
+  tf_listener_ = std::make_unique<ros_conv::TfWakeListener>(tf_buffer_, nh_, time_jumps_, [] {});
   path_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, true);
   segments_pub_ = nh_.advertise<LineArcPath>("plan_segments", 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("planner_markers", 1, true);
@@ -107,6 +120,7 @@ void PlannerRos::start() {
   thread_ = std::thread(&PlannerRos::planningLoop, this);
   polygons_sub_ = nh_.subscribe("polygons", 1, &PlannerRos::onPolygons, this);
   goal_sub_ = nh_.subscribe("goal", 1, &PlannerRos::onGoal, this);
+  clear_goal_sub_ = nh_.subscribe("clear_goal", 1, &PlannerRos::onClearGoal, this);
   service_ = pnh_.advertiseService("plan", &PlannerRos::onPlan, this);
 }
 
@@ -117,6 +131,7 @@ void PlannerRos::wakeLocked() {
 
 void PlannerRos::onPolygons(const ObstaclePolygonArray::ConstPtr& msg) {
   diagnostics_.received();
+  if (!time_jumps_.admit(msg->header.stamp, "polygons")) return;  // sent before ROS time jumped back
   Polygons polygons;
   try {
     polygons = ros_conv::fromMsg(*msg);
@@ -142,12 +157,36 @@ void PlannerRos::onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
   }
   std::lock_guard<std::mutex> lock(mutex_);
   goal_ = *msg;
+  ++goal_seq_;
   waiting_since_.reset();  // a new goal starts its own wait for tf
   wait_counted_ = false;
   if (have_polygons_)
     wakeLocked();
   else
     ROS_INFO("%s: goal stored; planning starts when polygons arrive", name_.c_str());
+}
+
+void PlannerRos::onClearGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+  std_msgs::Header header;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // Only the goal that ended: the next one may have come in first on its own topic.
+    const auto same = [&](const geometry_msgs::PoseStamped& g) {
+      return g.header.frame_id == msg->header.frame_id && g.header.stamp == msg->header.stamp &&
+             g.pose.position.x == msg->pose.position.x && g.pose.position.y == msg->pose.position.y;
+    };
+    if (!goal_ || (!msg->header.frame_id.empty() && !same(*goal_))) return;
+    goal_.reset();
+    ++goal_seq_;
+    waiting_since_.reset();
+    wait_counted_ = false;
+    header = header_;
+  }
+  std::lock_guard<std::mutex> publish_lock(publish_mutex_);
+  const std_msgs::Header h = outHeader(header);
+  path_pub_.publish(ros_conv::toNavPath(Path{}, h, 1.0));
+  segments_pub_.publish(ros_conv::toMsg(Path{}, h, 0.0, 0.0));
+  ROS_INFO("%s: goal cleared: no more plans until the next goal", name_.c_str());
 }
 
 void PlannerRos::planningLoop() {
@@ -167,10 +206,12 @@ void PlannerRos::planningLoop() {
 bool PlannerRos::planStoredGoal() {
   Inputs in;
   geometry_msgs::PoseStamped goal;
+  uint64_t seq;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     in = Inputs{polygons_, header_, settings_};
     goal = *goal_;
+    seq = goal_seq_;
   }
   const auto t0 = std::chrono::steady_clock::now();
   bool tf_missing = false;
@@ -185,7 +226,14 @@ bool PlannerRos::planStoredGoal() {
     wait_counted_ = false;
   }
   const double ms = msSince(t0);
-  publish(r, in.header, in.settings.path_spacing);
+  {
+    std::lock_guard<std::mutex> publish_lock(publish_mutex_);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (seq != goal_seq_) return false;  // cleared or replaced meanwhile; a new goal woke the loop again
+    }
+    publish(r, in.header, in.settings.path_spacing);
+  }
   if (!tf_missing) diagnostics_.processed(ms);
   {
     std::lock_guard<std::mutex> lock(mutex_);

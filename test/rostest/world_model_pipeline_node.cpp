@@ -357,6 +357,45 @@ TEST_F(Pipeline, AMovingObstacleLeavesNoTrail) {
   EXPECT_DOUBLE_EQ(reconfigure("/world_model", "decay_time", 0.0), 0.0);
 }
 
+TEST_F(Pipeline, WhatWalksIsNotStoredWhatStandsIsOnceTheTrackerKnows) {
+  ros::Publisher cloud = nh_.advertise<sensor_msgs::PointCloud2>("tracking/obstacle_points", 10);
+  ros::Publisher footprint = nh_.advertise<ViewFootprintStamped>("tracking/view_footprint", 10);
+  sensor_msgs::PointCloud2 latest;
+  ros::Subscriber sub = nh_.subscribe<sensor_msgs::PointCloud2>("tracking/world_points", 10,
+                                                                [&](const sensor_msgs::PointCloud2::ConstPtr& m) {
+                                                                  std::lock_guard<std::mutex> l(mutex_);
+                                                                  latest = *m;
+                                                                });
+  ASSERT_TRUE(waitFor([&] { return cloud.getNumSubscribers() > 0 && footprint.getNumSubscribers() > 0; }));
+  // 30 Hz frames whose view ends at 0.5 m: nothing at 1.5 m is ever seen free, so only not storing it keeps
+  // the walk out of the map.
+  auto frame = [&](const Points2& points) {
+    std_msgs::Header h;
+    h.stamp = ros::Time::now();
+    h.frame_id = "odom";
+    ViewFootprint f = frontView();
+    std::fill(f.far.begin(), f.far.end(), 0.5);
+    footprint.publish(ros_conv::toMsg(f, h));
+    cloud.publish(ros_conv::toCloud(points, h));
+    ros::WallDuration(1.0 / 30).sleep();
+  };
+  // A person-sized box walks across at 0.9 m/s for 1.2 s, then stands for a second.
+  Box walker{1.5, -0.6};
+  for (int k = 0; k < 36; ++k) {
+    walker = Box{1.5, -0.6 + 0.03 * k};
+    frame(walker.points());
+  }
+  for (int k = 0; k < 30; ++k) frame(walker.points());
+  ASSERT_TRUE(waitFor([&] { return countIn(ros_conv::fromCloud(latest), walker) == walker.points().size(); }))
+      << "the standing box was not stored";
+  waitFor([] { return false; }, 0.3);  // the last frames are in
+  // Where it stands is stored, once the tracker knew it stands (0.5 s); nothing of the walk, not even its
+  // first frames, before its speed was known.
+  const Points2 w = ros_conv::fromCloud(latest);
+  EXPECT_EQ(countIn(w, walker), walker.points().size());
+  EXPECT_EQ(w.size(), walker.points().size()) << "the walk left " << w.size() - countIn(w, walker) << " points";
+}
+
 TEST_F(Pipeline, BadInputKeepsTheWorldAndTheNodeRunning) {
   std_srvs::Trigger clear;
   ASSERT_TRUE(ros::service::call("/world_model/clear", clear));

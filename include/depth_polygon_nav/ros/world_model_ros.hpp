@@ -11,12 +11,17 @@
 //   services    ~clear (std_srvs/Trigger), ~save (SaveWorld), ~load (LoadWorld)
 //   parameters  ~fixed_frame, ~robot_frame, ~tf_timeout (s), ~publish_rate (Hz, 0 = on change),
 //               ~queue_size, ~expected_rate (Hz, diagnostics), ~laser_clear_margin (m, default 0.05),
-//               ~clear_with_scan (default false: a laser passes under tables and chairs the Kinect sees);
+//               ~clear_with_scan (default false: a laser passes under tables and chairs the Kinect sees),
+//               ~ignore_moving (default true: only points the ObstacleTracker knows to stand still are stored,
+//               so a person leaves no trail and the planner no detour around where they were; a new small
+//               object joins the map after the tracker's history; the Avoidance nodelet predicts walkers);
 //               live (cfg/WorldModel.cfg): ~mode (FRA/AWR), ~resolution, ~window_radius, ~max_points,
 //               ~decay_time (s a stored point in sensed free space survives unconfirmed)
 // A frame waits in a queue (not in a manager thread) until tf knows the robot at its stamp; one still unknown
 // ~tf_timeout after its stamp is integrated around the last known robot position (RobotPosition's answer).
 // Both inputs stay subscribed in either mode, so a live mode change needs no new subscriptions.
+// When ROS time jumps back (a looped bag) the tf buffer and the queues are reset and the stored points stay: the
+// model's clock (the decay times) goes on from where it was (TimeJumpWatch::steady).
 #pragma once
 
 #include <message_filters/subscriber.h>
@@ -42,6 +47,8 @@
 #include "depth_polygon_nav/ros/robot_position.hpp"
 #include "depth_polygon_nav/ros/stage_diagnostics.hpp"
 #include "depth_polygon_nav/ros/tf_wait_queue.hpp"
+#include "depth_polygon_nav/avoidance/obstacle_tracker.hpp"
+#include "depth_polygon_nav/ros/time_jump_watch.hpp"
 #include "depth_polygon_nav/world/world_model.hpp"
 
 namespace depth_polygon_nav {
@@ -92,6 +99,8 @@ class WorldModelRos {
   double tf_timeout_ = 0.05, publish_rate_ = 0.0, laser_clear_margin_ = 0.05;
   int queue_size_ = 10;
   bool clear_with_scan_ = false;
+  bool ignore_moving_ = true;
+  ObstacleTracker tracker_;  ///< which frame points walk (ignore_moving)
 
   mutable std::mutex mutex_;  // guards everything below that callbacks touch
   std::unique_ptr<WorldModel> model_;
@@ -105,6 +114,7 @@ class WorldModelRos {
 
   StageDiagnostics diagnostics_;
   tf2_ros::Buffer tf_buffer_{ros::Duration(30.0)};
+  TimeJumpWatch time_jumps_;  // after what its reset clears
   std::unique_ptr<ros_conv::TfWakeListener> tf_listener_;
   std::unique_ptr<RobotPosition> robot_;
   std::unique_ptr<ros_conv::TfWaitQueue<Frame>> pending_;  ///< frames waiting for the robot pose
