@@ -26,6 +26,19 @@ CleanPolygon cleanPolygon(const Polygon& in) {
   const double area2 = n >= 3 ? signedArea2(out.vertices) : 0.0;
   out.degenerate = n < 3 || std::abs(area2) <= 1e-12 * perimeter * perimeter;
   if (!out.degenerate && area2 < 0.0) std::reverse(out.vertices.begin(), out.vertices.end());
+  if (!out.degenerate) {
+    // Left (or straight) turns only, and the edge directions go round once: no pentagram.
+    double turned = 0.0;
+    out.convex = true;
+    for (size_t i = 0; i < n && out.convex; ++i) {
+      const Point2 e0 = out.vertices[(i + 1) % n] - out.vertices[i];
+      const Point2 e1 = out.vertices[(i + 2) % n] - out.vertices[(i + 1) % n];
+      const double crs = e0.x() * e1.y() - e0.y() * e1.x();
+      out.convex = crs >= 0.0;
+      turned += std::atan2(crs, e0.dot(e1));
+    }
+    out.convex = out.convex && std::abs(turned - 2.0 * M_PI) < 1e-6;
+  }
   for (const Point2& p : out.vertices) out.box.extend(p);
   return out;
 }
@@ -62,8 +75,8 @@ std::string findBadInput(const Polygons& polygons, const Point2& start, const Po
   return "";
 }
 
-ObstacleField::ObstacleField(const Polygons& polygons, double max_radius, const Points2& extra)
-    : max_radius_(std::max(0.0, max_radius)) {
+ObstacleField::ObstacleField(const Polygons& polygons, double max_radius, const Points2& extra, bool followed)
+    : max_radius_(std::max(0.0, max_radius)), followed_(followed) {
   build(polygons, extra);
 }
 
@@ -84,8 +97,10 @@ void ObstacleField::build(const Polygons& polygons, const Points2& extra) {
       slot_edges_.back().push_back(static_cast<int>(edges_.size()));
       edges_.push_back({a, b, slot});
     });
-    by_hash_.emplace(hashVertices(poly.vertices), slot);
-    raw_.push_back(poly.vertices);
+    if (followed_) {
+      by_hash_.emplace(hashVertices(poly.vertices), slot);
+      raw_.push_back(poly.vertices);
+    }
     polygons_.push_back(std::move(c));
   }
   live_edges_ = built_edges_ = edges_.size();
@@ -127,29 +142,21 @@ void ObstacleField::updateBounds(const Points2& extra) {
 int ObstacleField::addPolygon(const Polygon& polygon) {
   CleanPolygon c = cleanPolygon(polygon);
   if (c.vertices.empty()) return -1;
-  int slot;
-  if (!free_slots_.empty()) {
-    slot = free_slots_.back();
-    free_slots_.pop_back();
-  } else {
-    slot = static_cast<int>(polygons_.size());
+  const int slot = reuseOrGrow(free_slots_, [&] {
     polygons_.emplace_back();
     raw_.emplace_back();
     slot_edges_.emplace_back();
-  }
+    return static_cast<int>(polygons_.size()) - 1;
+  });
   auto& ids = slot_edges_[slot];
   ids.clear();
   const Box2& area = edge_grid_.area();
   forEachEdge(c.vertices, [&](const Point2& a, const Point2& b) {
-    int e;
-    if (!free_edges_.empty()) {
-      e = free_edges_.back();
-      free_edges_.pop_back();
-    } else {
-      e = static_cast<int>(edges_.size());
+    const int e = reuseOrGrow(free_edges_, [&] {
       edges_.emplace_back();
       stamp_.push_back(0);
-    }
+      return static_cast<int>(edges_.size()) - 1;
+    });
     edges_[e] = Edge{a, b, slot};
     edge_grid_.insert(e, edgeBox(edges_[e]));
     if (!area.contains(a) || !area.contains(b)) ++outside_edges_;
@@ -194,6 +201,12 @@ bool ObstacleField::outgrown() const {
 
 FieldChange ObstacleField::update(const Polygons& polygons, const Points2& extra) {
   FieldChange change;
+  if (!followed_) {
+    followed_ = true;
+    build(polygons, extra);
+    change.rebuilt = true;
+    return change;
+  }
   std::vector<char> keep(polygons_.size(), 0);
   std::vector<size_t> fresh;
   for (size_t i = 0; i < polygons.size(); ++i) {

@@ -3,8 +3,8 @@
 // Promise checked: an ok path is accepted by the independent PathChecker and its length is the path's; a
 // tangent planner that keeps its cache from input to input answers as the fresh one (same status, same
 // length), so every input is also a change of the previous world.
-#include <map>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -90,8 +90,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       auto& kept = incremental[safeguard];
       if (!kept) {
         kept = std::make_unique<TangentVisibilityPlanner>();
-        kept->initialize("incremental",
-                         MapParameterSource(std::map<std::string, std::string>{{"safeguard", safeguard ? "true" : "false"}}));
+        const std::map<std::string, std::string> values{{"safeguard", safeguard ? "true" : "false"}};
+        kept->initialize("incremental", MapParameterSource(values));
       }
       const PlanResult again = kept->plan(req);
       // Budgets may run out on either side; every other answer must agree.
