@@ -182,6 +182,8 @@ if(CATKIN_ENABLE_TESTING)
       target_compile_options(${name} PRIVATE ${DPN_WARNINGS})
       target_include_directories(${name} SYSTEM PRIVATE ${DPN_ANCHOR_INCLUDE_DIRS})
       target_link_libraries(${name} depth_polygon_nav_sim_ros benchmark::benchmark ${DPN_ANCHOR_LIBRARIES})
+      # The data they read (scenes, recorded frames): __FILE__ is relative under ccache's base_dir.
+      target_compile_definitions(${name} PRIVATE DPN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
       list(APPEND DPN_BENCH_TARGETS ${name})
     endforeach()
     if(DPN_BENCH_TARGETS)

@@ -89,11 +89,10 @@ const Frame& syntheticFrame() {
   return f;
 }
 
-/// test/data/kinect_frame next to this file: the simulated thesis room through the Kinect error model.
+/// test/data/kinect_frame of the package: the simulated thesis room through the Kinect error model.
 const Frame& kinectFrame() {
   static Frame f = [] {
-    const std::string here(__FILE__);
-    const std::string dir = here.substr(0, here.rfind('/')) + "/../test/data/kinect_frame/";
+    const std::string dir = std::string(DPN_SOURCE_DIR) + "/test/data/kinect_frame/";
     Frame f;
     f.camera = io::readCameraInfoYaml(dir + "camera_info.yaml");
     const cv::Mat depth = io::readDepthImage(dir + "depth.png");

@@ -12,9 +12,7 @@ using namespace depth_polygon_nav::sim;
 
 namespace {
 const Scene& room() {
-  // The package root is the parent of this file's directory.
-  const std::string file = __FILE__;
-  static const Scene s = io::loadScene(file.substr(0, file.rfind("/bench/")) + "/config/scenes/thesis_room.yaml");
+  static const Scene s = io::loadScene(std::string(DPN_SOURCE_DIR) + "/config/scenes/thesis_room.yaml");
   return s;
 }
 

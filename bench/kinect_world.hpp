@@ -19,8 +19,7 @@
 namespace depth_polygon_nav::bench {
 
 inline const sim::Scene& thesisRoom() {
-  const std::string file = __FILE__;
-  static const sim::Scene s = io::loadScene(file.substr(0, file.rfind("/bench/")) + "/config/scenes/thesis_room.yaml");
+  static const sim::Scene s = io::loadScene(std::string(DPN_SOURCE_DIR) + "/config/scenes/thesis_room.yaml");
   return s;
 }
 

@@ -5,6 +5,8 @@
   <arg name="scene" default="$(find depth_polygon_nav)/config/scenes/dynamic.yaml"/>
   <arg name="depth_rate" default="30.0"/>
   <arg name="tf_rate" default="100.0"/>
+  <arg name="avoidance" default="false" doc="drive the plan (scripts/measure_stop_latency.py)"/>
+  <arg name="store_moving" default="true" doc="store the people crossing in the world model"/>
   <param name="/use_sim_time" value="false"/>
   <node pkg="depth_polygon_nav" type="scene_simulator" name="scene_simulator" output="log" required="true">
     <param name="scene" value="$(arg scene)"/>
@@ -17,8 +19,9 @@
   </node>
   <include file="$(find depth_polygon_nav)/launch/pipeline.launch">
     <arg name="diagnostics" value="false"/>
+    <arg name="avoidance" value="$(arg avoidance)"/>
   </include>
   <!-- The people crossing are stored, so the world, the polygons and the plan change with every frame: the
        cost measured is a full update per frame (on a robot they are left to the avoidance loop). -->
-  <param name="world_model/ignore_moving" value="false"/>
+  <param name="world_model/ignore_moving" value="$(eval not arg('store_moving'))"/>
 </launch>

@@ -17,6 +17,10 @@ namespace depth_polygon_nav {
 
 namespace {
 
+double steadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 // The cfg names each strategy may read, and where they are seeded from.
 const std::set<std::string> kClusteringKeys{"eps", "min_points"};
 const std::set<std::string> kHullKeys{"max_edge"};
@@ -110,6 +114,7 @@ void PolygonizerRos::applyParameters(const ParameterSource& source) {
   params_ = params;
   if (timer_ && max_rate != max_rate_) timer_.setPeriod(ros::Duration(1.0 / max_rate));
   max_rate_ = max_rate;
+  budget_.setRate(max_rate);
   if (!pending_) pending_ = last_cloud_;  // the world may not change for a while: show the new settings now
   ROS_INFO("%s: %s (~%s) -> %s (~%s), at most %.1f Hz", name_.c_str(), clustering_type_.c_str(), clustering_ns_.c_str(),
            hull_type_.c_str(), hull_ns_.c_str(), max_rate);
@@ -134,13 +139,20 @@ void PolygonizerRos::onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud) {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_ = cloud;  // only the newest counts
     last_cloud_ = cloud;
-    due = (ros::WallTime::now() - last_run_).toSec() >= 1.0 / max_rate_;
+    due = budget_.take(steadySeconds());
   }
   // Within the rate a cloud is polygonized as it arrives (no wait for a timer tick); faster ones wait for the timer.
   if (due) run();
 }
 
-void PolygonizerRos::onTimer(const ros::TimerEvent&) { run(); }
+void PolygonizerRos::onTimer(const ros::TimerEvent&) {
+  bool due = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    due = pending_ && budget_.take(steadySeconds());
+  }
+  if (due) run();
+}
 
 void PolygonizerRos::run() {
   std::lock_guard<std::mutex> running(run_mutex_);  // one run at a time, so polygons go out in order
@@ -150,7 +162,6 @@ void PolygonizerRos::run() {
     std::lock_guard<std::mutex> lock(mutex_);
     cloud.swap(pending_);
     polygonizer = polygonizer_;
-    if (cloud) last_run_ = ros::WallTime::now();
   }
   if (!cloud) return;  // nothing new since the last run
   const auto t0 = std::chrono::steady_clock::now();

@@ -11,7 +11,8 @@
 //               namespaces, seeded from them), ~min_cluster_size, ~max_polygon_extent (m; larger clusters are
 //               hulled per tile of that size, 0 = never), ~min_vertex_distance, ~collinear_tolerance,
 //               ~douglas_peucker_tolerance (seeded from ~smoothing/...), ~max_rate (Hz; a run happens only
-//               when a new cloud arrived, at once when the last run is 1/max_rate ago, else at the next tick)
+//               when a new cloud arrived, at once while the average stays within max_rate (a burst of two
+//               absorbs a sensor's jitter at that very rate), else at the next tick)
 // A change re-creates the strategies with the new values; the running pipeline is swapped only when the
 // whole new one could be built, so a refused change leaves the old one working. When ROS time jumps back (a
 // looped bag) the cloud waiting for the next run is forgotten (ros/time_jump_watch.hpp).
@@ -25,6 +26,7 @@
 #include <string>
 
 #include "depth_polygon_nav/PolygonizerConfig.h"
+#include "depth_polygon_nav/common/rate_budget.hpp"
 #include "depth_polygon_nav/polygon/polygonizer.hpp"
 #include "depth_polygon_nav/ros/live_parameters.hpp"
 #include "depth_polygon_nav/ros/stage_diagnostics.hpp"
@@ -61,7 +63,7 @@ class PolygonizerRos {
   std::shared_ptr<const Polygonizer> polygonizer_;  ///< a run keeps its copy while a change swaps this one
   PolygonizerParams params_;
   double max_rate_ = kDefaultMaxRate;
-  ros::WallTime last_run_;
+  RateBudget budget_{kDefaultMaxRate};  ///< runs per second, at most max_rate_ on average
   sensor_msgs::PointCloud2::ConstPtr pending_, last_cloud_;  ///< the next to run; the newest seen
   size_t last_points_ = 0;
   PolygonizerResult last_;
