@@ -7,6 +7,7 @@
   <arg name="tf_rate" default="100.0"/>
   <arg name="avoidance" default="false" doc="drive the plan (scripts/measure_stop_latency.py)"/>
   <arg name="store_moving" default="true" doc="store the people crossing in the world model"/>
+  <arg name="fusion" default="true" doc="grid fusion and its virtual scan"/>
   <param name="/use_sim_time" value="false"/>
   <node pkg="depth_polygon_nav" type="scene_simulator" name="scene_simulator" output="log" required="true">
     <param name="scene" value="$(arg scene)"/>
@@ -20,6 +21,7 @@
   <include file="$(find depth_polygon_nav)/launch/pipeline.launch">
     <arg name="diagnostics" value="false"/>
     <arg name="avoidance" value="$(arg avoidance)"/>
+    <arg name="fusion" value="$(arg fusion)"/>
   </include>
   <!-- The people crossing are stored, so the world, the polygons and the plan change with every frame: the
        cost measured is a full update per frame (on a robot they are left to the avoidance loop). -->

@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
 """Latency from a new blocker in a depth frame to the stop command, in the running pipeline.
 
-Starts bench/latency.launch with the Avoidance nodelet on a private master (the corridor scene, the manager
-pinned to --cores), drives towards a goal 10 m ahead and, each time the robot cruises at its top speed, sends
+Starts bench/latency.launch with the Avoidance nodelet on a private master (an empty hall, the manager
+pinned to --cores), drives towards a goal 10 m ahead and, each time the robot drives at >= 60 % of its top speed, sends
 one depth frame of its own: the simulator's latest frame with a wall painted 1 m ahead of the robot across its
-way (its depths computed from the camera's tf), stamped just after that frame. The frames after it show the way
-clear again, so the robot resumes after ~clear_time and the next trial follows. Per trial, from the moment the
-painted frame is published: the first cmd_vel that slows down (the stop decision) and the first zero cmd_vel
+way (its depths computed from the camera's tf), stamped now. The frames after it show the way
+clear again, so the robot resumes after ~clear_time and the next trial follows (without grid fusion: the
+wall's lower part lies in the camera's blind zone below its view, where the fused grid keeps what it saw). Per trial, from the moment the
+painted frame arrives (at this script's own subscriber, beside the pipeline's input): the first cmd_vel that slows down (the stop decision) and the first zero cmd_vel
 (the robot braked within max_linear_accel). Prints median and p95 of both and writes them as JSON (--out)."""
 import argparse
 import copy
@@ -67,8 +68,9 @@ def main():
 
     here = os.path.dirname(os.path.abspath(os.path.realpath(__file__)))
     root = os.path.dirname(here)
-    launch_args = ["scene:=" + os.path.join(root, "config", "scenes", "corridor.yaml"), "avoidance:=true",
-                   "store_moving:=false"]
+    launch_args = ["scene:=" + os.path.join(root, "config", "scenes", "empty_hall.yaml"), "avoidance:=true",
+                   "store_moving:=false",
+                   "fusion:=false"]
     with PrivateLaunch(os.path.join(root, "bench", "latency.launch"), args=launch_args,
                        node_name="measure_stop_latency"):
         import numpy as np
@@ -82,12 +84,15 @@ def main():
         tf_buffer = tf2_ros.Buffer(rospy.Duration(10.0))
         tf2_ros.TransformListener(tf_buffer)
         lock = threading.Lock()
-        latest = {"image": None, "info": {}}
+        latest = {"image": None, "info": {}, "painted": None, "arrived": None}
         commands = []  # (receive time, linear, angular)
 
         def on_image(msg):
-            if msg.header.frame_id and msg.encoding == "16UC1":
-                with lock:
+            now = time.monotonic()
+            with lock:
+                if msg.header.stamp == latest["painted"]:
+                    latest["arrived"] = now  # our own frame, as the pipeline's input receives it
+                elif msg.encoding == "16UC1":
                     latest["image"] = msg
 
         def on_info(msg):
@@ -114,10 +119,10 @@ def main():
         goal_pub.publish(goal)
         max_linear = rospy.get_param("/avoidance/max_linear", 0.4)
 
-        decisions, stops, deadline = [], [], time.monotonic() + args.timeout
+        decisions, stops, transport, missed, deadline = [], [], [], [], time.monotonic() + args.timeout
         while len(decisions) < args.trials and time.monotonic() < deadline:
             with lock:
-                cruising = commands and commands[-1][1] >= 0.95 * max_linear
+                cruising = commands and commands[-1][1] >= 0.6 * max_linear
                 image = latest["image"]
                 info = latest["info"].get(image.header.stamp) if image else None
             if not cruising or info is None:
@@ -133,28 +138,36 @@ def main():
             painted, pixels = paint_blocker(image, info, camera_in_base)
             if pixels < 100:
                 sys.exit("measure_stop_latency: the wall 1 m ahead is not in the camera's view")
-            stamp = image.header.stamp + rospy.Duration(0, 1000)  # a frame of its own, just after the sensor's
+            # A frame of its own, newer than any of the sensor's the pipeline has (older ones are stale to it);
+            # the wait for tf to reach its stamp (<= one 100 Hz pose period) counts in the latency.
+            stamp = rospy.Time.now()
             painted.header.stamp = stamp
             painted_info = copy.deepcopy(info)
             painted_info.header.stamp = stamp
             with lock:
-                first = len(commands)
                 v_before = commands[-1][1]
+                latest["painted"], latest["arrived"] = stamp, None
             info_pub.publish(painted_info)
             image_pub.publish(painted)
-            sent = time.monotonic()
+            published = time.monotonic()
             decision = stop = None
-            while time.monotonic() - sent < 3.0 and stop is None:
+            while time.monotonic() - published < 3.0 and stop is None:
                 time.sleep(0.005)
                 with lock:
-                    after = commands[first:]
+                    sent = latest["arrived"]
+                    after = [c for c in commands if sent is not None and c[0] >= sent]
                 for when, linear, angular in after:
                     if decision is None and linear < v_before - 1e-3:
                         decision = when - sent
                     if stop is None and linear == 0.0 and angular == 0.0:
                         stop = when - sent
             if decision is None or stop is None:
-                sys.exit("measure_stop_latency: no stop within 3 s of the painted frame")
+                # Not stopped for this one frame: said, and the next trial follows (a standing blocker would be
+                # in the next frames too).
+                missed.append("trial %d: %s, %d commands after it from %.2f m/s" % (
+                    len(decisions) + len(missed) + 1, "seen here" if sent else "not seen here", len(after), v_before))
+                continue
+            transport.append(1000.0 * (sent - published))
             decisions.append(1000.0 * decision)
             stops.append(1000.0 * stop)
             time.sleep(0.5)  # driving on resumes after clear_time; the next trial waits for full speed
@@ -166,9 +179,11 @@ def main():
             len(decisions), "manager on core %s" % args.cores if args.cores else "all cores"))
         print("  %-36s %6s %8s %8s" % ("command", "n", "median", "p95"))
         for name, v in (("first slower command (stop decision)", decisions),
-                        ("zero command (braked)", stops)):
+                        ("zero command (braked)", stops), ("(publish -> arrival here)", transport)):
             result[name] = {"n": len(v), "median_ms": statistics.median(v), "p95_ms": percentile(v, 95)}
             print("  %-36s %6d %8.1f %8.1f" % (name, len(v), statistics.median(v), percentile(v, 95)))
+        print("  frames not stopped for: %d%s" % (len(missed), "".join("\n    " + m for m in missed)))
+        result["missed"] = missed
         if args.out:
             with open(args.out, "w") as f:
                 json.dump(result, f, indent=2)

@@ -51,6 +51,7 @@ AvoidanceRos::AvoidanceRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
     for (Obstacles& o : obstacles_)
       if (!o.stamp.isZero()) o.stamp = now;
     for (ObstacleTracker& t : trackers_) t.reset();
+    newest_.fill(ros::Time());
   });
   pnh_.param<std::string>("fixed_frame", fixed_frame_, "odom");
   pnh_.param<std::string>("robot_frame", robot_frame_, "base_footprint");
@@ -292,6 +293,8 @@ void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   bool react;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    // ~100k points a frame; the check and the tracker need one per obstacle_cell.
+    points = thinning_.thin(points);
     // A frame that puts something on the path is decided on at once, not at the next control tick.
     react = state_ == AvoidanceState::kFollowing && supervisor_->pathBlockedBy(points);
     storeObstacles(kDepth, std::move(points), msg->header.stamp);
@@ -300,6 +303,9 @@ void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
 }
 
 void AvoidanceRos::storeObstacles(Source source, Points2 points, const ros::Time& stamp) {
+  // A frame older than the one stored (out of order) would replace newer points and restart the tracks.
+  if (stamp < newest_[source]) return;
+  newest_[source] = stamp;
   Points2 velocities = trackers_[source].update(points, time_jumps_.steady(stamp));
   obstacles_[source] = Obstacles{std::move(points), std::move(velocities), stamp};
 }

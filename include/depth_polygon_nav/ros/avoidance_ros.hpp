@@ -25,7 +25,7 @@
 //
 // Blocking check: the obstacle points of the current depth frame, the laser `scan` and the `virtual_scan`
 // (each placed in the fixed frame at its stamp through the tf wait queue) together; a source older than
-// ~obstacle_timeout no longer counts.
+// ~obstacle_timeout no longer counts. A depth frame is thinned to one point per 2 cm cell first.
 //
 //   subscribes  plan_segments (LineArcPath), plan_status (KeyValue), obstacle_points (PointCloud2, fixed frame),
 //               scan, virtual_scan (LaserScan), move_base_simple/goal (PoseStamped), tf
@@ -64,6 +64,7 @@
 #include "depth_polygon_nav/LineArcPath.h"
 #include "depth_polygon_nav/avoidance/avoidance_supervisor.hpp"
 #include "depth_polygon_nav/avoidance/obstacle_tracker.hpp"
+#include "depth_polygon_nav/avoidance/point_thinning.hpp"
 #include "depth_polygon_nav/ros/live_parameters.hpp"
 #include "depth_polygon_nav/ros/stage_diagnostics.hpp"
 #include "depth_polygon_nav/ros/tf_wait_queue.hpp"
@@ -128,6 +129,7 @@ class AvoidanceRos {
 
   ros::NodeHandle nh_, pnh_;
   std::string name_, fixed_frame_, robot_frame_;
+  static constexpr double kObstacleCell = 0.02;  ///< m; the blocking check errs by at most one cell
   double rate_ = 10.0, obstacle_timeout_ = 1.0;
   int max_plan_failures_ = 5;
   tf2_ros::Buffer tf_buffer_;
@@ -139,6 +141,8 @@ class AvoidanceRos {
   AvoidanceState state_ = AvoidanceState::kIdle;
   std::array<Obstacles, kSources> obstacles_;
   std::array<ObstacleTracker, kSources> trackers_;         ///< one per sensor: each sees people differently
+  std::array<ros::Time, kSources> newest_;                 ///< stamp of each source's stored points
+  PointThinning thinning_{kObstacleCell};
   std::array<std::unique_ptr<ScanQueue>, 2> scan_queues_;  ///< scan, virtual_scan
   bool action_mode_ = false;  ///< an action goal was sent once: only paths to the active goal count
   bool active_ = false;       ///< a goal is being driven to

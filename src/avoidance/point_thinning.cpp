@@ -1,0 +1,62 @@
+#include "depth_polygon_nav/avoidance/point_thinning.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "depth_polygon_nav/common/errors.hpp"
+
+namespace depth_polygon_nav {
+
+namespace {
+// Cell indices are kept within +-2^30 (2^30 cells of 1 cm is 10,000 km): beyond, points are passed through.
+constexpr double kMaxIndex = 1 << 30;
+
+uint64_t mix(uint64_t k) {  // splitmix64's finaliser: neighbouring cells land far apart
+  k ^= k >> 30;
+  k *= 0xbf58476d1ce4e5b9ULL;
+  k ^= k >> 27;
+  k *= 0x94d049bb133111ebULL;
+  return k ^ (k >> 31);
+}
+}  // namespace
+
+PointThinning::PointThinning(double cell) {
+  if (!(cell > 0.0) || !std::isfinite(cell))
+    throw ParameterError("point thinning: cell must be > 0 m and finite, got " + std::to_string(cell));
+  inv_cell_ = 1.0 / cell;
+}
+
+Points2 PointThinning::thin(const Points2& points) {
+  Points2 kept;
+  size_t capacity = 16;
+  while (capacity < 2 * points.size()) capacity *= 2;  // at most half full: short probe runs
+  // Grown to the largest frame so far; given back after a much larger one, so one huge frame is not kept.
+  if (table_.size() < capacity || table_.size() > 4 * capacity) {
+    table_.assign(capacity, 0);
+    table_.shrink_to_fit();
+  }
+  std::fill(table_.begin(), table_.begin() + static_cast<std::ptrdiff_t>(capacity), 0);
+  const uint64_t mask = capacity - 1;
+  for (const Point2& p : points) {
+    if (!isFinite(p)) continue;
+    const double ci = std::floor(p.x() * inv_cell_), cj = std::floor(p.y() * inv_cell_);
+    if (!(std::abs(ci) < kMaxIndex && std::abs(cj) < kMaxIndex)) {
+      kept.push_back(p);  // too far to share a cell with anything the robot meets; kept as it is
+      continue;
+    }
+    const uint64_t key = (static_cast<uint64_t>(static_cast<int64_t>(ci) + (1LL << 30)) << 32 |
+                          static_cast<uint64_t>(static_cast<int64_t>(cj) + (1LL << 30))) + 1;
+    for (uint64_t slot = mix(key) & mask;; slot = (slot + 1) & mask) {
+      if (table_[slot] == key) break;
+      if (table_[slot] == 0) {
+        table_[slot] = key;
+        kept.push_back(p);
+        break;
+      }
+    }
+  }
+  return kept;
+}
+
+}  // namespace depth_polygon_nav
