@@ -4,6 +4,7 @@
 #include <xmlrpcpp/XmlRpcValue.h>
 
 #include <chrono>
+#include <cmath>
 #include <set>
 #include <utility>
 
@@ -101,7 +102,8 @@ void PolygonizerRos::applyParameters(const ParameterSource& source) {
   // Everything is built before anything is swapped: a throw here leaves the running pipeline as it was.
   const PolygonizerParams params = PolygonizerParams::from(source);
   const double max_rate = source.get("max_rate", kDefaultMaxRate);
-  if (!(max_rate > 0.0)) throw ParameterError("max_rate: must be > 0 Hz, got " + std::to_string(max_rate));
+  if (!(max_rate > 0.0) || !std::isfinite(max_rate))
+    throw ParameterError("max_rate: must be > 0 Hz and finite, got " + std::to_string(max_rate));
   const RosParameterSource clustering_stored(ros::NodeHandle(pnh_, clustering_ns_));
   const RosParameterSource hull_stored(ros::NodeHandle(pnh_, hull_ns_));
   auto polygonizer = std::make_shared<const Polygonizer>(
