@@ -2,7 +2,7 @@
 """Latency from a new blocker in a depth frame to the stop command, in the running pipeline.
 
 Starts bench/latency.launch with the Avoidance nodelet on a private master (an empty hall, the manager
-pinned to --cores), drives towards a goal 10 m ahead and, each time the robot drives at >= 60 % of its top speed, sends
+pinned to --cores), drives to a goal 10 m ahead and back and, each time the robot drives at >= 60 % of its top speed, sends
 one depth frame of its own: the simulator's latest frame with a wall painted 1 m ahead of the robot across its
 way (its depths computed from the camera's tf), stamped now. The frames after it show the way
 clear again, so the robot resumes after ~clear_time and the next trial follows (without grid fusion: the
@@ -68,7 +68,7 @@ def main():
 
     here = os.path.dirname(os.path.abspath(os.path.realpath(__file__)))
     root = os.path.dirname(here)
-    launch_args = ["scene:=" + os.path.join(root, "config", "scenes", "empty_hall.yaml"), "avoidance:=true",
+    launch_args = ["scene:=" + os.path.join(root, "config", "scenes", os.environ.get("DPN_STOP_SCENE", "empty_hall.yaml")), "avoidance:=true",
                    "store_moving:=false",
                    "fusion:=false"]
     with PrivateLaunch(os.path.join(root, "bench", "latency.launch"), args=launch_args,
@@ -78,6 +78,7 @@ def main():
         import tf2_ros
         from geometry_msgs.msg import PoseStamped, Twist
         from sensor_msgs.msg import CameraInfo, Image
+        from std_msgs.msg import String
 
         if args.cores:
             pin(args.cores, args.sensor_cores)
@@ -108,21 +109,32 @@ def main():
         rospy.Subscriber("/camera/depth/image_raw", Image, on_image, queue_size=2, tcp_nodelay=True)
         rospy.Subscriber("/camera/depth/camera_info", CameraInfo, on_info, queue_size=10, tcp_nodelay=True)
         rospy.Subscriber("/cmd_vel", Twist, on_cmd, queue_size=100, tcp_nodelay=True)
+        goal_pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
+        ends = [10.0, 0.0]
+
+        def send_goal():
+            goal = PoseStamped()
+            goal.header.frame_id = "odom"
+            goal.pose.position.x = ends[0]
+            goal.pose.orientation.w = 1.0
+            goal_pub.publish(goal)
+
+        def on_state(msg):
+            if msg.data == "done":  # there and back again, for as many trials as asked
+                ends.reverse()
+                send_goal()
+
+        rospy.Subscriber("/avoidance/state", String, on_state, queue_size=10)
         image_pub = rospy.Publisher("/camera/depth/image_raw", Image, queue_size=1, tcp_nodelay=True)
         info_pub = rospy.Publisher("/camera/depth/camera_info", CameraInfo, queue_size=1, tcp_nodelay=True)
-        goal_pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
         time.sleep(5.0)  # the pipeline comes up and its subscribers connect to ours
-        goal = PoseStamped()
-        goal.header.frame_id = "odom"
-        goal.pose.position.x = 10.0
-        goal.pose.orientation.w = 1.0
-        goal_pub.publish(goal)
+        send_goal()
         max_linear = rospy.get_param("/avoidance/max_linear", 0.4)
 
         decisions, stops, transport, missed, deadline = [], [], [], [], time.monotonic() + args.timeout
         while len(decisions) < args.trials and time.monotonic() < deadline:
             with lock:
-                cruising = commands and commands[-1][1] >= 0.6 * max_linear
+                cruising = commands and abs(commands[-1][1]) >= 0.6 * max_linear
                 image = latest["image"]
                 info = latest["info"].get(image.header.stamp) if image else None
             if not cruising or info is None:
@@ -171,9 +183,8 @@ def main():
             decisions.append(1000.0 * decision)
             stops.append(1000.0 * stop)
             time.sleep(0.5)  # driving on resumes after clear_time; the next trial waits for full speed
-        if len(decisions) < args.trials:
-            sys.exit("measure_stop_latency: %d of %d trials in %.0f s" % (len(decisions), args.trials, args.timeout))
-
+        if not decisions:
+            sys.exit("measure_stop_latency: no trial in %.0f s" % args.timeout)
         result = {}
         print("new blocker in a depth frame -> cmd_vel over %d trials (%s), ms:" % (
             len(decisions), "manager on core %s" % args.cores if args.cores else "all cores"))
@@ -187,7 +198,7 @@ def main():
         if args.out:
             with open(args.out, "w") as f:
                 json.dump(result, f, indent=2)
-        return 0
+        return 0 if len(decisions) == args.trials else 1
 
 
 if __name__ == "__main__":

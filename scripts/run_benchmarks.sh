@@ -18,4 +18,6 @@ done
 if [[ "${BENCH_LATENCY:-1}" != 0 ]]; then
   echo "== pipeline latency"
   /usr/bin/python3 "$(dirname "$0")/measure_latency.py" --out "$out/latency.json" | tee -a "$out/summary.txt"
+  echo "== new blocker -> stop"
+  /usr/bin/python3 "$(dirname "$0")/measure_stop_latency.py" --out "$out/stop_latency.json" | tee -a "$out/summary.txt"
 fi

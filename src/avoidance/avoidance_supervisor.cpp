@@ -142,8 +142,8 @@ bool AvoidanceSupervisor::escapes() const {
 
 bool AvoidanceSupervisor::pathBlocked() const { return pathBlockedBy(obstacles_); }
 
-bool AvoidanceSupervisor::pathBlockedBy(const Points2& obstacles) const {
-  if (!follower_.hasPath() || obstacles.empty()) return false;
+std::optional<Point2> AvoidanceSupervisor::blockerOnPath(const Points2& obstacles) const {
+  if (!follower_.hasPath() || obstacles.empty()) return std::nullopt;
   const double s0 = follower_.progress();
   const Points2 ahead = follower_.track().slice(s0, s0 + params_.check_distance);
   const double r = params_.robot_radius + params_.margin;
@@ -158,9 +158,9 @@ bool AvoidanceSupervisor::pathBlockedBy(const Points2& obstacles) const {
   for (const auto& q : obstacles) {
     if (!isFinite(q) || (q.array() < lo.array()).any() || (q.array() > hi.array()).any()) continue;
     for (size_t i = 0; i + 1 < ahead.size(); ++i)  // slice() gives at least two points
-      if (pointSegmentDistance(q, ahead[i], ahead[i + 1]) < r) return true;
+      if (pointSegmentDistance(q, ahead[i], ahead[i + 1]) < r) return q;
   }
-  return false;
+  return std::nullopt;
 }
 
 bool AvoidanceSupervisor::stoppedForBlocker() const {

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "depth_polygon_nav/ros/conversions.hpp"
 #include "depth_polygon_nav/ros/planner_conversions.hpp"
@@ -302,6 +303,19 @@ void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   if (react) controlStep();
 }
 
+std::string AvoidanceRos::blockersLocked() const {
+  if (!supervisor_->pathBlocked()) return "none";
+  static const char* const kNames[kSources] = {"obstacle_points", "scan", "virtual_scan"};
+  std::string out;
+  for (int s = 0; s < kSources; ++s)
+    if (const auto b = supervisor_->blockerOnPath(obstacles_[s].points)) {
+      char text[96];
+      std::snprintf(text, sizeof(text), "%s(%.2f, %.2f) of %s", out.empty() ? "" : ", ", b->x(), b->y(), kNames[s]);
+      out += text;
+    }
+  return out;
+}
+
 void AvoidanceRos::storeObstacles(Source source, Points2 points, const ros::Time& stamp) {
   // A frame older than the one stored (out of order) would replace newer points and restart the tracks.
   if (stamp < newest_[source]) return;
@@ -380,11 +394,10 @@ void AvoidanceRos::controlStep() {
                  pose->position.x(), pose->position.y());
       if (out.state != state_) {
         publishState(out.state);
-        ROS_DEBUG(
-            "%s: at (%.2f, %.2f): static obstacle on the path %d; walker conflict in %.2f s braking, %.2f s "
-            "driving on",
-            name_.c_str(), pose->position.x(), pose->position.y(), supervisor_->pathBlocked(),
-            supervisor_->conflictIf(0.0), supervisor_->conflictIf(supervisor_->params().prediction_time));
+        ROS_DEBUG("%s: at (%.2f, %.2f): static obstacle on the path: %s; walker conflict in %.2f s braking, %.2f s "
+                  "driving on",
+                  name_.c_str(), pose->position.x(), pose->position.y(), blockersLocked().c_str(),
+                  supervisor_->conflictIf(0.0), supervisor_->conflictIf(supervisor_->params().prediction_time));
       }
     }
     if (active_) {

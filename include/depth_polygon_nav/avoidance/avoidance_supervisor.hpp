@@ -90,7 +90,9 @@ class AvoidanceSupervisor {
   /// progress and check_distance further on.
   bool pathBlocked() const;
   /// The same test for other points (e.g. a new frame's, before the next update decides on them).
-  bool pathBlockedBy(const Points2& points) const;
+  bool pathBlockedBy(const Points2& points) const { return blockerOnPath(points).has_value(); }
+  /// The first of `points` within robot_radius + margin of the next check_distance of path, if any.
+  std::optional<Point2> blockerOnPath(const Points2& points) const;
   /// The first conflict with a moving obstacle (s from now) if the robot drives on for `drive_time` s and then
   /// brakes; kNoConflict without one (or without moving obstacles, or with prediction_time 0).
   double conflictIf(double drive_time) const;

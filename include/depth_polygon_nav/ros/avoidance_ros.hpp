@@ -126,6 +126,8 @@ class AvoidanceRos {
   /// Marks the goal inactive and tells the Planner (move_base/goal_ended).
   void goalEndedLocked();
   void publishState(AvoidanceState s);
+  /// For the log: where the path is blocked and by which sensor ("none" when it is not).
+  std::string blockersLocked() const;
 
   ros::NodeHandle nh_, pnh_;
   std::string name_, fixed_frame_, robot_frame_;
