@@ -6,10 +6,12 @@
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 
+#include "depth_polygon_nav/planning/blocker_polygons.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
 #include "depth_polygon_nav/ros/planner_conversions.hpp"
 
@@ -124,6 +126,7 @@ void AvoidanceRos::start() {
   if (timer_) return;
   tf_listener_ = std::make_unique<ros_conv::TfWakeListener>(tf_buffer_, nh_, time_jumps_, [] {});
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+  blockers_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("path_blockers", 1);
   state_pub_ = pnh_.advertise<std_msgs::String>("state", 1, true);
   goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("move_base/current_goal", 1, true);
   goal_ended_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("move_base/goal_ended", 1);
@@ -303,6 +306,26 @@ void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   if (react) controlStep();
 }
 
+void AvoidanceRos::publishBlockersLocked(const Point2& robot, const ros::Time& now) {
+  // What stands around the robot, as the sensors see it now: the planner may not know it (a laser-only
+  // obstacle, or one the world model has not stored yet) and would plan the same blocked path again.
+  const SupervisorParams& p = supervisor_->params();
+  const double reach = p.check_distance + kBlockerMargin, keep_out = p.robot_radius + p.margin;
+  Points2 near;
+  for (const Point2& q : supervisor_->staticObstacles()) {
+    const double d = (q - robot).norm();
+    if (d <= reach && d > keep_out) near.push_back(q);  // inside the robot's own disc: cannot be planned around
+  }
+  std::sort(near.begin(), near.end(),
+            [&](const Point2& a, const Point2& b) { return (a - robot).squaredNorm() < (b - robot).squaredNorm(); });
+  Points2 blockers = blocker_thinning_.thin(near);
+  if (blockers.size() > kMaxBlockerPoints) blockers.resize(kMaxBlockerPoints);  // the nearest
+  std_msgs::Header header;
+  header.frame_id = fixed_frame_;
+  header.stamp = now;
+  blockers_pub_.publish(ros_conv::toCloud(blockers, header));
+}
+
 std::string AvoidanceRos::blockersLocked() const {
   if (!supervisor_->pathBlocked()) return "none";
   static const char* const kNames[kSources] = {"obstacle_points", "scan", "virtual_scan"};
@@ -389,9 +412,11 @@ void AvoidanceRos::controlStep() {
       const SupervisorOutput out = supervisor_->update(*pose, time_jumps_.steady(now));
       twist.linear.x = out.command.linear;
       twist.angular.z = out.command.angular;
-      if (out.request_replan)
+      if (out.request_replan) {
         ROS_INFO("%s: path blocked at (%.2f, %.2f): stopped, waiting for the planner's next plan", name_.c_str(),
                  pose->position.x(), pose->position.y());
+        publishBlockersLocked(pose->position, now);
+      }
       if (out.state != state_) {
         publishState(out.state);
         ROS_DEBUG("%s: at (%.2f, %.2f): static obstacle on the path: %s; walker conflict in %.2f s braking, %.2f s "

@@ -8,6 +8,7 @@
 #include "depth_polygon_nav/ros/conversions.hpp"
 #include "depth_polygon_nav/ros/planner_conversions.hpp"
 #include "depth_polygon_nav/ros/ros_parameter_source.hpp"
+#include "depth_polygon_nav/planning/blocker_polygons.hpp"
 #include "depth_polygon_nav/ros/strategy_namespace.hpp"
 
 namespace depth_polygon_nav {
@@ -68,6 +69,7 @@ PlannerRos::~PlannerRos() {
   polygons_sub_.shutdown();
   goal_sub_.shutdown();
   clear_goal_sub_.shutdown();
+  blockers_sub_.shutdown();
   service_.shutdown();
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -117,6 +119,7 @@ void PlannerRos::start() {
   polygons_sub_ = nh_.subscribe("polygons", 1, &PlannerRos::onPolygons, this);
   goal_sub_ = nh_.subscribe("goal", 1, &PlannerRos::onGoal, this);
   clear_goal_sub_ = nh_.subscribe("clear_goal", 1, &PlannerRos::onClearGoal, this);
+  blockers_sub_ = nh_.subscribe("path_blockers", 1, &PlannerRos::onBlockers, this);
   service_ = pnh_.advertiseService("plan", &PlannerRos::onPlan, this);
 }
 
@@ -143,6 +146,31 @@ void PlannerRos::onPolygons(const ObstaclePolygonArray::ConstPtr& msg) {
   if (goal_) wakeLocked();
 }
 
+void PlannerRos::onBlockers(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+  diagnostics_.received();
+  if (!time_jumps_.admit(msg->header.stamp, "path_blockers")) return;
+  Points2 points;
+  try {
+    if (msg->width * static_cast<uint64_t>(msg->height) > kMaxBlockerPoints)
+      throw std::invalid_argument("more than " + std::to_string(kMaxBlockerPoints) + " points");
+    points = ros_conv::fromCloud(*msg);
+  } catch (const std::exception& e) {
+    diagnostics_.droppedBadInput(std::string("path_blockers: ") + e.what());
+    ROS_ERROR_THROTTLE(5.0, "%s: path_blockers dropped: %s", name_.c_str(), e.what());
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!points.empty() && have_polygons_ && msg->header.frame_id != header_.frame_id) {
+    const std::string why = "path_blockers in '" + msg->header.frame_id + "', the polygons in '" + header_.frame_id + "'";
+    diagnostics_.droppedBadInput(why);
+    ROS_ERROR_THROTTLE(5.0, "%s: %s: dropped", name_.c_str(), why.c_str());
+    return;
+  }
+  if (points.empty() && blockers_.empty()) return;
+  blockers_ = std::move(points);
+  if (goal_ && have_polygons_) wakeLocked();
+}
+
 void PlannerRos::onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
   diagnostics_.received();
   const auto& p = msg->pose.position;
@@ -154,6 +182,7 @@ void PlannerRos::onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   goal_ = *msg;
   ++goal_seq_;
+  blockers_.clear();  // they stopped the robot on its way to the previous goal
   waiting_since_.reset();  // a new goal starts its own wait for tf
   wait_counted_ = false;
   if (have_polygons_)
@@ -174,6 +203,7 @@ void PlannerRos::onClearGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
     if (!goal_ || (!msg->header.frame_id.empty() && !same(*goal_))) return;
     goal_.reset();
     ++goal_seq_;
+    blockers_.clear();
     waiting_since_.reset();
     wait_counted_ = false;
     header = header_;
@@ -206,6 +236,8 @@ bool PlannerRos::planStoredGoal() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     in = Inputs{polygons_, header_, settings_};
+    const Polygons squares = blockerPolygons(blockers_, kBlockerHalfSize, kBlockerFirstId);
+    in.polygons.insert(in.polygons.end(), squares.begin(), squares.end());
     goal = *goal_;
     seq = goal_seq_;
   }

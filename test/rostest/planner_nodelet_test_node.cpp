@@ -16,6 +16,7 @@
 
 #include "depth_polygon_nav/ObstaclePolygonArray.h"
 #include "depth_polygon_nav/PlanPath.h"
+#include "depth_polygon_nav/planning/blocker_polygons.hpp"
 #include "depth_polygon_nav/planning/path_checker.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
 #include "depth_polygon_nav/ros/planner_conversions.hpp"
@@ -384,6 +385,58 @@ TEST_F(PlannerNodeletTest, AClearedGoalIsNoLongerReplanned) {
   // The next goal plans again.
   goal_pub_.publish(pose("odom", 5.0, 0.3));
   EXPECT_TRUE(waitFor([&] { return segments_count_ > before && !segments_.pieces.empty(); }, 10.0));
+}
+
+TEST_F(PlannerNodeletTest, PathBlockersArePlannedAroundUntilTheNextGoal) {
+  ros::Publisher blockers = nh_.advertise<sensor_msgs::PointCloud2>("path_blockers", 1);
+  publishWorld();
+  ros::WallDuration(0.5).sleep();
+  goal_pub_.publish(pose("odom", 5.0, 0.3));
+  ASSERT_TRUE(waitFor([&] { return !segments_.pieces.empty(); }, 20.0));
+  ASSERT_TRUE(waitFor([&] { return blockers.getNumSubscribers() > 0; }, 10.0));
+  Path first;
+  int before;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    first = ros_conv::fromMsg(segments_);
+    before = segments_count_;
+  }
+  // A row of points across the path's middle, as the Avoidance nodelet sends what stopped the robot.
+  const Points2 along = first.sample(0.05);
+  const Point2 mid = along[along.size() / 2];
+  Points2 row;
+  for (double dy = -0.6; dy <= 0.6; dy += 0.1) row.emplace_back(mid.x(), mid.y() + dy);
+  std_msgs::Header h;
+  h.frame_id = "odom";
+  h.stamp = ros::Time::now();
+  blockers.publish(ros_conv::toCloud(row, h));
+  ASSERT_TRUE(waitFor([&] { return segments_count_ > before && !segments_.pieces.empty(); }, 10.0));
+  Polygons with_blockers = world();
+  const Polygons squares = blockerPolygons(row, 0.05, 100);
+  with_blockers.insert(with_blockers.end(), squares.begin(), squares.end());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const Path around = ros_conv::fromMsg(segments_);
+    const auto rep = PathChecker(with_blockers).check(around, Point2(0, 0), Point2(5.0, 0.3), 0.2);
+    EXPECT_TRUE(rep.valid) << rep.problem;
+    EXPECT_GT(around.length(), first.length() + 0.05);
+  }
+  // In another frame than the polygons: refused, the blockers already sent stay.
+  h.frame_id = "map";
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    before = segments_count_;
+  }
+  blockers.publish(ros_conv::toCloud({Point2(0.5, 2.0)}, h));
+  publishWorld();
+  ASSERT_TRUE(waitFor([&] { return segments_count_ > before && !segments_.pieces.empty(); }, 10.0));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    EXPECT_GT(ros_conv::fromMsg(segments_).length(), first.length() + 0.05);
+  }
+  // A new goal starts without them.
+  goal_pub_.publish(pose("odom", 5.0, 0.3));
+  EXPECT_TRUE(waitFor([&] { return std::abs(ros_conv::fromMsg(segments_).length() - first.length()) < 1e-6; }, 10.0));
 }
 
 int main(int argc, char** argv) {

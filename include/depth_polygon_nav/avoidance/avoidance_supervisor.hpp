@@ -91,6 +91,8 @@ class AvoidanceSupervisor {
   bool pathBlocked() const;
   /// The same test for other points (e.g. a new frame's, before the next update decides on them).
   bool pathBlockedBy(const Points2& points) const { return blockerOnPath(points).has_value(); }
+  /// The obstacle points the last setObstacles() judged static (walkers' points left out).
+  const Points2& staticObstacles() const { return obstacles_; }
   /// The first of `points` within robot_radius + margin of the next check_distance of path, if any.
   std::optional<Point2> blockerOnPath(const Points2& points) const;
   /// The first conflict with a moving obstacle (s from now) if the robot drives on for `drive_time` s and then

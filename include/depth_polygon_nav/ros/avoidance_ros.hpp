@@ -31,7 +31,9 @@
 //               scan, virtual_scan (LaserScan), move_base_simple/goal (PoseStamped), tf
 //   publishes   cmd_vel (Twist) at ~rate only while driving, plus one zero Twist when the robot has stopped
 //               (done, cancelled, failed, blocked); silent otherwise so teleop or a twist mux can take over.
-//               ~state (std_msgs/String, latched, on change), move_base/current_goal
+//               ~state (std_msgs/String, latched, on change), move_base/current_goal, path_blockers
+//               (PointCloud2, fixed frame: on each stop for a static blocker, the static points within
+//               check_distance + 1 m, one per 0.1 m, the nearest 500, for the Planner to plan around)
 //   action      move_base (move_base_msgs/MoveBaseAction; feedback: the robot's pose in the fixed frame)
 //   parameters  ~rate (Hz), ~fixed_frame, ~robot_frame, ~expected_rate (Hz of obstacle_points, diagnostics),
 //               ~max_plan_failures, ~obstacle_timeout (s), and SupervisorParams::from's
@@ -126,6 +128,8 @@ class AvoidanceRos {
   /// Marks the goal inactive and tells the Planner (move_base/goal_ended).
   void goalEndedLocked();
   void publishState(AvoidanceState s);
+  /// Sends the static points around the robot to the Planner (path_blockers), which plans around them.
+  void publishBlockersLocked(const Point2& robot, const ros::Time& now);
   /// For the log: where the path is blocked and by which sensor ("none" when it is not).
   std::string blockersLocked() const;
 
@@ -145,6 +149,8 @@ class AvoidanceRos {
   std::array<ObstacleTracker, kSources> trackers_;         ///< one per sensor: each sees people differently
   std::array<ros::Time, kSources> newest_;                 ///< stamp of each source's stored points
   PointThinning thinning_{kObstacleCell};
+  static constexpr double kBlockerMargin = 1.0;  ///< m beyond check_distance whose points go to the planner
+  PointThinning blocker_thinning_{0.1};          ///< one point per 0.1 m cell, the Planner's squares' size
   std::array<std::unique_ptr<ScanQueue>, 2> scan_queues_;  ///< scan, virtual_scan
   bool action_mode_ = false;  ///< an action goal was sent once: only paths to the active goal count
   bool active_ = false;       ///< a goal is being driven to
@@ -157,7 +163,7 @@ class AvoidanceRos {
 
   StageDiagnostics diagnostics_;
   TimeJumpWatch time_jumps_{nh_, diagnostics_, name_};
-  ros::Publisher cmd_pub_, state_pub_, goal_pub_, goal_ended_pub_, action_goal_pub_;
+  ros::Publisher cmd_pub_, state_pub_, goal_pub_, goal_ended_pub_, action_goal_pub_, blockers_pub_;
   ros::Subscriber path_sub_, status_sub_, points_sub_, scan_sub_, virtual_scan_sub_, simple_goal_sub_;
   ros::Timer timer_;
   std::unique_ptr<Server> server_;

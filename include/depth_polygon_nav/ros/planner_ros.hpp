@@ -3,7 +3,10 @@
 //   subscribes  polygons (ObstaclePolygonArray), goal (geometry_msgs/PoseStamped, e.g. rviz 2D Nav Goal),
 //               clear_goal (geometry_msgs/PoseStamped: the goal that ended; when it is the stored one, or has
 //               no frame, the goal is forgotten, replanning stops and an empty path is published; the
-//               Avoidance nodelet sends each move_base goal here when it ends), tf
+//               Avoidance nodelet sends each move_base goal here when it ends), path_blockers (PointCloud2 in
+//               the polygons' frame, at most 500 points: what stopped the robot, planned around as 0.1 m
+//               squares until the goal ends, a new goal comes or an empty cloud clears them; the Avoidance
+//               nodelet sends them), tf
 //   publishes   plan (nav_msgs/Path), plan_segments (LineArcPath), planner_markers (MarkerArray; computed only
 //               while someone subscribes), plan_status (diagnostic_msgs/KeyValue, latched: key the PlanStatus name
 //               of the last plan of the stored goal, value its message; the Avoidance nodelet's move_base action
@@ -22,6 +25,7 @@
 
 #include <geometry_msgs/PoseStamped.h>
 #include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
 #include <tf2_ros/buffer.h>
 
 #include <chrono>
@@ -74,6 +78,7 @@ class PlannerRos {
   void onPolygons(const ObstaclePolygonArray::ConstPtr& msg);
   void onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
   void onClearGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
+  void onBlockers(const sensor_msgs::PointCloud2::ConstPtr& msg);
   bool onPlan(PlanPath::Request& req, PlanPath::Response& res);
   void wakeLocked();
   void planningLoop();
@@ -99,7 +104,7 @@ class PlannerRos {
   tf2_ros::Buffer tf_buffer_{ros::Duration(30.0)};
   std::unique_ptr<ros_conv::TfWakeListener> tf_listener_;
   ros::Publisher path_pub_, segments_pub_, markers_pub_, status_pub_;
-  ros::Subscriber polygons_sub_, goal_sub_, clear_goal_sub_;
+  ros::Subscriber polygons_sub_, goal_sub_, clear_goal_sub_, blockers_sub_;
   ros::ServiceServer service_;
 
   std::mutex plan_mutex_;     // guards loader_ and planners_; held while a plan runs
@@ -111,6 +116,9 @@ class PlannerRos {
   std::condition_variable wake_;
   PlannerSettings settings_;
   Polygons polygons_;
+  Points2 blockers_;  ///< from path_blockers: planned around as small squares until the goal ends
+  static constexpr double kBlockerHalfSize = 0.05;  ///< m; the Avoidance sends one point per 0.1 m cell
+  static constexpr int kBlockerFirstId = 1 << 24;   ///< above every polygon id the Polygonizer gives
   std_msgs::Header header_;
   bool have_polygons_ = false;
   std::optional<geometry_msgs::PoseStamped> goal_;
