@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Drives the live scene_simulator: topic rates in simulated time, cmd_vel moving the robot (holonomic
 sideways included), the head following ptu/cmd, the crossing person moving in the ground truth."""
+import os
+import sys
 import threading
 import time
 import unittest
@@ -15,6 +17,9 @@ from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan
 from tf2_msgs.msg import TFMessage
 
 from depth_polygon_nav.msg import ObstaclePolygonArray
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from live_parameter_checks import TIME_SCALE  # noqa: E402
 
 
 class Recorder:
@@ -83,7 +88,10 @@ class SimLive(unittest.TestCase):
         wait_sim(3.0)
         for topic, hz in [("/tf", 20), ("/joint_states", 30), ("/scan", 10), ("/camera/depth/image_raw", 5),
                           ("/clock", 100)]:
-            self.assertAlmostEqual(self.rec.rate(topic, since), hz, delta=0.1 * hz, msg=topic)
+            # Under the sanitizers (DPN_TIME_SCALE > 1) the simulator itself runs slower than real time.
+            rate = self.rec.rate(topic, since)
+            self.assertLessEqual(rate, 1.1 * hz, topic)
+            self.assertGreaterEqual(rate, 0.9 * hz / TIME_SCALE, topic)
         img = self.rec.get("/camera/depth/image_raw")
         self.assertEqual(img.encoding, "16UC1")
         self.assertEqual(img.header.frame_id, "camera_depth_optical_frame")

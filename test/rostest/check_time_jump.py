@@ -140,7 +140,14 @@ class TimeJump(unittest.TestCase):
         early = self.play(self.bags["early"], loop=True)
         try:
             wait_for(lambda: len(self.jumps) >= 1 + LOOPS, 10 + 5 * LOOPS)
-            time.sleep(scaled(2.0))
+            # Stop as soon as both outputs are back after the last jump asked for: a slower pipeline (the
+            # sanitizers) would otherwise see the bag loop once more.
+            with self.lock:
+                last = self.jumps[-1] if self.jumps else None
+            if last is not None:
+                wait_for(lambda: all(self.resume_time(o, last, float("inf")) is not None
+                                     for o in (self.points, self.polygons)), 2.0)
+            time.sleep(0.2)
         finally:
             early.send_signal(signal.SIGINT)
             early.wait(timeout=10)
