@@ -86,6 +86,7 @@ void AvoidanceSupervisor::setPath(const Path& path) {
     return;
   }
   held_path_.reset();
+  if (stoppedForBlocker()) detour_ = true;
   follower_.setPath(path);
   new_path_ = true;
 }
@@ -202,6 +203,7 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
       }
       if (pathBlocked()) {
         enter(AvoidanceState::kBlocked, now);
+        detour_ = false;
         clear_since_ = -1.0;
         out.command = follower_.brake(dt);
         break;
@@ -210,6 +212,7 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
       // unless standing still is what meets them sooner (then drive on out of their way).
       if (!walkerAllowsStep(dt) && !escapes()) {
         enter(AvoidanceState::kBlocked, now);
+        detour_ = false;
         clear_since_ = now - params_.clear_time;  // the static points were clear: only the walker has to pass
         out.command = follower_.brake(dt);
         break;
@@ -237,6 +240,7 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
         // The blocker stayed: drive the path around it (after clear_time, like every path after a stop).
         follower_.setPath(*held_path_);
         held_path_.reset();
+        detour_ = true;
         clear_since_ = -1.0;
       }
       out.command = follower_.brake(dt);
@@ -259,6 +263,7 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
         const bool walkers_let_through = conflictIf(params_.prediction_time) == kNoConflict;
         if ((walkers_let_through && now - clear_since_ >= params_.clear_time) || escapes()) {
           held_path_.reset();  // the old path cleared first: resume it
+          out.blocker_gone = !detour_;
           enter(AvoidanceState::kFollowing, now);
           break;
         }

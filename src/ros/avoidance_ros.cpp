@@ -324,6 +324,7 @@ void AvoidanceRos::publishBlockersLocked(const Point2& robot, const ros::Time& n
   header.frame_id = fixed_frame_;
   header.stamp = now;
   blockers_pub_.publish(ros_conv::toCloud(blockers, header));
+  blockers_sent_ = !blockers.empty();
 }
 
 std::string AvoidanceRos::blockersLocked() const {
@@ -416,6 +417,13 @@ void AvoidanceRos::controlStep() {
         ROS_INFO("%s: path blocked at (%.2f, %.2f): stopped, waiting for the planner's next plan", name_.c_str(),
                  pose->position.x(), pose->position.y());
         publishBlockersLocked(pose->position, now);
+      }
+      if (out.blocker_gone && blockers_sent_) {  // the path it stopped on is clear again: so is the planner's world
+        std_msgs::Header header;
+        header.frame_id = fixed_frame_;
+        header.stamp = now;
+        blockers_pub_.publish(ros_conv::toCloud(Points2{}, header));
+        blockers_sent_ = false;
       }
       if (out.state != state_) {
         publishState(out.state);

@@ -412,7 +412,7 @@ TEST_F(PlannerNodeletTest, PathBlockersArePlannedAroundUntilTheNextGoal) {
   blockers.publish(ros_conv::toCloud(row, h));
   ASSERT_TRUE(waitFor([&] { return segments_count_ > before && !segments_.pieces.empty(); }, 10.0));
   Polygons with_blockers = world();
-  const Polygons squares = blockerPolygons(row, 0.05, 100);
+  const Polygons squares = blockerPolygons(row, 0.07, 100);
   with_blockers.insert(with_blockers.end(), squares.begin(), squares.end());
   {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -204,6 +204,7 @@ TEST(AvoidanceSupervisor, ResumesTheOldPathWhenTheBlockageGoesAway) {
   loop.sup.setObstacles({});
   const double cleared = loop.t;
   ASSERT_TRUE(loop.until(AvoidanceState::kFollowing, 100));
+  EXPECT_TRUE(loop.out.blocker_gone);  // the Avoidance nodelet takes back what it told the planner
   EXPECT_GE(loop.t - cleared, params.clear_time - 1e-9);
   EXPECT_NEAR(loop.sup.follower().progress(), progress, 0.05);  // the same path, where it was left
   ASSERT_TRUE(loop.until(AvoidanceState::kDone));
@@ -228,6 +229,7 @@ TEST(AvoidanceSupervisor, AcceptsANewPathAroundTheObstacle) {
   EXPECT_EQ(loop.out.state, AvoidanceState::kReplanning);  // clear, but not yet for clear_time
   EXPECT_LT((loop.sup.follower().path().end() - Point2(4, 0)).norm(), 1e-12);
   ASSERT_TRUE(loop.until(AvoidanceState::kFollowing, 100));
+  EXPECT_FALSE(loop.out.blocker_gone);  // driving around it: the planner keeps knowing it
   EXPECT_NEAR(loop.t - arrived, SupervisorParams{}.clear_time + kDt, kDt + 1e-9);
   EXPECT_NEAR(loop.sup.follower().path().length(), detour.length(), 1e-12);
   ASSERT_TRUE(loop.until(AvoidanceState::kDone));

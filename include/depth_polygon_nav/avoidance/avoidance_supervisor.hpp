@@ -61,6 +61,9 @@ struct SupervisorOutput {
   VelocityCommand command;
   AvoidanceState state = AvoidanceState::kIdle;
   bool request_replan = false;  ///< true once, when the robot has stopped in front of a blockage
+  /// True once, when the robot drives on along the path it stopped on because the blockage went (no path
+  /// around it was taken meanwhile): what was sent to the planner about it no longer holds.
+  bool blocker_gone = false;
 };
 
 class AvoidanceSupervisor {
@@ -101,6 +104,7 @@ class AvoidanceSupervisor {
 
  private:
   bool stoppedForBlocker() const;  ///< blocked or replanning
+  bool detour_ = false;            ///< a path planned since the last stop was taken
   /// After one more step of `dt` the robot can still keep clear of everyone walking: by braking or by driving on.
   bool walkerAllowsStep(double dt) const;
   /// Someone would soon walk into the standing robot, and driving on meets them later (or not at all).

@@ -33,7 +33,8 @@
 //               (done, cancelled, failed, blocked); silent otherwise so teleop or a twist mux can take over.
 //               ~state (std_msgs/String, latched, on change), move_base/current_goal, path_blockers
 //               (PointCloud2, fixed frame: on each stop for a static blocker, the static points within
-//               check_distance + 1 m, one per 0.1 m, the nearest 500, for the Planner to plan around)
+//               check_distance + 1 m, one per 0.1 m, the nearest 500, for the Planner to plan around; an
+//               empty cloud when the robot drives on along the path it stopped on, the blockage gone)
 //   action      move_base (move_base_msgs/MoveBaseAction; feedback: the robot's pose in the fixed frame)
 //   parameters  ~rate (Hz), ~fixed_frame, ~robot_frame, ~expected_rate (Hz of obstacle_points, diagnostics),
 //               ~max_plan_failures, ~obstacle_timeout (s), and SupervisorParams::from's
@@ -151,6 +152,7 @@ class AvoidanceRos {
   PointThinning thinning_{kObstacleCell};
   static constexpr double kBlockerMargin = 1.0;  ///< m beyond check_distance whose points go to the planner
   PointThinning blocker_thinning_{0.1};          ///< one point per 0.1 m cell, the Planner's squares' size
+  bool blockers_sent_ = false;                   ///< path_blockers holds points the Planner plans around
   std::array<std::unique_ptr<ScanQueue>, 2> scan_queues_;  ///< scan, virtual_scan
   bool action_mode_ = false;  ///< an action goal was sent once: only paths to the active goal count
   bool active_ = false;       ///< a goal is being driven to

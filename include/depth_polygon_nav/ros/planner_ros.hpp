@@ -4,7 +4,7 @@
 //               clear_goal (geometry_msgs/PoseStamped: the goal that ended; when it is the stored one, or has
 //               no frame, the goal is forgotten, replanning stops and an empty path is published; the
 //               Avoidance nodelet sends each move_base goal here when it ends), path_blockers (PointCloud2 in
-//               the polygons' frame, at most 500 points: what stopped the robot, planned around as 0.1 m
+//               the polygons' frame, at most 500 points: what stopped the robot, planned around as 0.14 m
 //               squares until the goal ends, a new goal comes or an empty cloud clears them; the Avoidance
 //               nodelet sends them), tf
 //   publishes   plan (nav_msgs/Path), plan_segments (LineArcPath), planner_markers (MarkerArray; computed only
@@ -117,7 +117,9 @@ class PlannerRos {
   PlannerSettings settings_;
   Polygons polygons_;
   Points2 blockers_;  ///< from path_blockers: planned around as small squares until the goal ends
-  static constexpr double kBlockerHalfSize = 0.05;  ///< m; the Avoidance sends one point per 0.1 m cell
+  /// m: the Avoidance sends one point per 0.1 m cell, and checks robot_radius + margin (0.05) around the path:
+  /// a path planned past a square keeps that from its point with 2 cm to spare.
+  static constexpr double kBlockerHalfSize = 0.07;
   static constexpr int kBlockerFirstId = 1 << 24;   ///< above every polygon id the Polygonizer gives
   std_msgs::Header header_;
   bool have_polygons_ = false;
