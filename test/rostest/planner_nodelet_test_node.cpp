@@ -410,7 +410,9 @@ TEST_F(PlannerNodeletTest, PathBlockersArePlannedAroundUntilTheNextGoal) {
   h.frame_id = "odom";
   h.stamp = ros::Time::now();
   blockers.publish(ros_conv::toCloud(row, h));
-  ASSERT_TRUE(waitFor([&] { return segments_count_ > before && !segments_.pieces.empty(); }, 10.0));
+  // A plan already under way when they came may still arrive first: wait for the one around them.
+  const auto longer = [&] { return ros_conv::fromMsg(segments_).length() > first.length() + 0.05; };
+  ASSERT_TRUE(waitFor(longer, 10.0));
   Polygons with_blockers = world();
   const Polygons squares = blockerPolygons(row, 0.07, 100);
   with_blockers.insert(with_blockers.end(), squares.begin(), squares.end());
@@ -419,7 +421,6 @@ TEST_F(PlannerNodeletTest, PathBlockersArePlannedAroundUntilTheNextGoal) {
     const Path around = ros_conv::fromMsg(segments_);
     const auto rep = PathChecker(with_blockers).check(around, Point2(0, 0), Point2(5.0, 0.3), 0.2);
     EXPECT_TRUE(rep.valid) << rep.problem;
-    EXPECT_GT(around.length(), first.length() + 0.05);
   }
   // In another frame than the polygons: refused, the blockers already sent stay.
   h.frame_id = "map";
