@@ -19,6 +19,7 @@ from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped, TransformStamped
 from sensor_msgs import point_cloud2
 from sensor_msgs.msg import CameraInfo, Image, LaserScan, PointCloud2
+from std_msgs.msg import Header
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from live_parameter_checks import node_pid, rss_kb, scaled, wait_for  # noqa: E402
@@ -229,6 +230,16 @@ class BadInput(unittest.TestCase):
                                                                                     [2.0, 2.0]), "bearings 3000")
         # A 10,000-range scan whose angles are those of 360 beams.
         self.assert_drop("grid_fusion", "do not match", self.scan, "mismatched scan")
+
+        # path_blockers of more than 500 points, and in another frame than the polygons.
+        blockers_pub = rospy.Publisher("/path_blockers", PointCloud2, queue_size=1)
+        self.assertTrue(wait_for(lambda: blockers_pub.get_num_connections() > 0, 10), "Planner not subscribed")
+
+        def blockers(n, frame):
+            header = Header(stamp=rospy.Time.now(), frame_id=frame)
+            blockers_pub.publish(point_cloud2.create_cloud_xyz32(header, [(0.01 * i, 1.0, 0.0) for i in range(n)]))
+        self.assert_drop("planner", "more than 500 points", lambda: blockers(501, "odom"), "path_blockers of 501")
+        self.assert_drop("planner", "path_blockers in 'map'", lambda: blockers(10, "map"), "path_blockers in map")
 
         # Absurd goals: refused as invalid_input, nothing sampled from them; a good goal between them plans.
         for x, y in [(1e300, 1e300), (1e6, 0)]:
