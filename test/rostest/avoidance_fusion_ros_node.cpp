@@ -143,7 +143,13 @@ TEST(AvoidanceRos, FollowsAPathAtTheLoadedSpeedAndStopsForPointsOnIt) {
   header.frame_id = "odom";
   points_pub.publish(ros_conv::toCloud({Point2(0.5, 0.0)}, header));
   ASSERT_TRUE(waitFor([&] { return stage.state() == AvoidanceState::kReplanning; }, 10.0));
-  EXPECT_EQ(commands.linear().back(), 0.0);
+  // The state is read from the object; the zero command it published may still be on its way here.
+  EXPECT_TRUE(waitFor(
+      [&] {
+        const auto v = commands.linear();
+        return !v.empty() && v.back() == 0.0;
+      },
+      5.0));
   path_pub.shutdown();
 }
 
