@@ -294,11 +294,12 @@ void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
     ROS_WARN_THROTTLE(5.0, "%s: ignoring obstacle points: %s", name_.c_str(), e.what());
     return;
   }
+  // ~100k points a frame; the check and the tracker need one per obstacle_cell. Outside the lock: thinning_ is
+  // used by this callback only, which roscpp never runs twice at once.
+  points = thinning_.thin(points);
   bool react;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    // ~100k points a frame; the check and the tracker need one per obstacle_cell.
-    points = thinning_.thin(points);
     // A frame that puts something on the path is decided on at once, not at the next control tick.
     react = state_ == AvoidanceState::kFollowing && supervisor_->pathBlockedBy(points);
     storeObstacles(kDepth, std::move(points), msg->header.stamp);
@@ -320,6 +321,10 @@ void AvoidanceRos::publishBlockersLocked(const Point2& robot, const ros::Time& n
             [&](const Point2& a, const Point2& b) { return (a - robot).squaredNorm() < (b - robot).squaredNorm(); });
   Points2 blockers = blocker_thinning_.thin(near);
   if (blockers.size() > kMaxBlockerPoints) blockers.resize(kMaxBlockerPoints);  // the nearest
+  sendBlockersLocked(blockers, now);
+}
+
+void AvoidanceRos::sendBlockersLocked(const Points2& blockers, const ros::Time& now) {
   std_msgs::Header header;
   header.frame_id = fixed_frame_;
   header.stamp = now;
@@ -418,13 +423,8 @@ void AvoidanceRos::controlStep() {
                  pose->position.x(), pose->position.y());
         publishBlockersLocked(pose->position, now);
       }
-      if (out.blocker_gone && blockers_sent_) {  // the path it stopped on is clear again: so is the planner's world
-        std_msgs::Header header;
-        header.frame_id = fixed_frame_;
-        header.stamp = now;
-        blockers_pub_.publish(ros_conv::toCloud(Points2{}, header));
-        blockers_sent_ = false;
-      }
+      // The path it stopped on is clear again: so is the planner's world.
+      if (out.blocker_gone && blockers_sent_) sendBlockersLocked({}, now);
       if (out.state != state_) {
         publishState(out.state);
         ROS_DEBUG("%s: at (%.2f, %.2f): static obstacle on the path: %s; walker conflict in %.2f s braking, %.2f s "

@@ -131,6 +131,8 @@ class AvoidanceRos {
   void publishState(AvoidanceState s);
   /// Sends the static points around the robot to the Planner (path_blockers), which plans around them.
   void publishBlockersLocked(const Point2& robot, const ros::Time& now);
+  /// Publishes `blockers` on path_blockers (an empty cloud takes the last ones back).
+  void sendBlockersLocked(const Points2& blockers, const ros::Time& now);
   /// For the log: where the path is blocked and by which sensor ("none" when it is not).
   std::string blockersLocked() const;
 
@@ -149,7 +151,7 @@ class AvoidanceRos {
   std::array<Obstacles, kSources> obstacles_;
   std::array<ObstacleTracker, kSources> trackers_;         ///< one per sensor: each sees people differently
   std::array<ros::Time, kSources> newest_;                 ///< stamp of each source's stored points
-  PointThinning thinning_{kObstacleCell};
+  PointThinning thinning_{kObstacleCell};  ///< onPoints' only (outside the lock)
   static constexpr double kBlockerMargin = 1.0;  ///< m beyond check_distance whose points go to the planner
   PointThinning blocker_thinning_{0.1};          ///< one point per 0.1 m cell, the Planner's squares' size
   bool blockers_sent_ = false;                   ///< path_blockers holds points the Planner plans around
