@@ -21,7 +21,8 @@ rm -rf "$ws/build/test_results/depth_polygon_nav" "$reports" "$ros_logs"
 mkdir -p "$reports"
 # Leak checking stays off: roscpp and class_loader keep their singletons until exit. Every process of the run
 # (rostest's nodelet managers are Debian's binaries loading our sanitized libraries) gets the runtime first.
-export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:log_path=$reports/asan"
+# The suppressions file names the one report that is not ours (Debian's nodelet at a manager's exit).
+export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:log_path=$reports/asan:suppressions=$root/scripts/asan_suppressions.txt"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 status=0
 # -k: a test target that fails (a gtest that aborts on a report) does not stop the others.
