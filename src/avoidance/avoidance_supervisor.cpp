@@ -13,9 +13,9 @@ namespace depth_polygon_nav {
 namespace {
 // s: a control step shorter than this still counts as this long when checking one more step ahead.
 constexpr double kMinStep = 0.1;
-// s: someone about to walk into the standing robot this soon is escaped by driving on (when that meets them
-// later); a conflict further ahead is waited out standing, the prediction of it is too uncertain to act on.
-constexpr double kImminent = 1.5;
+// m of slack by which driving on must beat standing before a standing robot starts out of someone's way: a
+// near tie is not worth stepping into a lane for.
+constexpr double kEscapeGain = 0.05;
 }  // namespace
 
 std::string toString(AvoidanceState s) {
@@ -126,19 +126,19 @@ void AvoidanceSupervisor::setObstacles(const Points2& points, const Points2& vel
     m.turn_after = turnDistance(m.position, m.velocity, obstacles_, m.velocity.norm() * params_.prediction_time);
 }
 
-double AvoidanceSupervisor::conflictIf(double drive_time) const {
-  if (moving_.empty() || !follower_.hasPath()) return kNoConflict;
-  return firstConflict(follower_.track(), follower_.progress(), follower_.lastCommand().linear, drive_time,
-                       params_.follower, moving_, params_.robot_radius + params_.margin, params_.prediction_time);
+PlanOutcome AvoidanceSupervisor::walkerOutcome(double drive_time) const {
+  if (moving_.empty() || !follower_.hasPath()) return {};
+  return predictPlan(follower_.track(), follower_.progress(), follower_.lastCommand().linear, drive_time,
+                     params_.follower, moving_, params_.robot_radius + params_.margin, params_.prediction_time);
 }
 
 bool AvoidanceSupervisor::walkerAllowsStep(double dt) const {
-  return conflictIf(std::max(dt, kMinStep)) == kNoConflict || conflictIf(params_.prediction_time) == kNoConflict;
+  return walkerOutcome(std::max(dt, kMinStep)).clear() || walkerOutcome(params_.prediction_time).clear();
 }
 
-bool AvoidanceSupervisor::escapes() const {
-  const double stay = conflictIf(0.0);
-  return stay < kImminent && conflictIf(params_.prediction_time) > stay;
+bool AvoidanceSupervisor::escapes(double gain) const {
+  const PlanOutcome stay = walkerOutcome(0.0);
+  return !stay.clear() && walkerOutcome(params_.prediction_time).slack > stay.slack + gain;
 }
 
 bool AvoidanceSupervisor::pathBlocked() const { return pathBlockedBy(obstacles_); }
@@ -210,7 +210,7 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
       }
       // Someone walking: go on while a stop after the next step would still keep clear of them; else stop,
       // unless standing still is what meets them sooner (then drive on out of their way).
-      if (!walkerAllowsStep(dt) && !escapes()) {
+      if (!walkerAllowsStep(dt) && !escapes(0.0)) {
         enter(AvoidanceState::kBlocked, now);
         detour_ = false;
         clear_since_ = now - params_.clear_time;  // the static points were clear: only the walker has to pass
@@ -260,8 +260,8 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
       } else {
         if (clear_since_ < 0.0) clear_since_ = now;
         // From a standstill only a way through counts: edging forward while they pass closes in on their lane.
-        const bool walkers_let_through = conflictIf(params_.prediction_time) == kNoConflict;
-        if ((walkers_let_through && now - clear_since_ >= params_.clear_time) || escapes()) {
+        const bool walkers_let_through = walkerOutcome(params_.prediction_time).clear();
+        if ((walkers_let_through && now - clear_since_ >= params_.clear_time) || escapes(kEscapeGain)) {
           held_path_.reset();  // the old path cleared first: resume it
           out.blocker_gone = !detour_;
           enter(AvoidanceState::kFollowing, now);

@@ -37,25 +37,35 @@ double turnDistance(const Point2& position, const Point2& velocity, const Points
   return std::max(0.0, nearest - kTurnBefore);
 }
 
-double firstConflict(const SampledPath& track, double s0, double v0, double drive_time, const FollowerParams& limits,
-                     const MovingPoints& moving, double clearance, double horizon) {
-  if (moving.empty() || track.empty() || !(horizon > 0.0)) return kNoConflict;
+PlanOutcome predictPlan(const SampledPath& track, double s0, double v0, double drive_time, const FollowerParams& limits,
+                        const MovingPoints& moving, double clearance, double stand_time) {
+  PlanOutcome out;
+  if (moving.empty() || track.empty() || !(stand_time > 0.0)) return out;
   const double a = limits.max_linear_accel;
   double s = s0, v = std::max(0.0, v0);
-  const int steps = static_cast<int>(std::ceil(horizon / kTimeStep));
+  // Driving, braking (at most max_linear / a), then standing: the steps of the whole plan, bounded.
+  const double stop_time = a > 0.0 ? limits.max_linear / a : 0.0;
+  const int steps = static_cast<int>(std::ceil((std::min(drive_time, 1e3) + stop_time + stand_time) / kTimeStep));
+  double stopped_at = v > 0.0 || drive_time > 0.0 ? -1.0 : 0.0;
   for (int k = 0; k <= steps; ++k) {
     const double t = k * kTimeStep;
     const Point2 robot = track.at(s);
-    const double reach = clearance + kGrowth * t;
-    for (const MovingPoint& m : moving)
-      if ((predictedPosition(m, t) - robot).squaredNorm() < reach * reach) return t;
+    const double reach = clearance + kGrowth * std::min(t, stand_time);
+    for (const MovingPoint& m : moving) {
+      const double slack = (predictedPosition(m, t) - robot).norm() - reach;
+      out.slack = std::min(out.slack, slack);
+      if (slack < 0.0 && out.conflict == kNoConflict) out.conflict = t;
+    }
+    if (stopped_at >= 0.0 && t - stopped_at >= stand_time) break;
     // The speed over the next step: on towards max_linear while driving, down to zero after.
     const double v_next =
         t < drive_time ? std::min(limits.max_linear, v + a * kTimeStep) : std::max(0.0, v - a * kTimeStep);
-    s = std::min(track.length(), s + 0.5 * (v + v_next) * kTimeStep);
+    const double s_next = std::min(track.length(), s + 0.5 * (v + v_next) * kTimeStep);
+    if (stopped_at < 0.0 && (s_next == s || (v_next == 0.0 && t >= drive_time))) stopped_at = t + kTimeStep;
+    s = s_next;
     v = v_next;
   }
-  return kNoConflict;
+  return out;
 }
 
 }  // namespace depth_polygon_nav

@@ -144,7 +144,10 @@ Points2 ObstacleTracker::update(const Points2& points, double time) {
     while (t.centroids.size() > 1 && time - t.centroids.front().first > params_.history) t.centroids.pop_front();
     t.velocity = fitVelocity(t);
     object_velocity[o] = t.velocity;
-    object_settled[o] = t.velocity.isZero() && time - t.first_seen >= params_.history;
+    if (!t.velocity.isZero()) t.last_moved = time;
+    // Standing still for `history` since it was first seen or last moved: a walker turning around is slow for
+    // a moment and is not settled for it.
+    object_settled[o] = t.velocity.isZero() && time - std::max(t.first_seen, t.last_moved) >= params_.history;
     next.push_back(std::move(t));
   }
   tracks_ = std::move(next);  // a track not seen in this frame ends: the gate above assumes one frame's motion

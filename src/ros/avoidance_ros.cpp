@@ -152,7 +152,7 @@ void AvoidanceRos::start() {
   server_->start();
   path_sub_ = nh_.subscribe("plan_segments", 1, &AvoidanceRos::onPath, this);
   status_sub_ = nh_.subscribe("plan_status", 10, &AvoidanceRos::onPlanStatus, this);
-  points_sub_ = nh_.subscribe("obstacle_points", 1, &AvoidanceRos::onPoints, this);
+  points_sub_ = nh_.subscribe("obstacle_points", 2, &AvoidanceRos::onPoints, this);
   using ScanCallback = boost::function<void(const sensor_msgs::LaserScan::ConstPtr&)>;
   scan_sub_ = nh_.subscribe<sensor_msgs::LaserScan>(
       "scan", 1, ScanCallback([this](const sensor_msgs::LaserScan::ConstPtr& m) { onScan(kScan, m); }));
@@ -427,10 +427,12 @@ void AvoidanceRos::controlStep() {
       if (out.blocker_gone && blockers_sent_) sendBlockersLocked({}, now);
       if (out.state != state_) {
         publishState(out.state);
-        ROS_DEBUG("%s: at (%.2f, %.2f): static obstacle on the path: %s; walker conflict in %.2f s braking, %.2f s "
-                  "driving on",
-                  name_.c_str(), pose->position.x(), pose->position.y(), blockersLocked().c_str(),
-                  supervisor_->conflictIf(0.0), supervisor_->conflictIf(supervisor_->params().prediction_time));
+        const PlanOutcome brake = supervisor_->walkerOutcome(0.0),
+                          drive = supervisor_->walkerOutcome(supervisor_->params().prediction_time);
+        ROS_DEBUG("%s: at (%.2f, %.2f): static obstacle on the path: %s; walker conflict in %.2f s braking (slack "
+                  "%.2f m), %.2f s driving on (slack %.2f m)",
+                  name_.c_str(), pose->position.x(), pose->position.y(), blockersLocked().c_str(), brake.conflict,
+                  brake.slack, drive.conflict, drive.slack);
       }
     }
     if (active_) {

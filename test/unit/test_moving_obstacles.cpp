@@ -76,6 +76,25 @@ TEST(ObstacleTracker, AWalkingPersonGetsItsVelocityAndWallsAndBoxesStayStatic) {
   for (size_t i = 0; i < pts.size(); ++i) EXPECT_EQ(fresh.settled()[i], i >= n) << i;
 }
 
+TEST(ObstacleTracker, SomeoneWhoStopsWalkingIsSettledOnlyAfterStandingStill) {
+  std::mt19937 rng(3);
+  ObstacleTracker tracker;
+  const Point2 viewer(0, 0);
+  for (int k = 0; k <= 30; ++k) tracker.update(personPoints({2.5, 2.0 - 0.9 * k / 30.0}, viewer, rng), k / 30.0);
+  // Stopped at (2.5, 1.1), as when turning around: slow at once, still not to be stored for a moment.
+  std::vector<bool> settled_while_stopping;
+  for (int k = 31; k <= 75; ++k) {
+    const Points2 v = tracker.update(personPoints({2.5, 1.1}, viewer, rng), k / 30.0);
+    if (k <= 45) {
+      settled_while_stopping.push_back(tracker.settled().front());
+      continue;
+    }
+    if (k == 46) EXPECT_TRUE(v.front().isZero());
+  }
+  for (size_t i = 0; i < settled_while_stopping.size(); ++i) EXPECT_FALSE(settled_while_stopping[i]) << i;
+  EXPECT_TRUE(tracker.settled().front());  // 1.5 s standing
+}
+
 TEST(ObstacleTracker, ABigObjectIsStaticEvenWhenItMovesAndTimeGoingBackStartsAfresh) {
   std::mt19937 rng(2);
   ObstacleTracker tracker;
@@ -104,19 +123,35 @@ TEST(MotionPrediction, ConflictsOnlyWhereTheRobotAndTheWalkerMeet) {
   // Someone 1.5 m to the side of x = 1.2, walking at the path at 0.9 m/s: there in 1.67 s, when the robot
   // driving on at 0.4 m/s is there too.
   const MovingPoints coming{{Point2(1.2, 1.5), Point2(0, -0.9)}};
-  const double drive_on = firstConflict(track, 0.5, 0.4, 3.0, limits, coming, 0.3, 3.0);
+  const double drive_on = predictPlan(track, 0.5, 0.4, 3.0, limits, coming, 0.3, 3.0).conflict;
   EXPECT_GT(drive_on, 1.0);
   EXPECT_LT(drive_on, 1.8);
   // Braking now, the robot stands 0.58 m short of their line: they pass in front.
-  EXPECT_EQ(firstConflict(track, 0.5, 0.4, 0.0, limits, coming, 0.3, 3.0), kNoConflict);
-  // Walking away: no conflict whatever the robot does; a walker beyond the horizon neither.
+  const PlanOutcome brake = predictPlan(track, 0.5, 0.4, 0.0, limits, coming, 0.3, 3.0);
+  EXPECT_TRUE(brake.clear());
+  EXPECT_GT(brake.slack, 0.0);
+  // Walking away: no conflict whatever the robot does.
   const MovingPoints going{{Point2(1.2, 0.5), Point2(0, 0.9)}};
-  EXPECT_EQ(firstConflict(track, 0.5, 0.4, 3.0, limits, going, 0.3, 3.0), kNoConflict);
-  EXPECT_EQ(firstConflict(track, 0.5, 0.4, 3.0, limits, coming, 0.3, 1.0), kNoConflict);
-  // Standing in their way: they arrive in about (1.5 - 0.22 - 0.3) / 0.9 s.
+  EXPECT_TRUE(predictPlan(track, 0.5, 0.4, 3.0, limits, going, 0.3, 3.0).clear());
+  // Someone 5 m off arrives after the standing robot's 3 s, not after 6.
+  const MovingPoints far{{Point2(0.6, 5.0), Point2(0, -0.9)}};
+  EXPECT_TRUE(predictPlan(track, 0.5, 0.4, 0.0, limits, far, 0.3, 3.0).clear());
+  EXPECT_FALSE(predictPlan(track, 0.5, 0.4, 0.0, limits, far, 0.3, 6.0).clear());
+  // Standing in their way: they arrive in about (1.5 - 0.22 - 0.3) / 0.9 s and walk right through the robot.
   const MovingPoints at_robot{{Point2(0.5, 1.5), Point2(0, -0.9)}};
-  EXPECT_NEAR(firstConflict(track, 0.5, 0.0, 0.0, limits, at_robot, 0.3, 3.0), 1.2 / 0.9, 0.15);
-  EXPECT_EQ(firstConflict(track, 0.5, 0.4, 3.0, limits, {}, 0.3, 3.0), kNoConflict);
+  const PlanOutcome stand = predictPlan(track, 0.5, 0.0, 0.0, limits, at_robot, 0.3, 3.0);
+  EXPECT_NEAR(stand.conflict, 1.2 / 0.9, 0.15);
+  EXPECT_LT(stand.slack, -0.3);
+  // Driving on out of their way comes less close, though it does not get clear.
+  const PlanOutcome out = predictPlan(track, 0.5, 0.0, 3.0, limits, at_robot, 0.3, 3.0);
+  EXPECT_GT(out.slack, stand.slack + 0.2);
+  // A plan that crosses their line in time but ends standing in it is met when they come back (turning at a
+  // wall 1 m beyond the path).
+  MovingPoints back{{Point2(1.2, -0.3), Point2(0, -0.9)}};
+  back[0].turn_after = turnDistance(back[0].position, back[0].velocity, {Point2(1.2, -2.0)}, 10.0);
+  EXPECT_FALSE(predictPlan(track, 1.0, 0.4, 0.2, limits, back, 0.3, 3.0).clear());
+  EXPECT_TRUE(predictPlan(track, 1.0, 0.4, 0.2, limits, back, 0.3, 0.5).clear());
+  EXPECT_TRUE(predictPlan(track, 0.5, 0.4, 3.0, limits, {}, 0.3, 3.0).clear());
 }
 
 namespace {
@@ -124,11 +159,13 @@ namespace {
 struct Crossing {
   bool reached = false;
   double closest = 1e9;  ///< m between the robot's and the walker's centres
+  double time = 0.0;     ///< s to the goal
 };
 
 /// The robot (radius 0.25) drives (0,0) -> (5,0) through a hall 5 m wide while the walker crosses; the laser's
-/// points go through the tracker into the supervisor, as in the Avoidance nodelet.
-Crossing cross(double phase, double prediction_time) {
+/// points go through the tracker into the supervisor, as in the Avoidance nodelet. The robot starts standing at
+/// (start_x, 0).
+Crossing cross(double phase, double prediction_time, double start_x = 0.0) {
   std::mt19937 rng(static_cast<unsigned>(phase * 100));
   SupervisorParams params;
   params.follower.max_linear = 0.4;
@@ -140,9 +177,10 @@ Crossing cross(double phase, double prediction_time) {
   AvoidanceSupervisor sup(params);
   ObstacleTracker tracker;
   Path path;
-  path.addSegment({0, 0}, {5, 0});
+  path.addSegment({start_x, 0}, {5, 0});
   sup.setPath(path);
   PlanarPose pose;
+  pose.position.x() = start_x;
   Crossing c;
   const double dt = 0.1;  // control at 10 Hz, the laser at 10 Hz
   for (double t = 0; t < 60.0; t += dt) {
@@ -157,6 +195,7 @@ Crossing cross(double phase, double prediction_time) {
     const SupervisorOutput out = sup.update(pose, t);
     if (out.state == AvoidanceState::kDone) {
       c.reached = true;
+      c.time = t;
       break;
     }
     drive(pose, out.command, dt);
@@ -178,4 +217,20 @@ TEST(AvoidanceSupervisor, CrossesAWalkersWayInEveryPhaseWithoutBeingWalkedInto) 
   }
   // Where people are only seen where they are, the robot stops in their way and is walked into.
   EXPECT_GT(touched_without_prediction, 0);
+}
+
+TEST(AvoidanceSupervisor, StartsAcrossAWalkersWayFromAStandstillOnlyWhenItGetsThrough) {
+  // Standing 0.7 to 1.5 m short of the walker's line, at every phase of the walk: crossing from a standstill
+  // takes the robot ~3.5 s, longer than the walker is away; a start into their way when they would come back
+  // before it is through gets the robot walked into.
+  const double contact = 0.25 + kPersonRadius;
+  for (const double start_x : {1.0, 1.5, 1.8}) {
+    for (int k = 0; k < 16; ++k) {
+      const double phase = k * (8.0 / 0.9) / 16;
+      const Crossing c = cross(phase, 3.0, start_x);
+      EXPECT_TRUE(c.reached) << "start " << start_x << " phase " << phase;
+      EXPECT_LT(c.time, 25.0) << "start " << start_x << " phase " << phase;
+      EXPECT_GT(c.closest, contact) << "start " << start_x << " phase " << phase;
+    }
+  }
 }

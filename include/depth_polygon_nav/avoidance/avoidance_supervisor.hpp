@@ -98,17 +98,17 @@ class AvoidanceSupervisor {
   const Points2& staticObstacles() const { return obstacles_; }
   /// The first of `points` within robot_radius + margin of the next check_distance of path, if any.
   std::optional<Point2> blockerOnPath(const Points2& points) const;
-  /// The first conflict with a moving obstacle (s from now) if the robot drives on for `drive_time` s and then
-  /// brakes; kNoConflict without one (or without moving obstacles, or with prediction_time 0).
-  double conflictIf(double drive_time) const;
+  /// What the robot meets among the moving obstacles if it drives on for `drive_time` s, brakes and stands for
+  /// prediction_time s (predictPlan); clear without moving obstacles or with prediction_time 0.
+  PlanOutcome walkerOutcome(double drive_time) const;
 
  private:
   bool stoppedForBlocker() const;  ///< blocked or replanning
   bool detour_ = false;            ///< a path planned since the last stop was taken
   /// After one more step of `dt` the robot can still keep clear of everyone walking: by braking or by driving on.
   bool walkerAllowsStep(double dt) const;
-  /// Someone would soon walk into the standing robot, and driving on meets them later (or not at all).
-  bool escapes() const;
+  /// Standing, the robot would be walked into, and driving on out of the way comes less close (by `gain` m).
+  bool escapes(double gain) const;
   void enter(AvoidanceState s, double now);
 
   SupervisorParams params_;

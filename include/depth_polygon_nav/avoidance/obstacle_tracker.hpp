@@ -6,6 +6,7 @@
 #pragma once
 
 #include <deque>
+#include <limits>
 #include <vector>
 
 #include "depth_polygon_nav/common/geometry.hpp"
@@ -31,7 +32,8 @@ class ObstacleTracker {
   /// points of static objects. A time earlier than the last one (a replayed bag) starts the tracks afresh.
   Points2 update(const Points2& points, double time);
   /// For each point of the last update: is it known to stand still? Points of big objects are; those of a
-  /// person-sized object once it has been tracked for `history` seconds without moving. A map that stores only
+  /// person-sized object once it has been tracked for `history` seconds without moving (since it was first
+  /// seen, or since it last moved). A map that stores only
   /// these keeps no trace of someone who walks by, not even of the frames before their speed was known.
   const std::vector<bool>& settled() const { return settled_; }
   void reset() { tracks_.clear(); }
@@ -42,6 +44,7 @@ class ObstacleTracker {
     std::deque<std::pair<double, Point2>> centroids;  ///< (time, centroid), oldest first
     Point2 velocity = Point2::Zero();
     double first_seen = 0.0;
+    double last_moved = -std::numeric_limits<double>::infinity();  ///< time of the last frame it moved in
   };
   Point2 fitVelocity(const Track& t) const;
 
