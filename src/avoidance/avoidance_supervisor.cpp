@@ -13,9 +13,20 @@ namespace depth_polygon_nav {
 namespace {
 // s: a control step shorter than this still counts as this long when checking one more step ahead.
 constexpr double kMinStep = 0.1;
-// m of slack by which driving on must beat standing before a standing robot starts out of someone's way: a
-// near tie is not worth stepping into a lane for.
+// m of slack by which driving on must beat standing before a standing robot starts out of someone's way (a
+// near tie is not worth stepping into their lane for), and by which standing must beat driving on before a
+// moving robot stops in someone's way (a near tie is not worth standing in it for).
 constexpr double kEscapeGain = 0.05;
+// s: from a standstill only someone about to walk into the robot this soon is escaped into their way; a
+// conflict further ahead of a standing robot is waited out, its prediction is too uncertain to act on.
+constexpr double kImminent = 1.5;
+// Where someone crossing the path walked: remembered in cells of kWalkedCell m for kWalkedMemory s (about
+// half the round trip of someone pacing a 4 m hall), at most kMaxWalkedCells of them. Walking within
+// kAlongPath (cosine) of the path's direction is walking along it, not across.
+constexpr double kWalkedCell = 0.1;
+constexpr double kWalkedMemory = 6.0;
+constexpr size_t kMaxWalkedCells = 4096;
+constexpr double kAlongPath = 0.8;
 }  // namespace
 
 std::string toString(AvoidanceState s) {
@@ -127,18 +138,46 @@ void AvoidanceSupervisor::setObstacles(const Points2& points, const Points2& vel
 }
 
 PlanOutcome AvoidanceSupervisor::walkerOutcome(double drive_time) const {
-  if (moving_.empty() || !follower_.hasPath()) return {};
+  if ((moving_.empty() && walked_.empty()) || !follower_.hasPath()) return {};
   return predictPlan(follower_.track(), follower_.progress(), follower_.lastCommand().linear, drive_time,
-                     params_.follower, moving_, params_.robot_radius + params_.margin, params_.prediction_time);
+                     params_.follower, moving_, params_.robot_radius + params_.margin, params_.prediction_time,
+                     walked_);
+}
+
+void AvoidanceSupervisor::rememberWalked(double now) {
+  // Someone crossing the path walks back the same way: where they walked stays out of bounds for standing a
+  // while. Someone walking along the path (ahead of the robot, or towards it) is not remembered: the robot would
+  // never find a place to stop behind them.
+  if (follower_.hasPath()) {
+    const double s0 = follower_.progress();
+    const Point2 along = follower_.track().at(s0 + 0.1) - follower_.track().at(s0);
+    for (const MovingPoint& m : moving_) {
+      const double speed = m.velocity.norm();
+      if (walked_cells_.size() >= kMaxWalkedCells || !(along.norm() > 0.0) ||
+          std::abs(m.velocity.dot(along)) > kAlongPath * speed * along.norm())
+        continue;
+      const double cx = std::floor(m.position.x() / kWalkedCell), cy = std::floor(m.position.y() / kWalkedCell);
+      walked_cells_[static_cast<int64_t>(cx) * 2000000001LL + static_cast<int64_t>(cy)] = {m.position, now};
+    }
+  }
+  walked_.clear();
+  for (auto it = walked_cells_.begin(); it != walked_cells_.end();) {
+    if (now - it->second.second > kWalkedMemory || now < it->second.second) {
+      it = walked_cells_.erase(it);
+    } else {
+      walked_.push_back(it->second.first);
+      ++it;
+    }
+  }
 }
 
 bool AvoidanceSupervisor::walkerAllowsStep(double dt) const {
-  return walkerOutcome(std::max(dt, kMinStep)).clear() || walkerOutcome(params_.prediction_time).clear();
+  return walkerOutcome(std::max(dt, kMinStep)).clear() || walkerOutcome(driveOnTime()).clear();
 }
 
-bool AvoidanceSupervisor::escapes(double gain) const {
+bool AvoidanceSupervisor::escapes(double within, double gain) const {
   const PlanOutcome stay = walkerOutcome(0.0);
-  return !stay.clear() && walkerOutcome(params_.prediction_time).slack > stay.slack + gain;
+  return stay.conflict < within && walkerOutcome(driveOnTime()).slack > stay.slack + gain;
 }
 
 bool AvoidanceSupervisor::pathBlocked() const { return pathBlockedBy(obstacles_); }
@@ -176,6 +215,7 @@ void AvoidanceSupervisor::enter(AvoidanceState s, double now) {
 SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now) {
   const double dt = last_time_ < 0.0 ? 0.0 : std::max(0.0, now - last_time_);
   last_time_ = now;
+  rememberWalked(now);
   SupervisorOutput out;
 
   // After a stop every path, new or old, has to stay clear for clear_time before the robot drives it:
@@ -203,6 +243,7 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
       }
       if (pathBlocked()) {
         enter(AvoidanceState::kBlocked, now);
+        static_block_since_ = -1.0;
         detour_ = false;
         clear_since_ = -1.0;
         out.command = follower_.brake(dt);
@@ -210,8 +251,9 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
       }
       // Someone walking: go on while a stop after the next step would still keep clear of them; else stop,
       // unless standing still is what meets them sooner (then drive on out of their way).
-      if (!walkerAllowsStep(dt) && !escapes(0.0)) {
+      if (!walkerAllowsStep(dt) && !escapes(kNoConflict, -kEscapeGain)) {
         enter(AvoidanceState::kBlocked, now);
+        static_block_since_ = -1.0;
         detour_ = false;
         clear_since_ = now - params_.clear_time;  // the static points were clear: only the walker has to pass
         out.command = follower_.brake(dt);
@@ -257,18 +299,22 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
       // the standing robot and driving on gets it out of their way.
       if (pathBlocked()) {
         clear_since_ = -1.0;
+        if (static_block_since_ < 0.0) static_block_since_ = now;
       } else {
+        static_block_since_ = -1.0;
         if (clear_since_ < 0.0) clear_since_ = now;
         // From a standstill only a way through counts: edging forward while they pass closes in on their lane.
-        const bool walkers_let_through = walkerOutcome(params_.prediction_time).clear();
-        if ((walkers_let_through && now - clear_since_ >= params_.clear_time) || escapes(kEscapeGain)) {
+        const bool walkers_let_through = walkerOutcome(driveOnTime()).clear();
+        if ((walkers_let_through && now - clear_since_ >= params_.clear_time) || escapes(kImminent, kEscapeGain)) {
           held_path_.reset();  // the old path cleared first: resume it
           out.blocker_gone = !detour_;
           enter(AvoidanceState::kFollowing, now);
           break;
         }
       }
-      if (state_ == AvoidanceState::kReplanning && now - state_since_ > params_.replan_timeout)
+      // Giving up is for what stands in the way; waiting for people to walk past is not timed out.
+      if (state_ == AvoidanceState::kReplanning && static_block_since_ >= 0.0 &&
+          now - std::max(state_since_, static_block_since_) > params_.replan_timeout)
         enter(AvoidanceState::kFailed, now);
       break;
     }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "depth_polygon_nav/polygon/polygon_ops.hpp"  // pointSegmentDistance
+
 namespace depth_polygon_nav {
 
 namespace {
@@ -14,6 +16,10 @@ constexpr double kGrowth = 0.1;  // m of extra clearance per second ahead
 // shoulder width stops them too. Turning early is the cautious guess: they are predicted back sooner.
 constexpr double kTurnBefore = 0.75;  // m between the point seen of them and the obstacle when they turn
 constexpr double kShoulder = 0.3;     // m either side of their line
+// m ahead of the point seen: static points this close are the person's own outline (parts the tracker has
+// not joined to them yet) as often as a wall they are about to turn at; they are not taken for a wall.
+constexpr double kOwnOutline = 0.3;
+constexpr double kWalkingSpeed = 1.0;  // m/s a person's line of walking is taken at, at least
 }  // namespace
 
 Point2 predictedPosition(const MovingPoint& m, double t) {
@@ -31,16 +37,16 @@ double turnDistance(const Point2& position, const Point2& velocity, const Points
   for (const Point2& q : obstacles) {
     const Point2 d = q - position;
     const double ahead = d.dot(u);
-    if (ahead <= 0.0 || ahead >= nearest || ahead > reach) continue;
+    if (ahead <= kOwnOutline || ahead >= nearest || ahead > reach) continue;
     if (std::abs(u.x() * d.y() - u.y() * d.x()) < kShoulder) nearest = ahead;
   }
   return std::max(0.0, nearest - kTurnBefore);
 }
 
 PlanOutcome predictPlan(const SampledPath& track, double s0, double v0, double drive_time, const FollowerParams& limits,
-                        const MovingPoints& moving, double clearance, double stand_time) {
+                        const MovingPoints& moving, double clearance, double stand_time, const Points2& walked) {
   PlanOutcome out;
-  if (moving.empty() || track.empty() || !(stand_time > 0.0)) return out;
+  if ((moving.empty() && walked.empty()) || track.empty() || !(stand_time > 0.0)) return out;
   const double a = limits.max_linear_accel;
   double s = s0, v = std::max(0.0, v0);
   // Driving, braking (at most max_linear / a), then standing: the steps of the whole plan, bounded.
@@ -57,6 +63,23 @@ PlanOutcome predictPlan(const SampledPath& track, double s0, double v0, double d
       if (slack < 0.0 && out.conflict == kNoConflict) out.conflict = t;
     }
     if (stopped_at >= 0.0 && t - stopped_at >= stand_time) break;
+    if (stopped_at >= 0.0 && t - stopped_at < 0.5 * kTimeStep) {
+      // Where the robot comes to stand: not in anyone's way, whichever way along it they walk on or back (a
+      // velocity measured while they turn is slow: their line is taken at walking speed), nor where someone
+      // crossing walked lately (they walk back the same way).
+      const double lane_reach = clearance + kGrowth * stand_time;
+      auto note = [&](double slack) {
+        out.slack = std::min(out.slack, slack);
+        if (slack < 0.0 && out.conflict == kNoConflict) out.conflict = t;
+      };
+      for (const MovingPoint& m : moving) {
+        const double speed = m.velocity.norm();
+        if (!(speed > 0.0)) continue;
+        const Point2 p = predictedPosition(m, t), w = m.velocity * (std::max(speed, kWalkingSpeed) / speed * stand_time);
+        note(pointSegmentDistance(robot, p - w, p + w) - lane_reach);
+      }
+      for (const Point2& q : walked) note((q - robot).norm() - lane_reach);
+    }
     // The speed over the next step: on towards max_linear while driving, down to zero after.
     const double v_next =
         t < drive_time ? std::min(limits.max_linear, v + a * kTimeStep) : std::max(0.0, v - a * kTimeStep);

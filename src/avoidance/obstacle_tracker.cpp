@@ -14,6 +14,7 @@ namespace depth_polygon_nav {
 namespace {
 // Cells beyond this many from the origin do not fit the packed key; such points are left static.
 constexpr int64_t kMaxCell = 1 << 30;
+constexpr size_t kMaxCoasting = 32;  // tracks coasting at once
 
 int64_t key(int64_t i, int64_t j) { return (i + kMaxCell) << 32 | (j + kMaxCell); }
 
@@ -37,7 +38,8 @@ void TrackerParams::validate() const {
                                     {max_object_size, "max_object_size"},
                                     {max_speed, "max_speed"},
                                     {min_speed, "min_speed"},
-                                    {history, "history"}})
+                                    {history, "history"},
+                                    {coast_time, "coast_time"}})
     if (!(value > 0.0) || !std::isfinite(value))
       throw ParameterError(std::string("obstacle tracker: ") + name + " must be > 0, got " + std::to_string(value));
 }
@@ -68,22 +70,26 @@ Point2 ObstacleTracker::fitVelocity(const Track& t) const {
 Points2 ObstacleTracker::update(const Points2& points, double time) {
   Points2 velocity(points.size(), Point2::Zero());
   settled_.assign(points.size(), false);
+  coasting_.clear();
   if (!std::isfinite(time)) return velocity;
   if (time < last_time_) tracks_.clear();
-  const double dt = last_time_ < 0.0 ? 0.0 : time - last_time_;
   last_time_ = time;
 
   // Objects: connected components of the occupied cells.
   std::unordered_map<int64_t, size_t> cell_of;  // cell key -> cell index
   std::vector<size_t> point_cell(points.size(), std::numeric_limits<size_t>::max());
   std::vector<std::pair<int64_t, int64_t>> cells;
+  std::vector<size_t> cell_point;  // the first point of each cell: an object's outline, one point per cell
   for (size_t k = 0; k < points.size(); ++k) {
     const Point2& p = points[k];
     if (!isFinite(p)) continue;
     const double ci = std::floor(p.x() / params_.cell_size), cj = std::floor(p.y() / params_.cell_size);
     if (std::abs(ci) >= kMaxCell || std::abs(cj) >= kMaxCell) continue;
     const auto [it, added] = cell_of.try_emplace(key(static_cast<int64_t>(ci), static_cast<int64_t>(cj)), cells.size());
-    if (added) cells.emplace_back(static_cast<int64_t>(ci), static_cast<int64_t>(cj));
+    if (added) {
+      cells.emplace_back(static_cast<int64_t>(ci), static_cast<int64_t>(cj));
+      cell_point.push_back(k);
+    }
     point_cell[k] = it->second;
   }
   std::vector<size_t> parent(cells.size());
@@ -115,14 +121,14 @@ Points2 ObstacleTracker::update(const Points2& points, double time) {
     size_t object, track;
   };
   std::vector<Pair> pairs;
-  const double gate = params_.max_speed * dt + params_.cell_size * 2.0;
   for (size_t o = 0; o < objects.size(); ++o) {
     if (objects[o].size() > params_.max_object_size) continue;
     for (size_t t = 0; t < tracks_.size(); ++t) {
       const auto& last = tracks_[t].centroids.back();
       const Point2 predicted = last.second + tracks_[t].velocity * (time - last.first);
       const double d = (objects[o].centroid() - predicted).norm();
-      if (d <= gate) pairs.push_back({d, o, t});
+      // How far it may have gone since it was last seen: one frame, or longer for a track that coasted.
+      if (d <= params_.max_speed * (time - last.first) + params_.cell_size * 2.0) pairs.push_back({d, o, t});
     }
   }
   std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.distance < b.distance; });
@@ -136,21 +142,48 @@ Points2 ObstacleTracker::update(const Points2& points, double time) {
   std::vector<Track> next;
   Points2 object_velocity(objects.size(), Point2::Zero());
   std::vector<bool> object_settled(objects.size(), true);
+  std::vector<size_t> object_track(objects.size(), 0);  // its place in `next`
   for (size_t o = 0; o < objects.size(); ++o) {
     if (objects[o].size() > params_.max_object_size) continue;
     Track t =
         track_of_object[o] >= 0 ? std::move(tracks_[static_cast<size_t>(track_of_object[o])]) : Track{{}, {}, time};
     t.centroids.emplace_back(time, objects[o].centroid());
+    t.outline.clear();
     while (t.centroids.size() > 1 && time - t.centroids.front().first > params_.history) t.centroids.pop_front();
-    t.velocity = fitVelocity(t);
+    const Point2 fitted = fitVelocity(t);
+    if (!fitted.isZero()) {
+      t.velocity = fitted;
+      t.last_moved = time;
+    } else if (time - t.last_moved > params_.history) {
+      t.velocity = Point2::Zero();
+    }
+    // Slow for less than `history` after moving (turning around, stopping): the last velocity is kept, so
+    // someone turning at a wall is still predicted (back from the wall) and does not vanish for a moment.
     object_velocity[o] = t.velocity;
-    if (!t.velocity.isZero()) t.last_moved = time;
     // Standing still for `history` since it was first seen or last moved: a walker turning around is slow for
     // a moment and is not settled for it.
     object_settled[o] = t.velocity.isZero() && time - std::max(t.first_seen, t.last_moved) >= params_.history;
+    object_track[o] = next.size();
     next.push_back(std::move(t));
   }
-  tracks_ = std::move(next);  // a track not seen in this frame ends: the gate above assumes one frame's motion
+  for (size_t c = 0; c < cells.size(); ++c) {
+    const size_t o = point_object[cell_point[c]];
+    if (o < objects.size() && objects[o].size() <= params_.max_object_size)
+      next[object_track[o]].outline.push_back(points[cell_point[c]]);
+  }
+  // Someone walking who is not seen in this frame (gone round the robot's side, out of the sensor's view, or
+  // hidden for a moment) coasts on at their velocity for coast_time; bounded, so noise cannot pile them up.
+  size_t coasting = 0;
+  for (size_t t = 0; t < tracks_.size(); ++t) {
+    Track& old_track = tracks_[t];
+    if (track_taken[t] || old_track.velocity.isZero() || coasting >= kMaxCoasting) continue;
+    const double unseen = time - old_track.centroids.back().first;
+    if (unseen > params_.coast_time) continue;
+    for (const Point2& p : old_track.outline) coasting_.push_back({p + unseen * old_track.velocity, old_track.velocity});
+    next.push_back(std::move(old_track));
+    ++coasting;
+  }
+  tracks_ = std::move(next);
   for (size_t k = 0; k < points.size(); ++k)
     if (point_object[k] != std::numeric_limits<size_t>::max()) {
       velocity[k] = object_velocity[point_object[k]];

@@ -138,13 +138,17 @@ class SceneSimulatorNode {
 
   void publishTruth(double time, const ros::Time& t) {
     // Touching: stopped at an obstacle since the last pose, or overlapping one (without stop_at_obstacles).
-    const bool hit = bumped_ || sim_->inCollision();
+    const std::string touched = bumped_ ? sim_->bumpedInto() : sim_->touching();
+    const bool hit = !touched.empty();
     bumped_ = false;
     if (hit != in_collision_ || !collision_published_) {
       std_msgs::Bool b;
       b.data = hit;
       collision_pub_.publish(b);
-      if (hit) ROS_WARN("scene_simulator: the robot touches an obstacle at t=%.2f", time);
+      const sim::Pose2& p = sim_->robot().pose();
+      if (hit)
+        ROS_WARN("scene_simulator: the robot touches %s at t=%.2f, standing at (%.2f, %.2f) yaw %.2f", touched.c_str(),
+                 time, p.x, p.y, p.yaw);
       in_collision_ = hit;
       collision_published_ = true;
     }

@@ -350,6 +350,10 @@ void AvoidanceRos::storeObstacles(Source source, Points2 points, const ros::Time
   if (stamp < newest_[source]) return;
   newest_[source] = stamp;
   Points2 velocities = trackers_[source].update(points, time_jumps_.steady(stamp));
+  for (const MovingPoint& m : trackers_[source].coasting()) {  // walkers this sensor has just lost sight of
+    points.push_back(m.position);
+    velocities.push_back(m.velocity);
+  }
   obstacles_[source] = Obstacles{std::move(points), std::move(velocities), stamp};
 }
 
@@ -428,7 +432,7 @@ void AvoidanceRos::controlStep() {
       if (out.state != state_) {
         publishState(out.state);
         const PlanOutcome brake = supervisor_->walkerOutcome(0.0),
-                          drive = supervisor_->walkerOutcome(supervisor_->params().prediction_time);
+                          drive = supervisor_->walkerOutcome(supervisor_->driveOnTime());
         ROS_DEBUG("%s: at (%.2f, %.2f): static obstacle on the path: %s; walker conflict in %.2f s braking (slack "
                   "%.2f m), %.2f s driving on (slack %.2f m)",
                   name_.c_str(), pose->position.x(), pose->position.y(), blockersLocked().c_str(), brake.conflict,

@@ -58,15 +58,19 @@ bool inside(const Point2& p, const Points2& poly) {
 }
 }  // namespace
 
-bool discHitsFootprints(const Point2& centre, double radius, const std::vector<Footprint>& footprints) {
+const Footprint* footprintHit(const Point2& centre, double radius, const std::vector<Footprint>& footprints) {
   for (const auto& f : footprints) {
     const Points2& v = f.polygon.vertices;
     if (v.size() < 3) continue;
-    if (inside(centre, v)) return true;
+    if (inside(centre, v)) return &f;
     for (size_t i = 0; i < v.size(); ++i)
-      if (segmentDistance(centre, v[i], v[(i + 1) % v.size()]) < radius) return true;
+      if (segmentDistance(centre, v[i], v[(i + 1) % v.size()]) < radius) return &f;
   }
-  return false;
+  return nullptr;
+}
+
+bool discHitsFootprints(const Point2& centre, double radius, const std::vector<Footprint>& footprints) {
+  return footprintHit(centre, radius, footprints) != nullptr;
 }
 
 }  // namespace depth_polygon_nav::sim

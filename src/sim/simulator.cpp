@@ -77,6 +77,7 @@ bool Simulator::advanceTo(double t) {
     ptu_.step(dt);
     time_ = (t - time_ <= config_.max_step) ? t : time_ + dt;
     if (config_.stop_at_obstacles && !was_hit && inCollision()) {
+      bumped_into_ = touching();
       robot_.setPose(before);
       robot_.setCommand(Twist2{});
       free = false;
@@ -121,12 +122,13 @@ std::vector<float> Simulator::scan() {
   return laser_.scan(shapesNow(), Point2(o.x(), o.y()), robot_.pose().yaw, o.z() - scene_.floor_height, &laser_rng_);
 }
 
-bool Simulator::inCollision() const {
+std::string Simulator::touching() const {
   GroundTruthParams band;
   band.h_max = config_.geometry.base_height + config_.geometry.ptu_offset.z();  // the robot's own height
   const auto fp = groundTruth(scene_, time_, band);
   const Pose2& p = robot_.pose();
-  return discHitsFootprints(Point2(p.x, p.y), config_.robot.radius, fp);
+  const Footprint* hit = footprintHit(Point2(p.x, p.y), config_.robot.radius, fp);
+  return hit ? (hit->name.empty() ? std::string("an unnamed object") : hit->name) : std::string();
 }
 
 }  // namespace depth_polygon_nav::sim

@@ -76,23 +76,25 @@ TEST(ObstacleTracker, AWalkingPersonGetsItsVelocityAndWallsAndBoxesStayStatic) {
   for (size_t i = 0; i < pts.size(); ++i) EXPECT_EQ(fresh.settled()[i], i >= n) << i;
 }
 
-TEST(ObstacleTracker, SomeoneWhoStopsWalkingIsSettledOnlyAfterStandingStill) {
+TEST(ObstacleTracker, SomeoneWhoStopsWalkingKeepsTheirVelocityForAMomentAndIsSettledAfterStandingStill) {
   std::mt19937 rng(3);
   ObstacleTracker tracker;
   const Point2 viewer(0, 0);
   for (int k = 0; k <= 30; ++k) tracker.update(personPoints({2.5, 2.0 - 0.9 * k / 30.0}, viewer, rng), k / 30.0);
-  // Stopped at (2.5, 1.1), as when turning around: slow at once, still not to be stored for a moment.
+  // Stopped at (2.5, 1.1), as when turning around: slow at once, still predicted on and not to be stored for a
+  // moment.
   std::vector<bool> settled_while_stopping;
+  Points2 v;
   for (int k = 31; k <= 75; ++k) {
-    const Points2 v = tracker.update(personPoints({2.5, 1.1}, viewer, rng), k / 30.0);
-    if (k <= 45) {
-      settled_while_stopping.push_back(tracker.settled().front());
-      continue;
+    v = tracker.update(personPoints({2.5, 1.1}, viewer, rng), k / 30.0);
+    if (k <= 45) settled_while_stopping.push_back(tracker.settled().front());
+    if (k == 40) {
+      EXPECT_LT(v.front().y(), -0.3);
     }
-    if (k == 46) EXPECT_TRUE(v.front().isZero());
   }
   for (size_t i = 0; i < settled_while_stopping.size(); ++i) EXPECT_FALSE(settled_while_stopping[i]) << i;
-  EXPECT_TRUE(tracker.settled().front());  // 1.5 s standing
+  EXPECT_TRUE(v.front().isZero());  // 1.5 s standing
+  EXPECT_TRUE(tracker.settled().front());
 }
 
 TEST(ObstacleTracker, ABigObjectIsStaticEvenWhenItMovesAndTimeGoingBackStartsAfresh) {
@@ -137,11 +139,18 @@ TEST(MotionPrediction, ConflictsOnlyWhereTheRobotAndTheWalkerMeet) {
   const MovingPoints far{{Point2(0.6, 5.0), Point2(0, -0.9)}};
   EXPECT_TRUE(predictPlan(track, 0.5, 0.4, 0.0, limits, far, 0.3, 3.0).clear());
   EXPECT_FALSE(predictPlan(track, 0.5, 0.4, 0.0, limits, far, 0.3, 6.0).clear());
-  // Standing in their way: they arrive in about (1.5 - 0.22 - 0.3) / 0.9 s and walk right through the robot.
+  // Standing in their way: a conflict at once (the robot stands in their line), and they would walk right
+  // through the robot.
   const MovingPoints at_robot{{Point2(0.5, 1.5), Point2(0, -0.9)}};
   const PlanOutcome stand = predictPlan(track, 0.5, 0.0, 0.0, limits, at_robot, 0.3, 3.0);
-  EXPECT_NEAR(stand.conflict, 1.2 / 0.9, 0.15);
+  EXPECT_EQ(stand.conflict, 0.0);
   EXPECT_LT(stand.slack, -0.3);
+  // Someone coming head-on along the path: standing in their line is a conflict at once. Standing 2 m to the
+  // side of where someone crossing walked lately is fine, 0.2 m from it is not.
+  const MovingPoints head_on{{Point2(2.0, 0.0), Point2(-0.9, 0)}};
+  EXPECT_NEAR(predictPlan(track, 0.5, 0.0, 0.0, limits, head_on, 0.3, 3.0).conflict, 0.0, 1e-9);
+  EXPECT_TRUE(predictPlan(track, 0.5, 0.0, 0.0, limits, {}, 0.3, 3.0, {Point2(0.5, 2.0)}).clear());
+  EXPECT_FALSE(predictPlan(track, 0.5, 0.0, 0.0, limits, {}, 0.3, 3.0, {Point2(0.5, 0.2)}).clear());
   // Driving on out of their way comes less close, though it does not get clear.
   const PlanOutcome out = predictPlan(track, 0.5, 0.0, 3.0, limits, at_robot, 0.3, 3.0);
   EXPECT_GT(out.slack, stand.slack + 0.2);
@@ -186,11 +195,20 @@ Crossing cross(double phase, double prediction_time, double start_x = 0.0) {
   for (double t = 0; t < 60.0; t += dt) {
     const Point2 person = walker(t, phase);
     c.closest = std::min(c.closest, (person - pose.position).norm());
-    Points2 seen = personPoints(person, pose.position, rng);
+    Points2 around = personPoints(person, pose.position, rng);
     for (const double y : {-2.5, 2.5})  // the hall's side walls, where the walker turns
       for (const auto& p : wallPoints({pose.position.x() - 1.0, y}, {pose.position.x() + 3.0, y}, rng))
-        seen.push_back(p);
-    const Points2 vel = tracker.update(seen, t);
+        around.push_back(p);
+    Points2 seen;  // the laser looks ahead, 90 degrees to either side
+    for (const auto& p : around) {
+      const Point2 d = p - pose.position;
+      if (d.x() * std::cos(pose.yaw) + d.y() * std::sin(pose.yaw) >= 0.0) seen.push_back(p);
+    }
+    Points2 vel = tracker.update(seen, t);
+    for (const MovingPoint& m : tracker.coasting()) {
+      seen.push_back(m.position);
+      vel.push_back(m.velocity);
+    }
     sup.setObstacles(seen, vel);
     const SupervisorOutput out = sup.update(pose, t);
     if (out.state == AvoidanceState::kDone) {
@@ -234,3 +252,44 @@ TEST(AvoidanceSupervisor, StartsAcrossAWalkersWayFromAStandstillOnlyWhenItGetsTh
     }
   }
 }
+
+TEST(AvoidanceSupervisor, WaitingForSomeoneWhoKeepsWalkingPastDoesNotTimeOut) {
+  SupervisorParams params;
+  params.follower.max_linear = 0.4;
+  params.follower.max_linear_accel = 1.0;
+  params.margin = 0.05;
+  params.replan_timeout = 2.0;
+  AvoidanceSupervisor sup(params);
+  Path path;
+  path.addSegment({0, 0}, {5, 0});
+  sup.setPath(path);
+  PlanarPose pose;
+  // People walk across the path 0.9 m ahead one after the other, a metre apart: no moment to cross.
+  bool waited = false;
+  for (double t = 0; t < 12.0; t += 0.1) {
+    Points2 seen, vel;
+    for (int k = -20; k <= 20; ++k) {
+      const double y = std::fmod(3.0 - 0.9 * t, 1.0) + k;
+      if (std::abs(y) > 3.0) continue;
+      for (int i = -3; i <= 3; ++i) {
+        seen.emplace_back(0.9 - 0.2, y + 0.05 * i);
+        vel.emplace_back(0.0, -0.9);
+      }
+    }
+    sup.setObstacles(seen, vel);
+    const SupervisorOutput out = sup.update(pose, t);
+    ASSERT_NE(out.state, AvoidanceState::kFailed) << "t " << t;
+    waited = waited || out.state == AvoidanceState::kReplanning;
+    drive(pose, out.command, 0.1);
+  }
+  EXPECT_TRUE(waited);
+  EXPECT_LT(pose.position.x(), 0.3);
+  // The same wait for points that stand on the path gives up after replan_timeout.
+  AvoidanceSupervisor blocked(params);
+  blocked.setPath(path);
+  blocked.setObstacles({Point2(0.8, 0.0)});
+  AvoidanceState last = AvoidanceState::kIdle;
+  for (double t = 0; t < 5.0; t += 0.1) last = blocked.update(PlanarPose{}, t).state;
+  EXPECT_EQ(last, AvoidanceState::kFailed);
+}
+

@@ -8,6 +8,7 @@
 //        blocked ahead   │ the path (a new one, or else the old one) clear for clear_time
 //                   v    │
 //                blocked ──stopped──> replanning ──replan_timeout──> failed
+//                                  (static points block it that long; waiting for people to pass does not fail)
 //
 // A new non-empty path replaces the old one in every state but turning (the goal's position is reached then,
 // and the planner's replans of the same goal would interrupt the turn); while blocked or replanning it, like the old
@@ -29,6 +30,7 @@
 
 #include <optional>
 #include <string>
+#include <unordered_map>
 
 #include "depth_polygon_nav/common/parameters.hpp"
 #include "depth_polygon_nav/avoidance/motion_prediction.hpp"
@@ -45,7 +47,7 @@ struct SupervisorParams {
   double margin = 0.0;              ///< m added to robot_radius for the blocking test (thesis: none)
   double check_distance = 1.5;      ///< m of path ahead of the robot that is checked
   double clear_time = 1.0;          ///< s the old path must stay clear before it is resumed
-  double replan_timeout = 10.0;     ///< s waiting for a plan before giving up (failed)
+  double replan_timeout = 10.0;     ///< s blocked by static points without a plan before giving up (failed)
   double stopped_speed = 0.02;      ///< m/s (and rad/s) below which the robot counts as stopped
   double yaw_goal_tolerance = 0.1;  ///< rad off the goal's yaw that counts as turned (with a goal yaw)
   double wait_time = 0.0;           ///< s after a stop during which a path around the blocker is held back
@@ -101,26 +103,35 @@ class AvoidanceSupervisor {
   /// What the robot meets among the moving obstacles if it drives on for `drive_time` s, brakes and stands for
   /// prediction_time s (predictPlan); clear without moving obstacles or with prediction_time 0.
   PlanOutcome walkerOutcome(double drive_time) const;
+  /// s the plan of driving on drives before it brakes: long enough to cross someone's way and stand beyond it.
+  double driveOnTime() const { return 2.0 * params_.prediction_time; }
 
  private:
   bool stoppedForBlocker() const;  ///< blocked or replanning
   bool detour_ = false;            ///< a path planned since the last stop was taken
   /// After one more step of `dt` the robot can still keep clear of everyone walking: by braking or by driving on.
   bool walkerAllowsStep(double dt) const;
-  /// Standing, the robot would be walked into, and driving on out of the way comes less close (by `gain` m).
-  bool escapes(double gain) const;
+  /// Standing, the robot would be walked into within `within` s, and driving on out of the way comes less close
+  /// (by `gain` m).
+  bool escapes(double within, double gain) const;
   void enter(AvoidanceState s, double now);
+  /// Adds where the moving points that cross the path are now, forgets what is older than the memory.
+  void rememberWalked(double now);
 
   SupervisorParams params_;
   PathFollower follower_;
   Points2 obstacles_;    ///< static points
   MovingPoints moving_;  ///< one per 5 cm cell
+  /// Where someone crossing the path walked lately: cell -> (point, time); and those points.
+  std::unordered_map<int64_t, std::pair<Point2, double>> walked_cells_;
+  Points2 walked_;
   AvoidanceState state_ = AvoidanceState::kIdle;
   bool new_path_ = false;
   std::optional<Path> held_path_;  ///< a path that came within wait_time of the stop
   std::optional<double> goal_yaw_;
   double state_since_ = 0.0;
   double clear_since_ = -1.0;  ///< time the path was first seen clear again; < 0 while blocked
+  double static_block_since_ = -1.0;  ///< since when static points block the path while stopped; < 0: they do not
   double last_time_ = -1.0;
 };
 

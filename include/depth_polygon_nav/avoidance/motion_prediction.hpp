@@ -47,8 +47,9 @@ struct PlanOutcome {
 /// standstill and stands there for `stand_time` s (a plan is only safe if it ends somewhere the robot may
 /// stay: stopping in the middle of someone's way is not). The clearance to every moving point's predicted
 /// position is `clearance` + 0.1 m per second ahead, growing for at most `stand_time` s. The path's end stops
-/// the robot.
+/// the robot. Where it comes to stand must also be out of everyone's way: their line of walking (on or back,
+/// at walking speed for stand_time) and the places someone crossing the path walked lately (`walked`).
 PlanOutcome predictPlan(const SampledPath& track, double s0, double v0, double drive_time, const FollowerParams& limits,
-                        const MovingPoints& moving, double clearance, double stand_time);
+                        const MovingPoints& moving, double clearance, double stand_time, const Points2& walked = {});
 
 }  // namespace depth_polygon_nav

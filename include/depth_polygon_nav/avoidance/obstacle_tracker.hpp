@@ -1,7 +1,8 @@
 // Which obstacle points move, and how fast: the points of one sensor, frame after frame, are grouped into
 // objects (occupied cells of a grid joined with their 8 neighbours), objects of a person's size are matched to
 // the nearest object of the frames before, and each one's velocity is the least-squares line through its
-// centroids over the last `history` seconds. Bigger objects (walls, furniture rows) and slow ones are static:
+// centroids over the last `history` seconds, kept for `history` seconds more when they slow down (someone
+// turning around is slow for a moment). Bigger objects (walls, furniture rows) and slow ones are static:
 // a wall's centroid moves as the robot sees more of it, a person's does not stop moving for that.
 #pragma once
 
@@ -9,6 +10,7 @@
 #include <limits>
 #include <vector>
 
+#include "depth_polygon_nav/avoidance/motion_prediction.hpp"
 #include "depth_polygon_nav/common/geometry.hpp"
 #include "depth_polygon_nav/common/parameters.hpp"
 
@@ -20,6 +22,7 @@ struct TrackerParams {
   double max_speed = 2.5;        ///< m/s an object may move between frames and still be the same one
   double min_speed = 0.3;        ///< m/s; slower objects count as static
   double history = 0.5;          ///< s of centroids fitted for the velocity
+  double coast_time = 1.5;       ///< s a moving object that is no longer seen is predicted on
   /// Throws ParameterError naming the field for a non-positive or non-finite value.
   void validate() const;
 };
@@ -36,7 +39,13 @@ class ObstacleTracker {
   /// seen, or since it last moved). A map that stores only
   /// these keeps no trace of someone who walks by, not even of the frames before their speed was known.
   const std::vector<bool>& settled() const { return settled_; }
-  void reset() { tracks_.clear(); }
+  /// Moving objects of earlier frames not seen in the last one (for at most coast_time): their outline (one
+  /// point per cell) carried on at their velocity to the last update's time, with that velocity.
+  const MovingPoints& coasting() const { return coasting_; }
+  void reset() {
+    tracks_.clear();
+    coasting_.clear();
+  }
   size_t tracks() const { return tracks_.size(); }
 
  private:
@@ -44,6 +53,7 @@ class ObstacleTracker {
     std::deque<std::pair<double, Point2>> centroids;  ///< (time, centroid), oldest first
     Point2 velocity = Point2::Zero();
     double first_seen = 0.0;
+    Points2 outline;  ///< one point per cell, as last seen
     double last_moved = -std::numeric_limits<double>::infinity();  ///< time of the last frame it moved in
   };
   Point2 fitVelocity(const Track& t) const;
@@ -52,6 +62,7 @@ class ObstacleTracker {
   std::vector<Track> tracks_;
   double last_time_ = -1.0;
   std::vector<bool> settled_;
+  MovingPoints coasting_;
 };
 
 }  // namespace depth_polygon_nav

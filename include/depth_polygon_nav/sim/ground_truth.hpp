@@ -29,5 +29,7 @@ Points2 footprintOf(const Shape& s, int sides = 24);
 
 /// True when the robot disc (centre, radius) overlaps any footprint.
 bool discHitsFootprints(const Point2& centre, double radius, const std::vector<Footprint>& footprints);
+/// The first of `footprints` the disc overlaps; nullptr for none.
+const Footprint* footprintHit(const Point2& centre, double radius, const std::vector<Footprint>& footprints);
 
 }  // namespace depth_polygon_nav::sim

@@ -82,7 +82,11 @@ class Simulator {
   /// The laser scan now, ranges as LaserScan carries them.
   std::vector<float> scan();
   /// True when the robot's disc overlaps an obstacle footprint in the robot's height band.
-  bool inCollision() const;
+  bool inCollision() const { return !touching().empty(); }
+  /// The name of the object the robot's disc overlaps (in its height band); empty for none.
+  std::string touching() const;
+  /// The object the last step that advanceTo() undid would have driven into (with stop_at_obstacles).
+  const std::string& bumpedInto() const { return bumped_into_; }
 
  private:
   Scene scene_;
@@ -95,6 +99,7 @@ class Simulator {
   std::mt19937 depth_rng_, laser_rng_;
   IdealDepth scratch_, projector_view_;
   Pose2 odom_pose_;
+  std::string bumped_into_;
   double time_ = 0.0;
 };
 
