@@ -145,8 +145,11 @@ Points2 ObstacleTracker::update(const Points2& points, double time) {
   std::vector<size_t> object_track(objects.size(), 0);  // its place in `next`
   for (size_t o = 0; o < objects.size(); ++o) {
     if (objects[o].size() > params_.max_object_size) continue;
-    Track t =
-        track_of_object[o] >= 0 ? std::move(tracks_[static_cast<size_t>(track_of_object[o])]) : Track{{}, {}, time};
+    Track t;
+    if (track_of_object[o] >= 0)
+      t = std::move(tracks_[static_cast<size_t>(track_of_object[o])]);
+    else
+      t.first_seen = time;
     t.centroids.emplace_back(time, objects[o].centroid());
     t.outline.clear();
     while (t.centroids.size() > 1 && time - t.centroids.front().first > params_.history) t.centroids.pop_front();

@@ -22,7 +22,7 @@ struct TrackerParams {
   double max_speed = 2.5;        ///< m/s an object may move between frames and still be the same one
   double min_speed = 0.3;        ///< m/s; slower objects count as static
   double history = 0.5;          ///< s of centroids fitted for the velocity
-  double coast_time = 1.5;       ///< s a moving object that is no longer seen is predicted on
+  double coast_time = 3.0;       ///< s a moving object that is no longer seen is predicted on
   /// Throws ParameterError naming the field for a non-positive or non-finite value.
   void validate() const;
 };
