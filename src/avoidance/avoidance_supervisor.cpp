@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <unordered_set>
 
 #include "depth_polygon_nav/common/errors.hpp"
 #include "depth_polygon_nav/polygon/polygon_ops.hpp"  // pointSegmentDistance
@@ -27,6 +26,7 @@ constexpr double kWalkedCell = 0.1;
 constexpr double kWalkedMemory = 6.0;
 constexpr size_t kMaxWalkedCells = 4096;
 constexpr double kAlongPath = 0.8;
+constexpr double kFar = 1e6;  // m: a moving point this far out is a bad measurement, not someone to meet
 }  // namespace
 
 std::string toString(AvoidanceState s) {
@@ -120,19 +120,18 @@ void AvoidanceSupervisor::setObstacles(const Points2& points, const Points2& vel
   obstacles_.clear();
   moving_.clear();
   const bool predict = params_.prediction_time > 0.0 && velocities.size() == points.size();
-  // A walking person gives thousands of depth points: one per cell is enough to predict where they go.
-  constexpr double kCell = 0.05;
-  std::unordered_set<int64_t> cells;
+  Points2 walking, walking_velocity;
   for (size_t i = 0; i < points.size(); ++i) {
     if (!predict || velocities[i].isZero() || !isFinite(velocities[i])) {
       obstacles_.push_back(points[i]);
       continue;
     }
-    const double cx = std::floor(points[i].x() / kCell), cy = std::floor(points[i].y() / kCell);
-    if (!(std::abs(cx) < 1e9 && std::abs(cy) < 1e9)) continue;  // not finite or absurdly far: cannot reach us
-    if (cells.insert(static_cast<int64_t>(cx) * 2000000001LL + static_cast<int64_t>(cy)).second)
-      moving_.push_back({points[i], velocities[i]});
+    if (!(points[i].cwiseAbs().maxCoeff() < kFar)) continue;  // not finite or absurdly far: cannot reach us
+    walking.push_back(points[i]);
+    walking_velocity.push_back(velocities[i]);
   }
+  // A walking person gives thousands of depth points: one per 5 cm cell is enough to predict where they go.
+  for (const size_t i : moving_thinning_.keep(walking)) moving_.push_back({walking[i], walking_velocity[i]});
   for (MovingPoint& m : moving_)
     m.turn_after = turnDistance(m.position, m.velocity, obstacles_, m.velocity.norm() * params_.prediction_time);
 }
@@ -156,8 +155,7 @@ void AvoidanceSupervisor::rememberWalked(double now) {
       if (walked_cells_.size() >= kMaxWalkedCells || !(along.norm() > 0.0) ||
           std::abs(m.velocity.dot(along)) > kAlongPath * speed * along.norm())
         continue;
-      const double cx = std::floor(m.position.x() / kWalkedCell), cy = std::floor(m.position.y() / kWalkedCell);
-      walked_cells_[static_cast<int64_t>(cx) * 2000000001LL + static_cast<int64_t>(cy)] = {m.position, now};
+      if (const auto cell = cellKey(m.position, 1.0 / kWalkedCell)) walked_cells_[*cell] = {m.position, now};
     }
   }
   walked_.clear();

@@ -21,6 +21,13 @@ uint64_t mix(uint64_t k) {  // splitmix64's finaliser: neighbouring cells land f
 }
 }  // namespace
 
+std::optional<uint64_t> cellKey(const Point2& p, double inv_cell) {
+  const double ci = std::floor(p.x() * inv_cell), cj = std::floor(p.y() * inv_cell);
+  if (!(std::abs(ci) < kMaxIndex && std::abs(cj) < kMaxIndex)) return std::nullopt;
+  return static_cast<uint64_t>(static_cast<int64_t>(ci) + (1LL << 30)) << 32 |
+         static_cast<uint64_t>(static_cast<int64_t>(cj) + (1LL << 30));
+}
+
 PointThinning::PointThinning(double cell) {
   if (!(cell > 0.0) || !std::isfinite(cell))
     throw ParameterError("point thinning: cell must be > 0 m and finite, got " + std::to_string(cell));
@@ -29,6 +36,12 @@ PointThinning::PointThinning(double cell) {
 
 Points2 PointThinning::thin(const Points2& points) {
   Points2 kept;
+  for (const size_t i : keep(points)) kept.push_back(points[i]);
+  return kept;
+}
+
+std::vector<size_t> PointThinning::keep(const Points2& points) {
+  std::vector<size_t> kept;
   size_t capacity = 16;
   while (capacity < 2 * points.size()) capacity *= 2;  // at most half full: short probe runs
   // Grown to the largest frame so far; given back after a much larger one, so one huge frame is not kept.
@@ -38,20 +51,20 @@ Points2 PointThinning::thin(const Points2& points) {
   }
   std::fill(table_.begin(), table_.begin() + static_cast<std::ptrdiff_t>(capacity), 0);
   const uint64_t mask = capacity - 1;
-  for (const Point2& p : points) {
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Point2& p = points[i];
     if (!isFinite(p)) continue;
-    const double ci = std::floor(p.x() * inv_cell_), cj = std::floor(p.y() * inv_cell_);
-    if (!(std::abs(ci) < kMaxIndex && std::abs(cj) < kMaxIndex)) {
-      kept.push_back(p);  // too far to share a cell with anything the robot meets; kept as it is
+    const std::optional<uint64_t> cell = cellKey(p, inv_cell_);
+    if (!cell) {
+      kept.push_back(i);  // too far to share a cell with anything the robot meets; kept as it is
       continue;
     }
-    const uint64_t key = (static_cast<uint64_t>(static_cast<int64_t>(ci) + (1LL << 30)) << 32 |
-                          static_cast<uint64_t>(static_cast<int64_t>(cj) + (1LL << 30))) + 1;
+    const uint64_t key = *cell + 1;  // 0 marks an empty slot
     for (uint64_t slot = mix(key) & mask;; slot = (slot + 1) & mask) {
       if (table_[slot] == key) break;
       if (table_[slot] == 0) {
         table_[slot] = key;
-        kept.push_back(p);
+        kept.push_back(i);
         break;
       }
     }

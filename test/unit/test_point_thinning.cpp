@@ -44,6 +44,12 @@ TEST(PointThinning, SkipsNonFinitePointsAndKeepsFarOnesAsTheyAre) {
   EXPECT_EQ(out[1], Point2(1e300, 0.0));
   EXPECT_EQ(out[3], Point2(0.0, -0.01));  // another cell: y < 0
   EXPECT_TRUE(thinning.thin({}).empty());
+  // keep() names the same points by index.
+  EXPECT_EQ(thinning.keep({{nan, 0.0}, {0.01, 0.01}, {0.02, 0.02}, {1e300, 0.0}, {1e300, 0.0}, {0.0, -0.01}}),
+            (std::vector<size_t>{1, 3, 4, 5}));
+  EXPECT_FALSE(cellKey({nan, 0.0}, 20.0));
+  EXPECT_EQ(cellKey({0.01, 0.01}, 20.0), cellKey({0.04, 0.0}, 20.0));
+  EXPECT_NE(cellKey({0.01, 0.01}, 20.0), cellKey({0.01, -0.01}, 20.0));
 }
 
 TEST(PointThinning, RefusesACellThatIsNotPositive) {

@@ -35,6 +35,7 @@
 #include "depth_polygon_nav/common/parameters.hpp"
 #include "depth_polygon_nav/avoidance/motion_prediction.hpp"
 #include "depth_polygon_nav/avoidance/path_follower.hpp"
+#include "depth_polygon_nav/avoidance/point_thinning.hpp"
 
 namespace depth_polygon_nav {
 
@@ -122,8 +123,9 @@ class AvoidanceSupervisor {
   PathFollower follower_;
   Points2 obstacles_;    ///< static points
   MovingPoints moving_;  ///< one per 5 cm cell
+  PointThinning moving_thinning_{0.05};
   /// Where someone crossing the path walked lately: cell -> (point, time); and those points.
-  std::unordered_map<int64_t, std::pair<Point2, double>> walked_cells_;
+  std::unordered_map<uint64_t, std::pair<Point2, double>> walked_cells_;
   Points2 walked_;
   AvoidanceState state_ = AvoidanceState::kIdle;
   bool new_path_ = false;

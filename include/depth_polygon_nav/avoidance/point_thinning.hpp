@@ -4,11 +4,16 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "depth_polygon_nav/common/geometry.hpp"
 
 namespace depth_polygon_nav {
+
+/// The cell of `p` in a grid of `inv_cell` cells per metre, both indices packed into one key; nullopt for a
+/// point that is not finite or lies beyond 2^30 cells.
+std::optional<uint64_t> cellKey(const Point2& p, double inv_cell);
 
 class PointThinning {
  public:
@@ -18,6 +23,8 @@ class PointThinning {
   /// The first finite point of every occupied cell, in input order. The table is kept between calls (a stream
   /// of frames of one size allocates nothing for it) and shrinks after a frame four times the size of this one.
   Points2 thin(const Points2& points);
+  /// The indices of the points thin() keeps, in input order.
+  std::vector<size_t> keep(const Points2& points);
 
  private:
   double inv_cell_;
