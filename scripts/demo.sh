@@ -7,6 +7,7 @@
 #   4. driving: the live simulator through the move_base action to a goal behind the chairs (top-down picture of
 #      the polygons, the planned lines and arcs with their safeguard circles, and the trajectory driven), then
 #      the running pipeline's latency per stage
+#   5. the dynamic scene: through the action past the person who paces across the robot's way
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 out="$(mkdir -p "${1:-demo_out}" && cd "${1:-demo_out}" && pwd)"
@@ -67,4 +68,12 @@ echo "   $(field "$out/drive.json" '"%s (%s) after %.1f s, %.2f m driven, ended 
 echo "   picture: $out/drive.png"
 echo "   the running pipeline's latency (live simulator, Kinect at 30 Hz, manager on one core):"
 $py "$here/scripts/measure_latency.py" --duration 10 --out "$out/latency.json" | sed 's/^/   /'
+echo "== 5. the dynamic scene: past the person pacing across the robot's way (x = 2.5 m)"
+$py "$here/scripts/demo_drive.py" --out "$out" --name drive_dynamic --scene "$here/config/scenes/dynamic.yaml" \
+  --goal 4.5,0.5,0 --time-limit 60 || drive_status=$?
+$plot --polygons "$out/drive_dynamic_polygons.json" --first-path "$out/drive_dynamic_first_plan.json" \
+  --path "$out/drive_dynamic_last_plan.json" --trajectory "$out/drive_dynamic.json" --out "$out/drive_dynamic.png" \
+  --title "dynamic scene, live: polygons at the end, the first plan (dashed), trajectory driven past the walker"
+echo "   $(field "$out/drive_dynamic.json" '"%s (%s) after %.1f s, %.2f m driven, %d collisions" % (d["result"], d["text"], d["seconds"], d.get("driven_m", 0), d["collisions"])')"
+echo "   picture: $out/drive_dynamic.png"
 exit $drive_status

@@ -3,8 +3,9 @@
 
 Starts launch/sim_drive.launch (scene simulator, pipeline, avoidance) on a private master, sends one goal in
 map with a heading, and until the goal ends records the robot's pose in map, the polygons, every distinct plan
-and the simulator's collision flag. Writes into --out: drive.json (result, time, trajectory, collisions),
-polygons.json and path.json (the first and the last plan) in the dpn tool's formats, for plot_topdown.py.
+and the simulator's collision flag. Writes into --out: NAME.json (result, time, trajectory, collisions),
+NAME_polygons.json and NAME_first_plan.json / NAME_last_plan.json in the dpn tool's formats, for
+plot_topdown.py (NAME: --name, default drive).
 Exits 1 when the goal does not end SUCCEEDED or the robot touched something."""
 import argparse
 import json
@@ -38,6 +39,7 @@ def main():
     ap.add_argument("--scene", default="", help="scene YAML (default: the launch file's, thesis_room)")
     ap.add_argument("--goal", default="3.5,0.9,1.5708", help="x,y,yaw in map")
     ap.add_argument("--time-limit", type=float, default=90.0, help="s of simulated time for the goal")
+    ap.add_argument("--name", default="drive", help="prefix of the files written")
     args = ap.parse_args()
     try:
         gx, gy, gyaw = (float(v) for v in args.goal.split(","))
@@ -117,12 +119,12 @@ def main():
                 end = trajectory[-1]
                 drive["end"] = end
                 drive["driven_m"] = sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(trajectory, trajectory[1:]))
-            with open(os.path.join(args.out, "drive.json"), "w") as f:
+            with open(os.path.join(args.out, args.name + ".json"), "w") as f:
                 json.dump(drive, f, indent=1)
-            with open(os.path.join(args.out, "drive_polygons.json"), "w") as f:
+            with open(os.path.join(args.out, args.name + "_polygons.json"), "w") as f:
                 json.dump(rec["polygons"] or {"polygons": []}, f)
-            for name, plan in (("drive_first_plan.json", rec["plans"][:1]), ("drive_last_plan.json", rec["plans"][-1:])):
-                with open(os.path.join(args.out, name), "w") as f:
+            for name, plan in (("_first_plan.json", rec["plans"][:1]), ("_last_plan.json", rec["plans"][-1:])):
+                with open(os.path.join(args.out, args.name + name), "w") as f:
                     json.dump({"segments": plan[0] if plan else []}, f)
     ok = drive["result"] == "SUCCEEDED" and drive["collisions"] == 0
     print("demo_drive: goal (%.2f, %.2f, %.2f rad) %s after %.1f s, %d collisions, %d plans" % (
