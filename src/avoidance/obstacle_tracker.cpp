@@ -15,6 +15,7 @@ namespace {
 // Cells beyond this many from the origin do not fit the packed key; such points are left static.
 constexpr int64_t kMaxCell = 1 << 30;
 constexpr size_t kMaxCoasting = 32;  // tracks coasting at once
+constexpr double kSettleAfterMoving = 4.0;  // histories an object that moved must stand still to be settled
 
 int64_t key(int64_t i, int64_t j) { return (i + kMaxCell) << 32 | (j + kMaxCell); }
 
@@ -163,9 +164,11 @@ Points2 ObstacleTracker::update(const Points2& points, double time) {
     // Slow for less than `history` after moving (turning around, stopping): the last velocity is kept, so
     // someone turning at a wall is still predicted (back from the wall) and does not vanish for a moment.
     object_velocity[o] = t.velocity;
-    // Standing still for `history` since it was first seen or last moved: a walker turning around is slow for
-    // a moment and is not settled for it.
-    object_settled[o] = t.velocity.isZero() && time - std::max(t.first_seen, t.last_moved) >= params_.history;
+    // Standing still for `history` since it was first seen, and for kSettleAfterMoving since it last moved: a
+    // walker turning around is slow for a moment, and the sliver of one who walks out of the sensor's view
+    // stands still at its edge; neither is settled for it.
+    object_settled[o] = t.velocity.isZero() && time - t.first_seen >= params_.history &&
+                        time - t.last_moved >= kSettleAfterMoving * params_.history;
     object_track[o] = next.size();
     next.push_back(std::move(t));
   }

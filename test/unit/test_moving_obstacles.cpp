@@ -81,19 +81,19 @@ TEST(ObstacleTracker, SomeoneWhoStopsWalkingKeepsTheirVelocityForAMomentAndIsSet
   ObstacleTracker tracker;
   const Point2 viewer(0, 0);
   for (int k = 0; k <= 30; ++k) tracker.update(personPoints({2.5, 2.0 - 0.9 * k / 30.0}, viewer, rng), k / 30.0);
-  // Stopped at (2.5, 1.1), as when turning around: slow at once, still predicted on and not to be stored for a
-  // moment.
+  // Stopped at (2.5, 1.1), as when turning around or walking out of view: slow at once, still predicted on for a
+  // moment and not to be stored for 1.5 s.
   std::vector<bool> settled_while_stopping;
   Points2 v;
-  for (int k = 31; k <= 75; ++k) {
+  for (int k = 31; k <= 120; ++k) {
     v = tracker.update(personPoints({2.5, 1.1}, viewer, rng), k / 30.0);
-    if (k <= 45) settled_while_stopping.push_back(tracker.settled().front());
+    if (k <= 75) settled_while_stopping.push_back(tracker.settled().front());
     if (k == 40) {
       EXPECT_LT(v.front().y(), -0.3);
     }
   }
   for (size_t i = 0; i < settled_while_stopping.size(); ++i) EXPECT_FALSE(settled_while_stopping[i]) << i;
-  EXPECT_TRUE(v.front().isZero());  // 1.5 s standing
+  EXPECT_TRUE(v.front().isZero());  // 3 s standing
   EXPECT_TRUE(tracker.settled().front());
 }
 

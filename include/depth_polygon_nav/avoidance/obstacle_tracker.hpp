@@ -35,8 +35,8 @@ class ObstacleTracker {
   /// points of static objects. A time earlier than the last one (a replayed bag) starts the tracks afresh.
   Points2 update(const Points2& points, double time);
   /// For each point of the last update: is it known to stand still? Points of big objects are; those of a
-  /// person-sized object once it has been tracked for `history` seconds without moving (since it was first
-  /// seen, or since it last moved). A map that stores only
+  /// person-sized object once it has been tracked for `history` seconds without moving, four times that after
+  /// it last moved. A map that stores only
   /// these keeps no trace of someone who walks by, not even of the frames before their speed was known.
   const std::vector<bool>& settled() const { return settled_; }
   /// Moving objects of earlier frames not seen in the last one (for at most coast_time): their outline (one
