@@ -92,6 +92,9 @@ class SceneSimulatorNode {
       const ros::WallTime due = wall0 + ros::WallDuration(e.time / rate_factor_);
       for (ros::WallTime now = ros::WallTime::now(); now < due && ros::ok(); now = ros::WallTime::now())
         ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(std::min(0.01, (due - now).toSec())));
+      // Behind schedule (a slow machine, the sanitizers) the loop above never waits: cmd_vel is still taken in
+      // before every step, or the robot would stop at cmd_timeout while the pipeline keeps commanding it.
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0));
       if (sim_->time() - last_cmd_time_ > cmd_timeout_) sim_->robot().setCommand(sim::Twist2{});
       if (!sim_->advanceTo(e.time)) bumped_ = true;
       publish(e);

@@ -485,8 +485,13 @@ void AvoidanceRos::controlStep() {
       server_->setAborted(move_base_msgs::MoveBaseResult(), outcome.text);
     }
   }
-  if (pose)
-    diagnostics_.processed(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  if (pose) {
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    diagnostics_.processed(ms);
+    ROS_DEBUG_THROTTLE(1.0, "%s: control step %.1f ms at (%.2f, %.2f, %.2f rad): %s, cmd (%.2f m/s, %.2f rad/s)",
+                       name_.c_str(), ms, pose->position.x(), pose->position.y(), pose->yaw, toString(state_).c_str(),
+                       twist.linear.x, twist.angular.z);
+  }
 }
 
 void AvoidanceRos::publishState(AvoidanceState s) {
