@@ -379,18 +379,19 @@ TEST_F(Pipeline, WhatWalksIsNotStoredWhatStandsIsOnceTheTrackerKnows) {
     cloud.publish(ros_conv::toCloud(points, h));
     ros::WallDuration(1.0 / 30).sleep();
   };
-  // A person-sized box walks across at 0.9 m/s for 1.2 s, then stands for a second.
+  // A person-sized box walks across at 0.9 m/s for 1.2 s, then stands for 3 s.
   Box walker{1.5, -0.6};
   for (int k = 0; k < 36; ++k) {
     walker = Box{1.5, -0.6 + 0.03 * k};
     frame(walker.points());
   }
-  for (int k = 0; k < 30; ++k) frame(walker.points());
+  for (int k = 0; k < 90; ++k) frame(walker.points());
   ASSERT_TRUE(waitFor([&] { return countIn(ros_conv::fromCloud(latest), walker) == walker.points().size(); }))
       << "the standing box was not stored";
   waitFor([] { return false; }, 0.3);  // the last frames are in
-  // Where it stands is stored, once the tracker knew it stands (0.5 s); nothing of the walk, not even its
-  // first frames, before its speed was known.
+  // Where it stands is stored, once the tracker knew it stands (2 s after it last moved: a walker turning
+  // around or leaving the view is still for a moment); nothing of the walk, not even its first frames, before
+  // its speed was known.
   const Points2 w = ros_conv::fromCloud(latest);
   EXPECT_EQ(countIn(w, walker), walker.points().size());
   EXPECT_EQ(w.size(), walker.points().size()) << "the walk left " << w.size() - countIn(w, walker) << " points";
