@@ -169,13 +169,13 @@ void AvoidanceSupervisor::rememberWalked(double now) {
   }
 }
 
-bool AvoidanceSupervisor::walkerAllowsStep(double dt) const {
-  return walkerOutcome(std::max(dt, kMinStep)).clear() || walkerOutcome(driveOnTime()).clear();
+bool AvoidanceSupervisor::walkerAllowsStep(double dt, const PlanOutcome& drive) const {
+  return drive.clear() || walkerOutcome(std::max(dt, kMinStep)).clear();
 }
 
-bool AvoidanceSupervisor::escapes(double within, double gain) const {
+bool AvoidanceSupervisor::escapes(const PlanOutcome& drive, double within, double gain) const {
   const PlanOutcome stay = walkerOutcome(0.0);
-  return stay.conflict < within && walkerOutcome(driveOnTime()).slack > stay.slack + gain;
+  return stay.conflict < within && drive.slack > stay.slack + gain;
 }
 
 bool AvoidanceSupervisor::pathBlocked() const { return pathBlockedBy(obstacles_); }
@@ -249,7 +249,8 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
       }
       // Someone walking: go on while a stop after the next step would still keep clear of them; else stop,
       // unless standing still is what meets them sooner (then drive on out of their way).
-      if (!walkerAllowsStep(dt) && !escapes(kNoConflict, -kEscapeGain)) {
+      const PlanOutcome drive = walkerOutcome(driveOnTime());
+      if (!walkerAllowsStep(dt, drive) && !escapes(drive, kNoConflict, -kEscapeGain)) {
         enter(AvoidanceState::kBlocked, now);
         static_block_since_ = -1.0;
         detour_ = false;
@@ -302,8 +303,8 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
         static_block_since_ = -1.0;
         if (clear_since_ < 0.0) clear_since_ = now;
         // From a standstill only a way through counts: edging forward while they pass closes in on their lane.
-        const bool walkers_let_through = walkerOutcome(driveOnTime()).clear();
-        if ((walkers_let_through && now - clear_since_ >= params_.clear_time) || escapes(kImminent, kEscapeGain)) {
+        const PlanOutcome drive = walkerOutcome(driveOnTime());
+        if ((drive.clear() && now - clear_since_ >= params_.clear_time) || escapes(drive, kImminent, kEscapeGain)) {
           held_path_.reset();  // the old path cleared first: resume it
           out.blocker_gone = !detour_;
           enter(AvoidanceState::kFollowing, now);

@@ -53,32 +53,28 @@ PlanOutcome predictPlan(const SampledPath& track, double s0, double v0, double d
   const double stop_time = a > 0.0 ? limits.max_linear / a : 0.0;
   const int steps = static_cast<int>(std::ceil((std::min(drive_time, 1e3) + stop_time + stand_time) / kTimeStep));
   double stopped_at = v > 0.0 || drive_time > 0.0 ? -1.0 : 0.0;
+  auto note = [&out](double slack, double t) {
+    out.slack = std::min(out.slack, slack);
+    if (slack < 0.0 && out.conflict == kNoConflict) out.conflict = t;
+  };
   for (int k = 0; k <= steps; ++k) {
     const double t = k * kTimeStep;
     const Point2 robot = track.at(s);
     const double reach = clearance + kGrowth * std::min(t, stand_time);
-    for (const MovingPoint& m : moving) {
-      const double slack = (predictedPosition(m, t) - robot).norm() - reach;
-      out.slack = std::min(out.slack, slack);
-      if (slack < 0.0 && out.conflict == kNoConflict) out.conflict = t;
-    }
+    for (const MovingPoint& m : moving) note((predictedPosition(m, t) - robot).norm() - reach, t);
     if (stopped_at >= 0.0 && t - stopped_at >= stand_time) break;
     if (stopped_at >= 0.0 && t - stopped_at < 0.5 * kTimeStep) {
       // Where the robot comes to stand: not in anyone's way, whichever way along it they walk on or back (a
       // velocity measured while they turn is slow: their line is taken at walking speed), nor where someone
       // crossing walked lately (they walk back the same way).
       const double lane_reach = clearance + kGrowth * stand_time;
-      auto note = [&](double slack) {
-        out.slack = std::min(out.slack, slack);
-        if (slack < 0.0 && out.conflict == kNoConflict) out.conflict = t;
-      };
       for (const MovingPoint& m : moving) {
         const double speed = m.velocity.norm();
         if (!(speed > 0.0)) continue;
         const Point2 p = predictedPosition(m, t), w = m.velocity * (std::max(speed, kWalkingSpeed) / speed * stand_time);
-        note(pointSegmentDistance(robot, p - w, p + w) - lane_reach);
+        note(pointSegmentDistance(robot, p - w, p + w) - lane_reach, t);
       }
-      for (const Point2& q : walked) note((q - robot).norm() - lane_reach);
+      for (const Point2& q : walked) note((q - robot).norm() - lane_reach, t);
     }
     // The speed over the next step: on towards max_linear while driving, down to zero after.
     const double v_next =

@@ -110,11 +110,12 @@ class AvoidanceSupervisor {
  private:
   bool stoppedForBlocker() const;  ///< blocked or replanning
   bool detour_ = false;            ///< a path planned since the last stop was taken
-  /// After one more step of `dt` the robot can still keep clear of everyone walking: by braking or by driving on.
-  bool walkerAllowsStep(double dt) const;
-  /// Standing, the robot would be walked into within `within` s, and driving on out of the way comes less close
+  /// After one more step of `dt` the robot can still keep clear of everyone walking: by braking or by driving on
+  /// (`drive`: walkerOutcome(driveOnTime()), computed once a step).
+  bool walkerAllowsStep(double dt, const PlanOutcome& drive) const;
+  /// Standing, the robot would be walked into within `within` s, and driving on (`drive`) comes less close
   /// (by `gain` m).
-  bool escapes(double within, double gain) const;
+  bool escapes(const PlanOutcome& drive, double within, double gain) const;
   void enter(AvoidanceState s, double now);
   /// Adds where the moving points that cross the path are now, forgets what is older than the memory.
   void rememberWalked(double now);
