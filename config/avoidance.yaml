@@ -17,7 +17,7 @@ yaw_goal_tolerance: 0.1     # rad off the goal's yaw after the turn on the spot 
 rotate_in_place_angle: 1.0  # rad: a steering target further off the heading is turned to on the spot
 # Blocking check (thesis 4.4.5): obstacle points within robot_radius + margin of the next check_distance of path
 robot_radius: 0.25          # m, as the Planner's
-margin: 0.05                # m added to robot_radius
+margin: 0.05                # m added to robot_radius (less where the planned path has less room, not below robot_radius)
 check_distance: 1.2         # m of path ahead of the robot
 clear_time: 1.0             # s the old path must stay clear before it is driven on
 replan_timeout: 15.0        # s stopped without a plan before the state becomes failed (action: ABORTED, timeout)

@@ -27,6 +27,9 @@ constexpr double kWalkedMemory = 6.0;
 constexpr size_t kMaxWalkedCells = 4096;
 constexpr double kAlongPath = 0.8;
 constexpr double kFar = 1e6;  // m: a moving point this far out is a bad measurement, not someone to meet
+// m: what the sensors' points of an obstacle scatter beyond the polygon the planner kept the clearance from
+// (depth noise, the smoothing's tolerances): a path through a narrow gap is checked this much inside it.
+constexpr double kPointScatter = 0.02;
 }  // namespace
 
 std::string toString(AvoidanceState s) {
@@ -87,19 +90,26 @@ AvoidanceSupervisor::AvoidanceSupervisor(const SupervisorParams& params) : param
   params_.validate();
 }
 
-void AvoidanceSupervisor::setPath(const Path& path) {
+void AvoidanceSupervisor::setPath(const Path& path, double clearance) {
   if (path.empty()) return;  // no path found: keep the previous one (checked before it is driven)
   // The goal's position is reached: the planner's replans of it (from where the robot stands) would restart
   // following on every plan and keep interrupting the turn on the spot.
   if (state_ == AvoidanceState::kTurning) return;
   if (stoppedForBlocker() && last_time_ - state_since_ < params_.wait_time) {
     held_path_ = path;  // the blocker may walk on: the old path gets wait_time to clear first
+    held_clearance_ = clearance;
     return;
   }
   held_path_.reset();
   if (stoppedForBlocker()) detour_ = true;
   follower_.setPath(path);
+  path_clearance_ = clearance;
   new_path_ = true;
+}
+
+double AvoidanceSupervisor::checkRadius() const {
+  const double planned = path_clearance_ - kPointScatter;  // NaN (a bad message) compares false: the full radius
+  return std::max(params_.robot_radius, std::min(params_.robot_radius + params_.margin, planned));
 }
 
 void AvoidanceSupervisor::setParams(const SupervisorParams& params) {
@@ -152,10 +162,14 @@ void AvoidanceSupervisor::rememberWalked(double now) {
     const Point2 along = follower_.track().at(s0 + 0.1) - follower_.track().at(s0);
     for (const MovingPoint& m : moving_) {
       const double speed = m.velocity.norm();
-      if (walked_cells_.size() >= kMaxWalkedCells || !(along.norm() > 0.0) ||
-          std::abs(m.velocity.dot(along)) > kAlongPath * speed * along.norm())
-        continue;
-      if (const auto cell = cellKey(m.position, 1.0 / kWalkedCell)) walked_cells_[*cell] = {m.position, now};
+      if (!(along.norm() > 0.0) || std::abs(m.velocity.dot(along)) > kAlongPath * speed * along.norm()) continue;
+      const auto cell = cellKey(m.position, 1.0 / kWalkedCell);
+      if (!cell) continue;
+      const auto known = walked_cells_.find(*cell);
+      if (known != walked_cells_.end())
+        known->second = {m.position, now};  // refreshed also when the memory is full
+      else if (walked_cells_.size() < kMaxWalkedCells)
+        walked_cells_.emplace(*cell, std::make_pair(m.position, now));
     }
   }
   walked_.clear();
@@ -184,7 +198,7 @@ std::optional<Point2> AvoidanceSupervisor::blockerOnPath(const Points2& obstacle
   if (!follower_.hasPath() || obstacles.empty()) return std::nullopt;
   const double s0 = follower_.progress();
   const Points2 ahead = follower_.track().slice(s0, s0 + params_.check_distance);
-  const double r = params_.robot_radius + params_.margin;
+  const double r = checkRadius();
   // Bounding box of the checked stretch grown by r: most points fail this cheap test.
   Point2 lo = ahead.front(), hi = ahead.front();
   for (const auto& p : ahead) {
@@ -280,6 +294,7 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
       if (held_path_ && now - state_since_ >= params_.wait_time) {
         // The blocker stayed: drive the path around it (after clear_time, like every path after a stop).
         follower_.setPath(*held_path_);
+        path_clearance_ = held_clearance_;
         held_path_.reset();
         detour_ = true;
         clear_since_ = -1.0;

@@ -6,6 +6,8 @@
 #include "depth_polygon_nav/avoidance/avoidance_supervisor.hpp"
 #include "depth_polygon_nav/perception/camera_model.hpp"
 #include "depth_polygon_nav/avoidance/path_follower.hpp"
+#include "depth_polygon_nav/planning/path_checker.hpp"
+#include "depth_polygon_nav/planning/tangent_visibility_planner.hpp"
 #include "unicycle.hpp"
 
 using namespace depth_polygon_nav;
@@ -415,4 +417,82 @@ TEST(AvoidanceSupervisor, HoldsAPathAroundTheBlockerBackForWaitTime) {
   EXPECT_GE(loop.t - stopped, params.wait_time);
   EXPECT_NEAR(loop.sup.follower().path().length(), detour.length(), 1e-9);
   ASSERT_TRUE(loop.until(AvoidanceState::kDone));
+}
+
+namespace {
+
+/// The points a depth frame gives of an axis-aligned box: its outline every 2 cm.
+Points2 outlinePoints(const Point2& lo, const Point2& hi) {
+  Points2 out;
+  for (double x = lo.x(); x <= hi.x() + 1e-9; x += 0.02) {
+    out.emplace_back(x, lo.y());
+    out.emplace_back(x, hi.y());
+  }
+  for (double y = lo.y(); y <= hi.y() + 1e-9; y += 0.02) {
+    out.emplace_back(lo.x(), y);
+    out.emplace_back(hi.x(), y);
+  }
+  return out;
+}
+
+Polygon box(int id, const Point2& lo, const Point2& hi) {
+  return Polygon{id, {lo, Point2(hi.x(), lo.y()), hi, Point2(lo.x(), hi.y())}};
+}
+
+}  // namespace
+
+TEST(AvoidanceSupervisor, APathThroughANarrowDoorIsNotBlockedByItsFrame) {
+  // A door 0.56 m wide: the planner (robot_radius 0.25) passes 0.28 m from either frame, inside the check's
+  // 0.25 + 0.05. The frame it planned through must not block the path, or every replan gives it again.
+  SupervisorParams params;
+  params.margin = 0.05;
+  PlanRequest req;
+  req.polygons = {box(0, {1.9, 0.28}, {2.1, 3.0}), box(1, {1.9, -3.0}, {2.1, -0.28})};
+  req.start = {1.0, 0.0};  // the door within check_distance
+  req.goal = {4.0, 0.0};
+  req.radius = params.robot_radius;
+  req.safety_radius = 0.5;
+  TangentVisibilityPlanner planner;
+  planner.initialize("planner", MapParameterSource(std::map<std::string, std::string>{}));
+  const PlanResult plan = planner.plan(req);
+  ASSERT_EQ(plan.status, PlanStatus::kOk) << plan.message;
+  ASSERT_NEAR(plan.clearance, 0.28, 1e-6);
+  ASSERT_TRUE(PathChecker(req.polygons).check(plan.path, req.start, req.goal, req.radius).valid);
+  Points2 frame = outlinePoints({1.9, 0.28}, {2.1, 3.0});
+  for (const Point2& p : outlinePoints({1.9, -3.0}, {2.1, -0.28})) frame.push_back(p);
+
+  // Without the planner's clearance the full radius is checked and the door frame blocks.
+  Loop unaware(params);
+  unaware.pose.position = req.start;
+  unaware.sup.setPath(plan.path);
+  unaware.sup.setObstacles(frame);
+  EXPECT_NEAR(unaware.sup.checkRadius(), 0.30, 1e-12);
+  EXPECT_TRUE(unaware.sup.pathBlockedBy(frame));
+
+  Loop loop(params);
+  loop.pose.position = req.start;
+  loop.sup.setPath(plan.path, plan.clearance);
+  EXPECT_NEAR(loop.sup.checkRadius(), 0.26, 1e-12);
+  loop.sup.setObstacles(frame);
+  for (int i = 0; i < 400 && loop.out.state != AvoidanceState::kDone; ++i) {
+    loop.step();
+    ASSERT_NE(loop.out.state, AvoidanceState::kBlocked) << "at x = " << loop.pose.position.x();
+  }
+  EXPECT_EQ(loop.out.state, AvoidanceState::kDone);
+  EXPECT_GT(loop.pose.position.x(), 3.8);
+
+  // Something new in the door, closer than the planned clearance, still blocks.
+  Loop person(params);
+  person.pose.position = req.start;
+  person.sup.setPath(plan.path, plan.clearance);
+  Points2 with_person = frame;
+  with_person.emplace_back(2.0, 0.2);
+  EXPECT_TRUE(person.sup.pathBlockedBy(with_person));
+  // Where there is room, the margin is kept: a wide-open path is checked at robot_radius + margin.
+  Loop open(params);
+  open.sup.setPath(line({0, 0}, {4, 0}), 2.0);
+  EXPECT_NEAR(open.sup.checkRadius(), 0.30, 1e-12);
+  // A path closer than robot_radius (the planner's radius is smaller) is still checked at robot_radius.
+  open.sup.setPath(line({0, 0}, {4, 0}), 0.1);
+  EXPECT_NEAR(open.sup.checkRadius(), params.robot_radius, 1e-12);
 }

@@ -28,6 +28,7 @@
 // pass would close in on their way).
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -74,7 +75,11 @@ class AvoidanceSupervisor {
   explicit AvoidanceSupervisor(const SupervisorParams& params = {});
 
   /// A path from the planner (in the pose's frame). Empty: the planner found none (see the header comment).
-  void setPath(const Path& path);
+  /// `clearance`: the path's least distance to what the planner planned around (m; LineArcPath's clearance).
+  /// The blocking check keeps robot_radius + margin from the path, or, where the planner could leave less (a
+  /// narrow door), that clearance less the points' noise, never less than robot_radius: otherwise the walls
+  /// of the door would block the very path planned through it, and every replan would give it again.
+  void setPath(const Path& path, double clearance = std::numeric_limits<double>::infinity());
   /// The latest obstacle points the sensors see (world frame) and the velocity of each (m/s; empty: all static);
   /// replaces the previous set.
   void setObstacles(const Points2& points, const Points2& velocities = {});
@@ -92,14 +97,16 @@ class AvoidanceSupervisor {
 
   AvoidanceState state() const { return state_; }
   const PathFollower& follower() const { return follower_; }
-  /// True when a static obstacle point lies within robot_radius + margin of the path between the robot's
+  /// Distance from the path within which an obstacle point blocks it (see setPath).
+  double checkRadius() const;
+  /// True when a static obstacle point lies within checkRadius() of the path between the robot's
   /// progress and check_distance further on.
   bool pathBlocked() const;
   /// The same test for other points (e.g. a new frame's, before the next update decides on them).
   bool pathBlockedBy(const Points2& points) const { return blockerOnPath(points).has_value(); }
   /// The obstacle points the last setObstacles() judged static (walkers' points left out).
   const Points2& staticObstacles() const { return obstacles_; }
-  /// The first of `points` within robot_radius + margin of the next check_distance of path, if any.
+  /// The first of `points` within checkRadius() of the next check_distance of path, if any.
   std::optional<Point2> blockerOnPath(const Points2& points) const;
   /// What the robot meets among the moving obstacles if it drives on for `drive_time` s, brakes and stands for
   /// prediction_time s (predictPlan); clear without moving obstacles or with prediction_time 0.
@@ -131,6 +138,8 @@ class AvoidanceSupervisor {
   AvoidanceState state_ = AvoidanceState::kIdle;
   bool new_path_ = false;
   std::optional<Path> held_path_;  ///< a path that came within wait_time of the stop
+  double held_clearance_ = 0.0;    ///< its clearance
+  double path_clearance_ = std::numeric_limits<double>::infinity();  ///< the driven path's
   std::optional<double> goal_yaw_;
   double state_since_ = 0.0;
   double clear_since_ = -1.0;  ///< time the path was first seen clear again; < 0 while blocked
