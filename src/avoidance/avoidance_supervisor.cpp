@@ -27,6 +27,9 @@ constexpr double kWalkedMemory = 6.0;
 constexpr size_t kMaxWalkedCells = 4096;
 constexpr double kAlongPath = 0.8;
 constexpr double kFar = 1e6;  // m: a moving point this far out is a bad measurement, not someone to meet
+// s of driving, then braking, that a robot stopped for someone walking must be able to make before it draws
+// nearer to their way (a step of one control period would set it going and stopping again at every step).
+constexpr double kApproach = 1.0;
 // m: what the sensors' points of an obstacle scatter beyond the polygon the planner kept the clearance from
 // (depth noise, the smoothing's tolerances): a path through a narrow gap is checked this much inside it.
 constexpr double kPointScatter = 0.02;
@@ -317,9 +320,12 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
       } else {
         static_block_since_ = -1.0;
         if (clear_since_ < 0.0) clear_since_ = now;
-        // From a standstill only a way through counts: edging forward while they pass closes in on their lane.
+        // From a standstill a way through counts, or drawing nearer to their way where the robot may still
+        // stand: driving on from far off would end standing in their lane, so it would never be clear.
         const PlanOutcome drive = walkerOutcome(driveOnTime());
-        if ((drive.clear() && now - clear_since_ >= params_.clear_time) || escapes(drive, kImminent, kEscapeGain)) {
+        const bool clear_long_enough = now - clear_since_ >= params_.clear_time;
+        if ((clear_long_enough && (drive.clear() || walkerOutcome(kApproach).clear())) ||
+            escapes(drive, kImminent, kEscapeGain)) {
           held_path_.reset();  // the old path cleared first: resume it
           out.blocker_gone = !detour_;
           enter(AvoidanceState::kFollowing, now);

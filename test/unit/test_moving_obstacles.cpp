@@ -173,8 +173,8 @@ struct Crossing {
 
 /// The robot (radius 0.25) drives (0,0) -> (5,0) through a hall 5 m wide while the walker crosses; the laser's
 /// points go through the tracker into the supervisor, as in the Avoidance nodelet. The robot starts standing at
-/// (start_x, 0).
-Crossing cross(double phase, double prediction_time, double start_x = 0.0) {
+/// (start_x, 0); with `stopped_for` > 0 something stands on the path 0.8 m ahead of it for that long.
+Crossing cross(double phase, double prediction_time, double start_x = 0.0, double stopped_for = 0.0) {
   std::mt19937 rng(static_cast<unsigned>(phase * 100));
   SupervisorParams params;
   params.follower.max_linear = 0.4;
@@ -204,6 +204,7 @@ Crossing cross(double phase, double prediction_time, double start_x = 0.0) {
       const Point2 d = p - pose.position;
       if (d.x() * std::cos(pose.yaw) + d.y() * std::sin(pose.yaw) >= 0.0) seen.push_back(p);
     }
+    if (t < stopped_for) seen.emplace_back(start_x + 0.8, 0.0);
     Points2 vel = tracker.update(seen, t);
     for (const MovingPoint& m : tracker.coasting()) {
       seen.push_back(m.position);
@@ -248,6 +249,21 @@ TEST(AvoidanceSupervisor, StartsAcrossAWalkersWayFromAStandstillOnlyWhenItGetsTh
       const Crossing c = cross(phase, 3.0, start_x);
       EXPECT_TRUE(c.reached) << "start " << start_x << " phase " << phase;
       EXPECT_LT(c.time, 25.0) << "start " << start_x << " phase " << phase;
+      EXPECT_GT(c.closest, contact) << "start " << start_x << " phase " << phase;
+    }
+  }
+}
+
+TEST(AvoidanceSupervisor, StoppedFarFromAWalkersWayItDrawsNearAndCrosses) {
+  // Stopped 2.2 m or 1.5 m short of the walker's line (something stood in the way): driving on from there would
+  // end standing in their lane, so the robot first draws near, as far as it may stand, then waits to cross.
+  const double contact = 0.25 + kPersonRadius;
+  for (const double start_x : {0.3, 1.0}) {
+    for (int k = 0; k < 16; ++k) {
+      const double phase = k * (8.0 / 0.9) / 16;
+      const Crossing c = cross(phase, 3.0, start_x, 1.5);
+      EXPECT_TRUE(c.reached) << "start " << start_x << " phase " << phase;
+      EXPECT_LT(c.time, 30.0) << "start " << start_x << " phase " << phase;
       EXPECT_GT(c.closest, contact) << "start " << start_x << " phase " << phase;
     }
   }
