@@ -4,7 +4,8 @@
 Starts bench/latency.launch with the Avoidance nodelet on a private master (an empty hall, the manager
 pinned to --cores), drives to a goal 10 m ahead and back and, each time the robot drives at >= 60 % of its top speed, sends
 one depth frame of its own: the simulator's latest frame with a wall painted 1 m ahead of the robot across its
-way (its depths computed from the camera's tf), stamped now. The frames after it show the way
+way (its depths computed from the camera's tf), stamped at the newest time tf places the camera at (--stamp-now:
+the current time). The frames after it show the way
 clear again, so the robot resumes after ~clear_time and the next trial follows (without grid fusion: the
 wall's lower part lies in the camera's blind zone below its view, where the fused grid keeps what it saw). Per trial, from the moment the
 painted frame arrives (at this script's own subscriber, beside the pipeline's input): the first cmd_vel that slows down (the stop decision) and the first zero cmd_vel
@@ -64,6 +65,9 @@ def main():
     ap.add_argument("--cores", default="0", help="taskset CPU list for the nodelet manager; empty: no pinning")
     ap.add_argument("--sensor-cores", default="1-%d" % max(1, (os.cpu_count() or 2) - 1))
     ap.add_argument("--out", default="", help="JSON file for the figures")
+    ap.add_argument("--stamp-now", action="store_true",
+                    help="stamp the painted frame with the current time instead of the newest time tf can place "
+                         "the camera at (then the wait for tf to catch up with it counts too)")
     args = ap.parse_args()
 
     here = os.path.dirname(os.path.abspath(os.path.realpath(__file__)))
@@ -130,6 +134,7 @@ def main():
         time.sleep(5.0)  # the pipeline comes up and its subscribers connect to ours
         send_goal()
         max_linear = rospy.get_param("/avoidance/max_linear", 0.4)
+        fixed_frame = rospy.get_param("/avoidance/fixed_frame", "odom")
 
         decisions, stops, transport, missed, deadline = [], [], [], [], time.monotonic() + args.timeout
         while len(decisions) < args.trials and time.monotonic() < deadline:
@@ -150,9 +155,18 @@ def main():
             painted, pixels = paint_blocker(image, info, camera_in_base)
             if pixels < 100:
                 sys.exit("measure_stop_latency: the wall 1 m ahead is not in the camera's view")
-            # A frame of its own, newer than any of the sensor's the pipeline has (older ones are stale to it);
-            # the wait for tf to reach its stamp (<= one 100 Hz pose period) counts in the latency.
-            stamp = rospy.Time.now()
+            # A frame of its own, newer than any of the sensor's the pipeline has (older ones are stale to it),
+            # stamped as a sensor's frame is: at a time tf can already place the camera at (a Kinect frame arrives
+            # tens of ms after its capture, tf covers that). The simulator sends no tf while it renders a
+            # frame, so a frame stamped "now" would wait up to a rendering for tf (--stamp-now measures that).
+            if args.stamp_now:
+                stamp = rospy.Time.now()
+            else:
+                try:
+                    placed = tf_buffer.lookup_transform(fixed_frame, image.header.frame_id, rospy.Time(0)).header.stamp
+                except tf2_ros.TransformException:
+                    continue
+                stamp = max(placed, image.header.stamp + rospy.Duration(0, 1000))
             painted.header.stamp = stamp
             painted_info = copy.deepcopy(info)
             painted_info.header.stamp = stamp
@@ -186,8 +200,9 @@ def main():
         if not decisions:
             sys.exit("measure_stop_latency: no trial in %.0f s" % args.timeout)
         result = {}
-        print("new blocker in a depth frame -> cmd_vel over %d trials (%s), ms:" % (
-            len(decisions), "manager on core %s" % args.cores if args.cores else "all cores"))
+        print("new blocker in a depth frame -> cmd_vel over %d trials (%s; frame stamped %s), ms:" % (
+            len(decisions), "manager on core %s" % args.cores if args.cores else "all cores",
+            "now" if args.stamp_now else "at the newest tf"))
         print("  %-36s %6s %8s %8s" % ("command", "n", "median", "p95"))
         for name, v in (("first slower command (stop decision)", decisions),
                         ("zero command (braked)", stops), ("(publish -> arrival here)", transport)):
