@@ -8,6 +8,8 @@
   <arg name="avoidance" default="false" doc="drive the plan (scripts/measure_stop_latency.py)"/>
   <arg name="store_moving" default="true" doc="store the people crossing in the world model"/>
   <arg name="fusion" default="true" doc="grid fusion and its virtual scan"/>
+  <arg name="depth_relay" default="false"
+       doc="the simulator's depth frames on /sensor/camera/depth/*, passed on by scripts/measure_stop_latency.py"/>
   <param name="/use_sim_time" value="false"/>
   <node pkg="depth_polygon_nav" type="scene_simulator" name="scene_simulator" output="log" required="true">
     <param name="scene" value="$(arg scene)"/>
@@ -17,6 +19,8 @@
     <param name="pose_rate" value="$(arg tf_rate)"/>
     <param name="joint_state_rate" value="$(arg tf_rate)"/>
     <param name="scan_rate" value="10.0"/>
+    <remap if="$(arg depth_relay)" from="camera/depth/image_raw" to="sensor/camera/depth/image_raw"/>
+    <remap if="$(arg depth_relay)" from="camera/depth/camera_info" to="sensor/camera/depth/camera_info"/>
   </node>
   <include file="$(find depth_polygon_nav)/launch/pipeline.launch">
     <arg name="diagnostics" value="false"/>

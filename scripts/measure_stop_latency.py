@@ -15,6 +15,7 @@ import copy
 import json
 import os
 import statistics
+import struct
 import sys
 import threading
 import time
@@ -26,6 +27,7 @@ from private_ros import PrivateLaunch  # noqa: E402
 BLOCK_AHEAD = 1.0          # m in front of base_footprint
 BLOCK_HEIGHT = (0.2, 1.0)  # m above the floor: inside every sensible height band
 BLOCK_HALF_WIDTH = 0.4     # m either side of the robot's heading
+CHECK_REACH = 0.25         # m from the path within which the wall counts as on it (robot_radius, the least check)
 
 
 def rotation(x, y, z, w):
@@ -58,6 +60,32 @@ def paint_blocker(image, info, camera_in_base):
     return out, int(inside.sum())
 
 
+def wall_on_plan(tf_buffer, fixed_frame, stamp, plan, lock):
+    """Whether the planned path comes within the blocking check's reach of the wall that is painted BLOCK_AHEAD in
+    front of the robot (as it stands at `stamp`)."""
+    import numpy as np
+    import rospy
+    import tf2_ros
+    try:
+        tr = tf_buffer.lookup_transform(fixed_frame, "base_footprint", stamp, rospy.Duration(0.05)).transform
+    except tf2_ros.TransformException:
+        return False
+    with lock:
+        xy = plan["xy"]
+    if xy is None or not len(xy):
+        return False
+    q = tr.rotation
+    yaw = np.arctan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+    robot = np.array([tr.translation.x, tr.translation.y])
+    ahead, side = np.array([np.cos(yaw), np.sin(yaw)]), np.array([-np.sin(yaw), np.cos(yaw)])
+    a, b = robot + BLOCK_AHEAD * ahead - BLOCK_HALF_WIDTH * side, robot + BLOCK_AHEAD * ahead + BLOCK_HALF_WIDTH * side
+    near = xy[np.linalg.norm(xy - robot, axis=1) <= BLOCK_AHEAD + 0.5]
+    if not len(near):
+        return False
+    t = np.clip((near - a) @ (b - a) / ((b - a) @ (b - a)), 0.0, 1.0)
+    return bool(np.min(np.linalg.norm(near - (a + t[:, None] * (b - a)), axis=1)) < CHECK_REACH)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--trials", type=int, default=8)
@@ -65,22 +93,20 @@ def main():
     ap.add_argument("--cores", default="0", help="taskset CPU list for the nodelet manager; empty: no pinning")
     ap.add_argument("--sensor-cores", default="1-%d" % max(1, (os.cpu_count() or 2) - 1))
     ap.add_argument("--out", default="", help="JSON file for the figures")
-    ap.add_argument("--stamp-now", action="store_true",
-                    help="stamp the painted frame with the current time instead of the newest time tf can place "
-                         "the camera at (then the wait for tf to catch up with it counts too)")
     args = ap.parse_args()
 
     here = os.path.dirname(os.path.abspath(os.path.realpath(__file__)))
     root = os.path.dirname(here)
     launch_args = ["scene:=" + os.path.join(root, "config", "scenes", os.environ.get("DPN_STOP_SCENE", "empty_hall.yaml")), "avoidance:=true",
                    "store_moving:=false",
-                   "fusion:=false"]
+                   "fusion:=false", "depth_relay:=true"]
     with PrivateLaunch(os.path.join(root, "bench", "latency.launch"), args=launch_args,
                        node_name="measure_stop_latency"):
         import numpy as np
         import rospy
         import tf2_ros
         from geometry_msgs.msg import PoseStamped, Twist
+        from nav_msgs.msg import Path
         from sensor_msgs.msg import CameraInfo, Image
         from std_msgs.msg import String
 
@@ -89,29 +115,68 @@ def main():
         tf_buffer = tf2_ros.Buffer(rospy.Duration(10.0))
         tf2_ros.TransformListener(tf_buffer)
         lock = threading.Lock()
-        latest = {"image": None, "info": {}, "painted": None, "arrived": None}
+        # The sensor's frames come on /sensor/camera/depth/* and are passed on to the pipeline's input, except
+        # the one a trial paints, which takes its place in the stream (same stamp, same order).
+        latest = {"image": None, "info": {}, "hold": False, "held": None, "queued": [], "painted": None,
+                  "arrived": None, "points": None}
         commands = []  # (receive time, linear, angular)
+        image_pub = rospy.Publisher("/camera/depth/image_raw", Image, queue_size=2, tcp_nodelay=True)
+        info_pub = rospy.Publisher("/camera/depth/camera_info", CameraInfo, queue_size=2, tcp_nodelay=True)
+
+        def on_sensor_image(msg):
+            with lock:
+                latest["image"] = msg
+                if latest["hold"]:  # the first is painted, the ones after it wait for it
+                    if latest["held"] is None:
+                        latest["held"] = msg
+                    else:
+                        latest["queued"].append((image_pub, msg))
+                    return
+            image_pub.publish(msg)
+
+        def on_sensor_info(msg):
+            with lock:
+                latest["info"][msg.header.stamp] = msg
+                while len(latest["info"]) > 10:
+                    del latest["info"][min(latest["info"])]
+                if latest["hold"]:
+                    if latest["held"] is None or latest["held"].header.stamp != msg.header.stamp:
+                        latest["queued"].append((info_pub, msg))
+                    return
+            info_pub.publish(msg)
+
+        def release():
+            """Ends holding the sensor's frames back: passes on those that came meanwhile, in order."""
+            while True:
+                with lock:
+                    if not latest["queued"]:
+                        latest["hold"], latest["held"] = False, None
+                        return
+                    pub, msg = latest["queued"].pop(0)
+                pub.publish(msg)
 
         def on_image(msg):
             now = time.monotonic()
             with lock:
                 if msg.header.stamp == latest["painted"]:
                     latest["arrived"] = now  # our own frame, as the pipeline's input receives it
-                elif msg.encoding == "16UC1":
-                    latest["image"] = msg
-
-        def on_info(msg):
-            with lock:
-                latest["info"][msg.header.stamp] = msg
-                while len(latest["info"]) > 10:
-                    del latest["info"][min(latest["info"])]
 
         def on_cmd(msg):
             with lock:
                 commands.append((time.monotonic(), msg.linear.x, msg.angular.z))
 
+        def on_points(msg):  # the header only: seq, then the stamp's secs and nsecs (little endian)
+            now = time.monotonic()
+            secs, nsecs = struct.unpack_from("<II", msg._buff, 4)
+            with lock:
+                if latest["painted"] is not None and rospy.Time(secs, nsecs) == latest["painted"]:
+                    latest["points"] = now
+
+        rospy.Subscriber("/obstacle_points", rospy.AnyMsg, on_points, queue_size=10, tcp_nodelay=True)
         rospy.Subscriber("/camera/depth/image_raw", Image, on_image, queue_size=2, tcp_nodelay=True)
-        rospy.Subscriber("/camera/depth/camera_info", CameraInfo, on_info, queue_size=10, tcp_nodelay=True)
+        rospy.Subscriber("/sensor/camera/depth/image_raw", Image, on_sensor_image, queue_size=2, tcp_nodelay=True)
+        rospy.Subscriber("/sensor/camera/depth/camera_info", CameraInfo, on_sensor_info, queue_size=10,
+                         tcp_nodelay=True)
         rospy.Subscriber("/cmd_vel", Twist, on_cmd, queue_size=100, tcp_nodelay=True)
         goal_pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
         ends = [10.0, 0.0]
@@ -129,52 +194,69 @@ def main():
                 send_goal()
 
         rospy.Subscriber("/avoidance/state", String, on_state, queue_size=10)
-        image_pub = rospy.Publisher("/camera/depth/image_raw", Image, queue_size=1, tcp_nodelay=True)
-        info_pub = rospy.Publisher("/camera/depth/camera_info", CameraInfo, queue_size=1, tcp_nodelay=True)
+        plan = {"xy": None}
+
+        def on_plan(msg):
+            with lock:
+                plan["xy"] = np.array([[p.pose.position.x, p.pose.position.y] for p in msg.poses]).reshape(-1, 2)
+
+        rospy.Subscriber("/plan", Path, on_plan, queue_size=1)
         time.sleep(5.0)  # the pipeline comes up and its subscribers connect to ours
         send_goal()
         max_linear = rospy.get_param("/avoidance/max_linear", 0.4)
         fixed_frame = rospy.get_param("/avoidance/fixed_frame", "odom")
 
-        decisions, stops, transport, missed, deadline = [], [], [], [], time.monotonic() + args.timeout
+        decisions, stops, transport, projected, missed = [], [], [], [], []
+        deadline = time.monotonic() + args.timeout
         while len(decisions) < args.trials and time.monotonic() < deadline:
             with lock:
                 cruising = commands and abs(commands[-1][1]) >= 0.6 * max_linear
-                image = latest["image"]
-                info = latest["info"].get(image.header.stamp) if image else None
-            if not cruising or info is None:
-                time.sleep(0.01)
+            if not cruising:
+                time.sleep(0.005)
                 continue
-            try:
-                tr = tf_buffer.lookup_transform("base_footprint", image.header.frame_id, image.header.stamp,
-                                                rospy.Duration(0.05)).transform
-            except tf2_ros.TransformException:
-                continue
-            q, p = tr.rotation, tr.translation
-            camera_in_base = (rotation(q.x, q.y, q.z, q.w), np.array([p.x, p.y, p.z]))
-            painted, pixels = paint_blocker(image, info, camera_in_base)
-            if pixels < 100:
-                sys.exit("measure_stop_latency: the wall 1 m ahead is not in the camera's view")
-            # A frame of its own, newer than any of the sensor's the pipeline has (older ones are stale to it),
-            # stamped as a sensor's frame is: at a time tf can already place the camera at (a Kinect frame arrives
-            # tens of ms after its capture, tf covers that). The simulator sends no tf while it renders a
-            # frame, so a frame stamped "now" would wait up to a rendering for tf (--stamp-now measures that).
-            if args.stamp_now:
-                stamp = rospy.Time.now()
-            else:
+            # The sensor's next frame is held back and painted.
+            with lock:
+                latest["hold"], latest["held"] = True, None
+            held_until = time.monotonic() + 1.0
+            image = None
+            while image is None and time.monotonic() < held_until:
+                time.sleep(0.001)
+                with lock:
+                    image = latest["held"]
+            info = None
+            while image is not None and info is None and time.monotonic() < held_until:
+                with lock:
+                    info = latest["info"].get(image.header.stamp)
+                time.sleep(0.001)
+            painted = None
+            if info is not None:
                 try:
-                    placed = tf_buffer.lookup_transform(fixed_frame, image.header.frame_id, rospy.Time(0)).header.stamp
+                    tr = tf_buffer.lookup_transform("base_footprint", image.header.frame_id, image.header.stamp,
+                                                    rospy.Duration(0.05)).transform
+                    q, p = tr.rotation, tr.translation
+                    camera_in_base = (rotation(q.x, q.y, q.z, q.w), np.array([p.x, p.y, p.z]))
+                    # On a bend (a detour round an earlier trial's wall) the wall ahead is beside the path.
+                    if wall_on_plan(tf_buffer, fixed_frame, image.header.stamp, plan, lock):
+                        painted, pixels = paint_blocker(image, info, camera_in_base)
+                        if pixels < 100:
+                            sys.exit("measure_stop_latency: the wall 1 m ahead is not in the camera's view")
                 except tf2_ros.TransformException:
-                    continue
-                stamp = max(placed, image.header.stamp + rospy.Duration(0, 1000))
-            painted.header.stamp = stamp
-            painted_info = copy.deepcopy(info)
-            painted_info.header.stamp = stamp
+                    pass
+            if painted is None:  # pass the held frame on after all
+                if image is not None:
+                    image_pub.publish(image)
+                    if info is not None:
+                        info_pub.publish(info)
+                release()
+                continue
+            # The painted frame keeps the sensor's stamp: the pipeline has the camera's tf for it, and the
+            # sensor's next frame is newer.
             with lock:
                 v_before = commands[-1][1]
-                latest["painted"], latest["arrived"] = stamp, None
-            info_pub.publish(painted_info)
+                latest["painted"], latest["arrived"], latest["points"] = image.header.stamp, None, None
+            info_pub.publish(info)
             image_pub.publish(painted)
+            release()
             published = time.monotonic()
             decision = stop = None
             while time.monotonic() - published < 3.0 and stop is None:
@@ -190,22 +272,33 @@ def main():
             if decision is None or stop is None:
                 # Not stopped for this one frame: said, and the next trial follows (a standing blocker would be
                 # in the next frames too).
-                missed.append("trial %d: %s, %d commands after it from %.2f m/s" % (
-                    len(decisions) + len(missed) + 1, "seen here" if sent else "not seen here", len(after), v_before))
+                try:
+                    at = tf_buffer.lookup_transform(fixed_frame, "base_footprint", rospy.Time(0)).transform.translation
+                    where = " at x = %.2f m (goal x = %.1f)" % (at.x, ends[0])
+                except tf2_ros.TransformException:
+                    where = ""
+                missed.append("trial %d: %s, %d commands after it from %.2f m/s%s" % (
+                    len(decisions) + len(missed) + 1, "seen here" if sent else "not seen here", len(after), v_before,
+                    where))
                 continue
             transport.append(1000.0 * (sent - published))
+            with lock:
+                if latest["points"] is not None:
+                    projected.append(1000.0 * (latest["points"] - sent))
             decisions.append(1000.0 * decision)
             stops.append(1000.0 * stop)
             time.sleep(0.5)  # driving on resumes after clear_time; the next trial waits for full speed
         if not decisions:
             sys.exit("measure_stop_latency: no trial in %.0f s" % args.timeout)
         result = {}
-        print("new blocker in a depth frame -> cmd_vel over %d trials (%s; frame stamped %s), ms:" % (
-            len(decisions), "manager on core %s" % args.cores if args.cores else "all cores",
-            "now" if args.stamp_now else "at the newest tf"))
+        print("new blocker in a depth frame -> cmd_vel over %d trials (%s), ms:" % (
+            len(decisions), "manager on core %s" % args.cores if args.cores else "all cores"))
         print("  %-36s %6s %8s %8s" % ("command", "n", "median", "p95"))
         for name, v in (("first slower command (stop decision)", decisions),
-                        ("zero command (braked)", stops), ("(publish -> arrival here)", transport)):
+                        ("zero command (braked)", stops), ("(publish -> arrival here)", transport),
+                        ("(its obstacle_points, here)", projected)):
+            if not v:
+                continue
             result[name] = {"n": len(v), "median_ms": statistics.median(v), "p95_ms": percentile(v, 95)}
             print("  %-36s %6d %8.1f %8.1f" % (name, len(v), statistics.median(v), percentile(v, 95)))
         print("  frames not stopped for: %d%s" % (len(missed), "".join("\n    " + m for m in missed)))

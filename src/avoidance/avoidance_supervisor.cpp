@@ -249,11 +249,12 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
       break;
 
     case AvoidanceState::kFollowing: {
-      // Locate the robot on the path first so the check starts where the robot is.
-      const VelocityCommand cmd = follower_.update(pose, dt);
+      // Locate the robot on the path first so the check starts where the robot is; command it only once the
+      // way is known to be clear (a stop brakes from the speed it drives at, not from one raised this step).
+      follower_.locate(pose);
       if (follower_.goalReached()) {
         enter(goal_yaw_ ? AvoidanceState::kTurning : AvoidanceState::kDone, now);
-        out.command = cmd;
+        out.command = follower_.brake(dt);
         break;
       }
       if (pathBlocked()) {
@@ -275,7 +276,7 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
         out.command = follower_.brake(dt);
         break;
       }
-      out.command = cmd;
+      out.command = follower_.update(pose, dt);
       break;
     }
 

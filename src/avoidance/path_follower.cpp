@@ -142,22 +142,23 @@ VelocityCommand PathFollower::limited(const VelocityCommand& wanted, double dt) 
 
 VelocityCommand PathFollower::brake(double dt) { return limited(VelocityCommand{}, dt); }
 
-VelocityCommand PathFollower::update(const PlanarPose& pose, double dt) {
-  if (track_.empty() || !isFinite(pose.position) || !std::isfinite(pose.yaw)) return brake(dt);
+bool PathFollower::locate(const PlanarPose& pose) {
+  if (track_.empty() || !isFinite(pose.position) || !std::isfinite(pose.yaw)) return false;
   // The first fix on a path searches all of it; later ones only a window ahead, so progress never jumps back.
   progress_ = located_ ? track_.nearest(pose.position, progress_, progress_ + params_.search_window)
                        : track_.nearest(pose.position, 0.0, track_.length());
   located_ = true;
-
-  const Point2 end = track_.at(track_.length());
-  const double to_end = (end - pose.position).norm();
+  const double to_end = (track_.at(track_.length()) - pose.position).norm();
   const double remaining = track_.length() - progress_;
-  if (goal_reached_ || (to_end < params_.goal_tolerance && remaining < params_.lookahead)) {
-    // The approach profile below brakes for a point half the tolerance before the end, so braking from
-    // here within the acceleration limit stops the robot inside the tolerance.
-    goal_reached_ = true;
-    return brake(dt);
-  }
+  // The approach profile of update() brakes for a point half the tolerance before the end, so braking from
+  // here within the acceleration limit stops the robot inside the tolerance.
+  if (to_end < params_.goal_tolerance && remaining < params_.lookahead) goal_reached_ = true;
+  return true;
+}
+
+VelocityCommand PathFollower::update(const PlanarPose& pose, double dt) {
+  if (!locate(pose) || goal_reached_) return brake(dt);
+  const double to_end = (track_.at(track_.length()) - pose.position).norm();
 
   const Point2 target = track_.at(progress_ + params_.lookahead);
   const Point2 d = target - pose.position;

@@ -304,8 +304,13 @@ void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   bool react;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    // A frame that puts something on the path is decided on at once, not at the next control tick.
-    react = state_ == AvoidanceState::kFollowing && supervisor_->pathBlockedBy(points);
+    // A frame that puts something on the path is decided on at once, not at the next control tick (one older
+    // than the frame held is not stored, so not decided on either).
+    react = state_ == AvoidanceState::kFollowing && msg->header.stamp >= newest_[kDepth] &&
+            supervisor_->pathBlockedBy(points);
+    if (react)
+      ROS_DEBUG("%s: depth frame %.3f (%zu points thinned) blocks the path within %.3f m: deciding at once",
+                name_.c_str(), msg->header.stamp.toSec(), points.size(), supervisor_->checkRadius());
     storeObstacles(kDepth, std::move(points), msg->header.stamp);
   }
   if (react) controlStep();

@@ -496,3 +496,19 @@ TEST(AvoidanceSupervisor, APathThroughANarrowDoorIsNotBlockedByItsFrame) {
   open.sup.setPath(line({0, 0}, {4, 0}), 0.1);
   EXPECT_NEAR(open.sup.checkRadius(), params.robot_radius, 1e-12);
 }
+
+TEST(AvoidanceSupervisor, AStopWhileSpeedingUpBrakesAtOnce) {
+  // The step that finds the way blocked brakes from the speed the robot drives at: not from the speed that step
+  // would have raised it to, which would keep it at its speed for one more control period.
+  Loop loop;
+  loop.sup.setPath(line({0, 0}, {6, 0}));
+  loop.step(4);  // speeding up
+  const double v = loop.out.command.linear;
+  const double a = SupervisorParams{}.follower.max_linear_accel;
+  ASSERT_GT(v, 0.0);
+  ASSERT_LT(v, SupervisorParams{}.follower.max_linear);
+  loop.sup.setObstacles({Point2(loop.pose.position.x() + 0.8, 0.0)});
+  loop.step();
+  EXPECT_EQ(loop.out.state, AvoidanceState::kBlocked);
+  EXPECT_NEAR(loop.out.command.linear, std::max(0.0, v - a * kDt), 1e-12);
+}

@@ -75,8 +75,12 @@ class PathFollower {
   const Path& path() const { return path_; }
   const SampledPath& track() const { return track_; }
 
-  /// The command for the robot at `pose`, `dt` seconds after the previous one (speed and acceleration
-  /// limited). Zero once the goal is reached or without a path.
+  /// Places the robot at `pose` on the path (progress(), goalReached()) without commanding it: a check of the
+  /// path ahead comes first, and a stop brakes from the last command, not from one this step has raised.
+  /// False without a path or with a non-finite pose (nothing placed).
+  bool locate(const PlanarPose& pose);
+  /// locate(), then the command for the robot at `pose`, `dt` seconds after the previous one (speed and
+  /// acceleration limited). Zero once the goal is reached or without a path.
   VelocityCommand update(const PlanarPose& pose, double dt);
   /// Turns on the spot by `yaw_error` (rad, ccw positive) within the limits, slowing so it stops on the heading.
   VelocityCommand turnBy(double yaw_error, double dt);
