@@ -140,6 +140,19 @@ Points2 ObstacleTracker::update(const Points2& points, double time) {
     track_of_object[p.object] = static_cast<long>(p.track);
     track_taken[p.track] = true;
   }
+  // A new object next to someone who walks is a piece of them (the sliver of a walker leaving the sensor's view
+  // stands still at its edge, an arm split off): it is as unsettled as they are, not new and still.
+  std::vector<double> inherited_moved(objects.size(), -std::numeric_limits<double>::infinity());
+  for (size_t o = 0; o < objects.size(); ++o) {
+    if (track_of_object[o] >= 0 || objects[o].size() > params_.max_object_size) continue;
+    for (const Track& t : tracks_) {
+      if (!(t.last_moved > -std::numeric_limits<double>::infinity())) continue;
+      const auto& last = t.centroids.back();
+      const Point2 predicted = last.second + t.velocity * (time - last.first);
+      if ((objects[o].centroid() - predicted).norm() <= params_.max_object_size)
+        inherited_moved[o] = std::max(inherited_moved[o], t.last_moved);
+    }
+  }
   std::vector<Track> next;
   Points2 object_velocity(objects.size(), Point2::Zero());
   std::vector<bool> object_settled(objects.size(), true);
@@ -149,8 +162,10 @@ Points2 ObstacleTracker::update(const Points2& points, double time) {
     Track t;
     if (track_of_object[o] >= 0)
       t = std::move(tracks_[static_cast<size_t>(track_of_object[o])]);
-    else
+    else {
       t.first_seen = time;
+      t.last_moved = inherited_moved[o];
+    }
     t.centroids.emplace_back(time, objects[o].centroid());
     t.outline.clear();
     while (t.centroids.size() > 1 && time - t.centroids.front().first > params_.history) t.centroids.pop_front();

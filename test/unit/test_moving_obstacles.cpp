@@ -2,6 +2,7 @@
 // a person's way in every phase of their walk without being walked into.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -95,6 +96,35 @@ TEST(ObstacleTracker, SomeoneWhoStopsWalkingKeepsTheirVelocityForAMomentAndIsSet
   for (size_t i = 0; i < settled_while_stopping.size(); ++i) EXPECT_FALSE(settled_while_stopping[i]) << i;
   EXPECT_TRUE(v.front().isZero());  // 3 s standing
   EXPECT_TRUE(tracker.settled().front());
+}
+
+TEST(ObstacleTracker, APieceThatSplitsOffSomeoneWalkingIsNotSettledLikeSomethingNew) {
+  // A sliver of the walker stays behind where they were (at the edge of the sensor's view) while they walk on:
+  // it stands still, but it is not stored for four histories, like the walker who stops. A box that appears
+  // far from anyone walking is settled after one history, as before.
+  std::mt19937 rng(5);
+  ObstacleTracker tracker;
+  const Point2 viewer(0, 0), sliver(2.5, 1.3), box(1.0, -1.5);
+  for (int k = 0; k <= 30; ++k) tracker.update(personPoints({2.5, 2.0 - 0.9 * k / 30.0}, viewer, rng), k / 30.0);
+  std::vector<int> sliver_settled, box_settled;  // frames settled, per frame from the split on
+  for (int k = 31; k <= 120; ++k) {
+    const double t = k / 30.0;
+    Points2 points = personPoints({2.5, 2.0 - 0.9 * t}, viewer, rng);
+    const size_t walker = points.size();
+    for (int i = 0; i < 3; ++i) points.push_back(sliver + Point2(0.0, 0.03 * i));
+    const size_t pieces = points.size();
+    for (int i = 0; i < 3; ++i) points.push_back(box + Point2(0.03 * i, 0.0));
+    tracker.update(points, t);
+    sliver_settled.push_back(tracker.settled()[walker]);
+    box_settled.push_back(tracker.settled()[pieces]);
+  }
+  const auto first = [](const std::vector<int>& v) {
+    return static_cast<int>(std::find(v.begin(), v.end(), 1) - v.begin());
+  };
+  // 30 frames a second: the box after ~0.5 s, the sliver only after 2 s still.
+  EXPECT_LE(first(box_settled), 17);
+  EXPECT_GE(first(sliver_settled), 59);
+  EXPECT_LT(first(sliver_settled), 90);  // but it is settled once it has stood still long enough
 }
 
 TEST(ObstacleTracker, ABigObjectIsStaticEvenWhenItMovesAndTimeGoingBackStartsAfresh) {
