@@ -2,7 +2,7 @@
 """The dynamic scene over several phases of the crossing person's walk: legs between ~goals (in map, through the
 move_base action), each sent ~phase_step seconds of simulated time later in the walk than the one before. A leg
 succeeds when its goal ends SUCCEEDED and the simulator reported no collision during it. Prints the success rate;
-fails on any collision, and when the rate is below ~min_success (0.5 in make test, 0.95 in make drive-soak)."""
+fails on any collision, and when the rate is below ~min_success (0.75 in make test, 0.95 in make drive-soak)."""
 import math
 import threading
 import time
