@@ -27,8 +27,8 @@ constexpr double kWalkedMemory = 6.0;
 constexpr size_t kMaxWalkedCells = 4096;
 constexpr double kAlongPath = 0.8;
 constexpr double kFar = 1e6;  // m: a moving point this far out is a bad measurement, not someone to meet
-// s of driving, then braking, that a robot stopped for someone walking must be able to make before it draws
-// nearer to their way (a step of one control period would set it going and stopping again at every step).
+// s of driving, then braking, that a robot stopped for someone walking must be able to make while it draws
+// nearer to their way (it stops short of where it may no longer stand, with a second to spare).
 constexpr double kApproach = 1.0;
 // m: what the sensors' points of an obstacle scatter beyond the polygon the planner kept the clearance from
 // (depth noise, the smoothing's tolerances): a path through a narrow gap is checked this much inside it.
@@ -303,7 +303,26 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
         detour_ = true;
         clear_since_ = -1.0;
       }
-      out.command = follower_.brake(dt);
+      follower_.locate(pose);
+      // A blockage that went away (a person walked past) or a new path around it: drive after clear_time.
+      const bool blocked = pathBlocked();
+      if (blocked) {
+        clear_since_ = -1.0;
+        if (static_block_since_ < 0.0) static_block_since_ = now;
+      } else {
+        static_block_since_ = -1.0;
+        if (clear_since_ < 0.0) clear_since_ = now;
+      }
+      const bool clear_long_enough = !blocked && now - clear_since_ >= params_.clear_time;
+      // Someone walking: drive on as soon as driving on keeps clear of them, or at once when they would walk
+      // into the standing robot and driving on gets it out of their way. Only a way through counts for that:
+      // edging forward while they pass closes in on their lane. Far from their way, though, driving on would
+      // end standing in their lane and never be clear: meanwhile the robot draws nearer, while driving for
+      // kApproach more and braking keeps clear of them and ends where it may stand (it stays stopped for them).
+      const PlanOutcome drive = blocked ? PlanOutcome{} : walkerOutcome(driveOnTime());
+      const bool approach = state_ == AvoidanceState::kReplanning && clear_long_enough && !drive.clear() &&
+                            walkerOutcome(kApproach).clear();
+      out.command = approach ? follower_.update(pose, dt) : follower_.brake(dt);
       const bool stopped = std::abs(out.command.linear) <= params_.stopped_speed &&
                            std::abs(out.command.angular) <= params_.stopped_speed;
       if (state_ == AvoidanceState::kBlocked && stopped) {
@@ -312,26 +331,11 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
         enter(AvoidanceState::kReplanning, now);
         out.request_replan = true;
       }
-      // A blockage that went away (a person walked past) or a new path around it: drive after clear_time.
-      // Someone walking: drive as soon as driving on keeps clear of them, or at once when they would walk into
-      // the standing robot and driving on gets it out of their way.
-      if (pathBlocked()) {
-        clear_since_ = -1.0;
-        if (static_block_since_ < 0.0) static_block_since_ = now;
-      } else {
-        static_block_since_ = -1.0;
-        if (clear_since_ < 0.0) clear_since_ = now;
-        // From a standstill a way through counts, or drawing nearer to their way where the robot may still
-        // stand: driving on from far off would end standing in their lane, so it would never be clear.
-        const PlanOutcome drive = walkerOutcome(driveOnTime());
-        const bool clear_long_enough = now - clear_since_ >= params_.clear_time;
-        if ((clear_long_enough && (drive.clear() || walkerOutcome(kApproach).clear())) ||
-            escapes(drive, kImminent, kEscapeGain)) {
-          held_path_.reset();  // the old path cleared first: resume it
-          out.blocker_gone = !detour_;
-          enter(AvoidanceState::kFollowing, now);
-          break;
-        }
+      if (!blocked && ((clear_long_enough && drive.clear()) || escapes(drive, kImminent, kEscapeGain))) {
+        held_path_.reset();  // the old path cleared first: resume it
+        out.blocker_gone = !detour_;
+        enter(AvoidanceState::kFollowing, now);
+        break;
       }
       // Giving up is for what stands in the way; waiting for people to walk past is not timed out.
       if (state_ == AvoidanceState::kReplanning && static_block_since_ >= 0.0 &&

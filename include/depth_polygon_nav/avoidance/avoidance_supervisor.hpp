@@ -24,9 +24,10 @@
 // unless they would
 // soon walk into the standing robot and driving on meets them later: then it drives on out of their way, also
 // from a standstill. A stop for someone
-// walking ends as soon as driving on keeps clear of them, or driving on for a second and braking does (drawing
-// nearer to their way from far off, as far as the robot may stand: driving on from there would end standing in
-// their lane); not merely one more step, which would set the robot going and stopping at every step.
+// walking ends as soon as driving on keeps clear of them (not merely one more step: edging forward while they
+// pass would close in on their way). Stopped far from their way, where driving on would end standing in their
+// lane, the robot draws nearer while it waits (replanning), as long as driving a second more and braking keeps
+// clear of them and ends where it may stand.
 #pragma once
 
 #include <limits>
