@@ -99,8 +99,7 @@ void AvoidanceSupervisor::setPath(const Path& path, double clearance) {
   // following on every plan and keep interrupting the turn on the spot.
   if (state_ == AvoidanceState::kTurning) return;
   if (stoppedForBlocker() && last_time_ - state_since_ < params_.wait_time) {
-    held_path_ = path;  // the blocker may walk on: the old path gets wait_time to clear first
-    held_clearance_ = clearance;
+    held_path_ = PlannedPath{path, clearance};  // the blocker may walk on: the old path gets wait_time to clear
     return;
   }
   held_path_.reset();
@@ -297,8 +296,8 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
     case AvoidanceState::kReplanning: {
       if (held_path_ && now - state_since_ >= params_.wait_time) {
         // The blocker stayed: drive the path around it (after clear_time, like every path after a stop).
-        follower_.setPath(*held_path_);
-        path_clearance_ = held_clearance_;
+        follower_.setPath(held_path_->path);
+        path_clearance_ = held_path_->clearance;
         held_path_.reset();
         detour_ = true;
         clear_since_ = -1.0;

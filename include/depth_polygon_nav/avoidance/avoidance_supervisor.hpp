@@ -139,8 +139,11 @@ class AvoidanceSupervisor {
   Points2 walked_;
   AvoidanceState state_ = AvoidanceState::kIdle;
   bool new_path_ = false;
-  std::optional<Path> held_path_;  ///< a path that came within wait_time of the stop
-  double held_clearance_ = 0.0;    ///< its clearance
+  struct PlannedPath {
+    Path path;
+    double clearance;  ///< as setPath() was given it
+  };
+  std::optional<PlannedPath> held_path_;  ///< a path that came within wait_time of the stop
   double path_clearance_ = std::numeric_limits<double>::infinity();  ///< the driven path's
   std::optional<double> goal_yaw_;
   double state_since_ = 0.0;
