@@ -1,10 +1,10 @@
-// Nodelet depth_polygon_nav/FreenectDriver: a shell over FreenectDriverRos (ros/freenect_driver_ros.hpp).
+// Nodelet depth_polygon_nav/FreenectDriver: a shell over FreenectDriverRos (ros/freenect/freenect_driver_ros.hpp).
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
 #include <memory>
 
-#include "depth_polygon_nav/ros/freenect_driver_ros.hpp"
+#include "depth_polygon_nav/ros/freenect/freenect_driver_ros.hpp"
 
 namespace depth_polygon_nav {
 

@@ -1,4 +1,4 @@
-#include "depth_polygon_nav/ros/freenect_driver_ros.hpp"
+#include "depth_polygon_nav/ros/freenect/freenect_driver_ros.hpp"
 
 #include <libfreenect.h>
 #include <sensor_msgs/Imu.h>
