@@ -32,13 +32,14 @@ int runCluster(const Args& args) {
   return 0;
 }
 
-DPN_COMMAND("cluster", "cluster a points file with a clustering plugin (DBSCAN, KMeans, ...)",
+DPN_COMMAND("cluster", "cluster a points file with a clustering plugin (DbscanClustering, ...)",
             std::string("usage: dpn cluster --points in.json --out labels.json [--method NAME] [options]\n"
                         "  --points FILE   points as `dpn project` writes them: {\"points\": [[x, y], ...]}\n"
                         "  --out FILE      {\"labels\": [...], \"eps\": E, \"clusters\": N, \"time_ms\": T};\n"
                         "                  one label per input point in input order, -1 = noise\n"
-                        "  --method NAME   plugin name, full (depth_polygon_nav/DbscanClustering) or short (DBSCAN);\n"
-                        "                  default DBSCAN\n") +
+                        "  --method NAME   clustering plugin: DbscanClustering (default), KMeansClustering,\n"
+                        "                  EuclideanClustering, AffinityPropagationClustering; the full name\n"
+                        "                  (depth_polygon_nav/DbscanClustering) too\n") +
                 kClusteringOptionsHelp,
             runCluster);
 
