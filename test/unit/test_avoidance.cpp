@@ -16,6 +16,24 @@ namespace {
 
 constexpr double kDt = 0.05;
 
+// The settings these tests were written for, set here rather than taken from the struct defaults, which
+// follow what config/avoidance.yaml ships.
+FollowerParams testFollower() {
+  FollowerParams f;
+  f.max_linear_accel = 0.6;
+  return f;
+}
+
+SupervisorParams testSupervisor() {
+  SupervisorParams p;
+  p.follower = testFollower();
+  p.margin = 0.0;
+  p.check_distance = 1.5;
+  p.replan_timeout = 10.0;
+  p.wait_time = 0.0;
+  return p;
+}
+
 Path line(Point2 a, Point2 b) {
   Path p;
   p.addSegment(a, b);
@@ -67,7 +85,7 @@ double toLineArcLine(const Point2& p) {
 }  // namespace
 
 TEST(PathFollower, ConvergesOntoALineAndStopsAtTheGoal) {
-  FollowerParams params;
+  FollowerParams params = testFollower();
   PathFollower f(params);
   f.setPath(line({0, 0}, {5, 0}));
   // Starts 0.5 m beside the line, heading 30 deg away from it.
@@ -86,7 +104,7 @@ TEST(PathFollower, ConvergesOntoALineAndStopsAtTheGoal) {
 }
 
 TEST(PathFollower, FollowsAnArcAndTurnsOnTheSpotFirst) {
-  FollowerParams params;
+  FollowerParams params = testFollower();
   PathFollower f(params);
   f.setPath(lineArcLine());
   // Starts on the path facing backwards: it must turn around first, then track segment, arc and segment.
@@ -98,7 +116,7 @@ TEST(PathFollower, FollowsAnArcAndTurnsOnTheSpotFirst) {
 }
 
 TEST(PathFollower, ArcOnlyPathConvergesFromOutside) {
-  PathFollower f;
+  PathFollower f(testFollower());
   Path p;
   p.addArc(Arc{{0, 0}, 1.5, {1.5, 0}, {-1.5, 0}, true});  // a half circle ccw
   f.setPath(p);
@@ -131,7 +149,7 @@ struct Loop {
   bool replan_requested = false;
   SupervisorOutput out;
 
-  explicit Loop(const SupervisorParams& p = {}) : sup(p) {}
+  explicit Loop(const SupervisorParams& p = testSupervisor()) : sup(p) {}
   void step(int n = 1) {
     for (int i = 0; i < n; ++i) {
       out = sup.update(pose, t);
@@ -180,7 +198,7 @@ TEST(AvoidanceSupervisor, BlockageStopsTheRobotAndRequestsAReplan) {
 }
 
 TEST(AvoidanceSupervisor, ObstacleBesideOrBeyondTheCheckedStretchDoesNotBlock) {
-  SupervisorParams params;
+  SupervisorParams params = testSupervisor();
   params.margin = 0.05;
   Loop loop(params);
   loop.sup.setPath(line({0, 0}, {6, 0}));
@@ -193,7 +211,7 @@ TEST(AvoidanceSupervisor, ObstacleBesideOrBeyondTheCheckedStretchDoesNotBlock) {
 }
 
 TEST(AvoidanceSupervisor, ResumesTheOldPathWhenTheBlockageGoesAway) {
-  SupervisorParams params;
+  SupervisorParams params = testSupervisor();
   params.clear_time = 1.0;
   Loop loop(params);
   loop.sup.setPath(line({0, 0}, {4, 0}));
@@ -252,7 +270,7 @@ TEST(AvoidanceSupervisor, ANewPathThroughTheObstacleKeepsTheRobotWaiting) {
 }
 
 TEST(AvoidanceSupervisor, GivesUpAfterTheReplanTimeout) {
-  SupervisorParams params;
+  SupervisorParams params = testSupervisor();
   params.replan_timeout = 2.0;
   Loop loop(params);
   loop.sup.setPath(line({0, 0}, {4, 0}));
@@ -312,7 +330,7 @@ TEST(AvoidanceSupervisor, NewLimitsApplyOnTheNextStepAndBadOnesAreRefused) {
   loop.sup.setPath(line({0, 0}, {5, 0}));
   loop.step(40);
   EXPECT_NEAR(loop.out.command.linear, SupervisorParams{}.follower.max_linear, 1e-9);
-  SupervisorParams slow;
+  SupervisorParams slow = testSupervisor();
   slow.follower.max_linear = 0.1;
   loop.sup.setParams(slow);
   loop.step(40);
@@ -328,7 +346,7 @@ TEST(AvoidanceSupervisor, NewLimitsApplyOnTheNextStepAndBadOnesAreRefused) {
 namespace {
 /// A loop whose robot drives (0,0) -> (2,0) with +y as the goal's yaw (tolerance 0.05 rad).
 Loop toTurnAtTheEnd() {
-  SupervisorParams params;
+  SupervisorParams params = testSupervisor();
   params.yaw_goal_tolerance = 0.05;
   Loop loop(params);
   loop.sup.setPath(line({0, 0}, {2, 0}));
@@ -380,14 +398,14 @@ TEST(AvoidanceSupervisor, CancelBrakesWithinTheDecelerationLimit) {
   loop.sup.cancel();
   loop.step();
   EXPECT_EQ(loop.out.state, AvoidanceState::kIdle);
-  EXPECT_NEAR(loop.out.command.linear, v - SupervisorParams{}.follower.max_linear_accel * kDt, 1e-9);
-  const double brake_time = v / SupervisorParams{}.follower.max_linear_accel;
+  EXPECT_NEAR(loop.out.command.linear, v - testSupervisor().follower.max_linear_accel * kDt, 1e-9);
+  const double brake_time = v / testSupervisor().follower.max_linear_accel;
   loop.step(static_cast<int>(std::ceil(brake_time / kDt)));
   EXPECT_EQ(loop.out.command.linear, 0.0);
 }
 
 TEST(AvoidanceSupervisor, HoldsAPathAroundTheBlockerBackForWaitTime) {
-  SupervisorParams params;
+  SupervisorParams params = testSupervisor();
   params.wait_time = 2.0;
   params.clear_time = 0.5;
   Loop loop(params);
@@ -444,7 +462,7 @@ Polygon box(int id, const Point2& lo, const Point2& hi) {
 TEST(AvoidanceSupervisor, APathThroughANarrowDoorIsNotBlockedByItsFrame) {
   // A door 0.56 m wide: the planner (robot_radius 0.25) passes 0.28 m from either frame, inside the check's
   // 0.25 + 0.05. The frame it planned through must not block the path, or every replan gives it again.
-  SupervisorParams params;
+  SupervisorParams params = testSupervisor();
   params.margin = 0.05;
   PlanRequest req;
   req.polygons = {box(0, {1.9, 0.28}, {2.1, 3.0}), box(1, {1.9, -3.0}, {2.1, -0.28})};
@@ -504,9 +522,9 @@ TEST(AvoidanceSupervisor, AStopWhileSpeedingUpBrakesAtOnce) {
   loop.sup.setPath(line({0, 0}, {6, 0}));
   loop.step(4);  // speeding up
   const double v = loop.out.command.linear;
-  const double a = SupervisorParams{}.follower.max_linear_accel;
+  const double a = testSupervisor().follower.max_linear_accel;
   ASSERT_GT(v, 0.0);
-  ASSERT_LT(v, SupervisorParams{}.follower.max_linear);
+  ASSERT_LT(v, testSupervisor().follower.max_linear);
   loop.sup.setObstacles({Point2(loop.pose.position.x() + 0.8, 0.0)});
   loop.step();
   EXPECT_EQ(loop.out.state, AvoidanceState::kBlocked);

@@ -212,6 +212,8 @@ Crossing cross(double phase, double prediction_time, double start_x = 0.0, doubl
   params.margin = 0.05;
   params.check_distance = 1.2;
   params.clear_time = 1.0;
+  params.replan_timeout = 10.0;
+  params.wait_time = 0.0;
   params.prediction_time = prediction_time;
   AvoidanceSupervisor sup(params);
   ObstacleTracker tracker;
@@ -304,7 +306,9 @@ TEST(AvoidanceSupervisor, WaitingForSomeoneWhoKeepsWalkingPastDoesNotTimeOut) {
   params.follower.max_linear = 0.4;
   params.follower.max_linear_accel = 1.0;
   params.margin = 0.05;
+  params.check_distance = 1.5;
   params.replan_timeout = 2.0;
+  params.wait_time = 0.0;
   AvoidanceSupervisor sup(params);
   Path path;
   path.addSegment({0, 0}, {5, 0});
