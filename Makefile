@@ -2,7 +2,7 @@
 #   make demo    run the main job on the bundled data (writes demo_out/)
 #   make test    build and run every gtest and rostest; ends in "N passed, N failed"
 #   make build   build the package
-#   make lint    catkin_lint (part of make test)
+#   make lint    catkin_lint, clang-format check, flake8, lizard (part of make test)
 #   make bench   build and run the benchmarks (writes bench_out/)
 #   make fuzz    build the libFuzzer targets with clang and run each for FUZZ_SECONDS (test/fuzz/README.md)
 #   make test-sanitize  every gtest and rostest built with ASan + UBSan in its own workspace
@@ -40,11 +40,10 @@ workspace: setup
 build: workspace
 	cd $(WS) && catkin_make -j$(JOBS) $(CATKIN_ARGS)
 
-# catkin_lint, warnings fatal. Ignored on purpose: the scripts/ tools are run from the checkout, not
-# installed (uninstalled_script); the core's public headers include PCL, OpenCV and OMPL, whose include
-# directories Debian's packages give as paths, not imported targets (external_interface_path).
+# catkin_lint (warnings fatal), clang-format in check mode (scripts/format_cpp.sh reformats), flake8 over the
+# Python files and cfg/, lizard (no function over 80 lines or complexity 25); scripts/lint.sh names what fails.
 lint: setup
-	catkin_lint --strict --skip-path .build --ignore uninstalled_script --ignore external_interface_path $(ROOT)
+	@scripts/lint.sh
 
 test: lint build
 	cd $(WS) && catkin_make -j$(JOBS) $(CATKIN_ARGS) tests

@@ -13,11 +13,9 @@ import math
 import os
 import sys
 import threading
-import time
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))  # private_ros beside this file
 from private_ros import PrivateLaunch  # noqa: E402
-
 
 
 def pieces_to_json(msg):
@@ -90,7 +88,8 @@ def main():
         goal.target_pose.header.frame_id = "map"
         goal.target_pose.header.stamp = rospy.Time.now()
         goal.target_pose.pose.position.x, goal.target_pose.pose.position.y = gx, gy
-        goal.target_pose.pose.orientation.z, goal.target_pose.pose.orientation.w = math.sin(gyaw / 2), math.cos(gyaw / 2)
+        orientation = goal.target_pose.pose.orientation
+        orientation.z, orientation.w = math.sin(gyaw / 2), math.cos(gyaw / 2)
         trajectory = []
         sent = rospy.get_time()
         client.send_goal(goal)
@@ -111,14 +110,16 @@ def main():
             client.cancel_goal()
         rospy.sleep(1.0)  # cmd_vel falls silent, the last pose arrives
         with lock:
-            names = {GoalStatus.SUCCEEDED: "SUCCEEDED", GoalStatus.ABORTED: "ABORTED", GoalStatus.PREEMPTED: "PREEMPTED"}
+            names = {GoalStatus.SUCCEEDED: "SUCCEEDED", GoalStatus.ABORTED: "ABORTED",
+                     GoalStatus.PREEMPTED: "PREEMPTED"}
             drive = {"goal": [gx, gy, gyaw], "result": names.get(state, "not finished"),
                      "text": client.get_goal_status_text(), "seconds": rospy.get_time() - sent,
                      "trajectory": trajectory, "collisions": rec["collisions"], "plans": len(rec["plans"])}
             if trajectory:
                 end = trajectory[-1]
                 drive["end"] = end
-                drive["driven_m"] = sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(trajectory, trajectory[1:]))
+                drive["driven_m"] = sum(math.hypot(b[0] - a[0], b[1] - a[1])
+                                        for a, b in zip(trajectory, trajectory[1:]))
             with open(os.path.join(args.out, args.name + ".json"), "w") as f:
                 json.dump(drive, f, indent=1)
             with open(os.path.join(args.out, args.name + "_polygons.json"), "w") as f:

@@ -2,15 +2,16 @@
 """Latency from a new blocker in a depth frame to the stop command, in the running pipeline.
 
 Starts bench/latency.launch with the Avoidance nodelet on a private master (an empty hall, the manager
-pinned to --cores), drives to a goal 10 m ahead and back and, each time the robot drives at >= 60 % of its top speed, sends
-one depth frame of its own: the simulator's latest frame with a wall painted 1 m ahead of the robot across its
-way (its depths computed from the camera's tf). The simulator's frames reach the pipeline through this script
-(bench/latency.launch depth_relay:=true): the painted one takes the place of the sensor's next frame in the
-stream, under that frame's stamp. The frames after it show the way
-clear again, so the robot resumes after ~clear_time and the next trial follows (without grid fusion: the
-wall's lower part lies in the camera's blind zone below its view, where the fused grid keeps what it saw). Per trial, from the moment the
-painted frame arrives (at this script's own subscriber, beside the pipeline's input): the first cmd_vel that slows down (the stop decision) and the first zero cmd_vel
-(the robot braked within max_linear_accel). Prints median and p95 of both and writes them as JSON (--out)."""
+pinned to --cores), drives to a goal 10 m ahead and back and, each time the robot drives at >= 60 % of its top
+speed, sends one depth frame of its own: the simulator's latest frame with a wall painted 1 m ahead of the robot
+across its way (its depths computed from the camera's tf). The simulator's frames reach the pipeline through this
+script (bench/latency.launch depth_relay:=true): the painted one takes the place of the sensor's next frame in the
+stream, under that frame's stamp. The frames after it show the way clear again, so the robot resumes after
+~clear_time and the next trial follows (without grid fusion: the wall's lower part lies in the camera's blind zone
+below its view, where the fused grid keeps what it saw). Per trial, from the moment the painted frame arrives (at
+this script's own subscriber, beside the pipeline's input): the first cmd_vel that slows down (the stop decision)
+and the first zero cmd_vel (the robot braked within max_linear_accel). Prints median and p95 of both and writes
+them as JSON (--out)."""
 import argparse
 import json
 import os
@@ -97,7 +98,8 @@ def main():
 
     here = os.path.dirname(os.path.abspath(os.path.realpath(__file__)))
     root = os.path.dirname(here)
-    launch_args = ["scene:=" + os.path.join(root, "config", "scenes", os.environ.get("DPN_STOP_SCENE", "empty_hall.yaml")), "avoidance:=true",
+    scene = os.environ.get("DPN_STOP_SCENE", "empty_hall.yaml")
+    launch_args = ["scene:=" + os.path.join(root, "config", "scenes", scene), "avoidance:=true",
                    "store_moving:=false",
                    "fusion:=false", "depth_relay:=true"]
     with PrivateLaunch(os.path.join(root, "bench", "latency.launch"), args=launch_args,

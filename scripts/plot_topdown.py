@@ -33,7 +33,8 @@ def arc_points(piece, step=0.02):
     a1 = math.atan2(piece["to"][1] - cy, piece["to"][0] - cx)
     sweep = (a1 - a0) % (2 * math.pi) if piece.get("ccw", True) else -((a0 - a1) % (2 * math.pi))
     n = max(2, int(abs(sweep) * r / step) + 1)
-    return [(cx + r * math.cos(a0 + sweep * i / (n - 1)), cy + r * math.sin(a0 + sweep * i / (n - 1))) for i in range(n)]
+    angles = (a0 + sweep * i / (n - 1) for i in range(n))
+    return [(cx + r * math.cos(a), cy + r * math.sin(a)) for a in angles]
 
 
 def main():

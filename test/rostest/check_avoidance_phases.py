@@ -87,8 +87,8 @@ class AvoidancePhases(unittest.TestCase):
             if hit:  # the simulator holds a colliding robot: later legs would say nothing new
                 break
         rate = sum(results) / float(phases)
-        summary = "avoidance phases: %d/%d goals reached without collision (%.0f%%)" % (sum(results), phases,
-                                                                                       100 * rate)
+        summary = "avoidance phases: %d/%d goals reached without collision (%.0f%%)" % (
+            sum(results), phases, 100 * rate)
         rospy.loginfo(summary)
         print(summary, flush=True)
         self.assertFalse(hit, "%s; leg %d touched the walker" % (summary, len(results) - 1))

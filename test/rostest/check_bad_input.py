@@ -120,7 +120,6 @@ class BadInput(unittest.TestCase):
             s = self.statuses.get(stage)
         return None if s is None else next((kv.value for kv in s.values if kv.key == key), None)
 
-
     def send_frame(self, width=640, height=480, mm=2000, info=None, image=None):
         # info / image: functions of the stamp (the camera subscriber pairs them by exact stamp).
         stamp = rospy.Time.now()

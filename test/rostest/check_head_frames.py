@@ -20,8 +20,8 @@ from sensor_msgs.msg import JointState
 from tf2_msgs.msg import TFMessage
 
 FOOTPRINT, OPTICAL = "base_footprint", "camera_depth_optical_frame"
-HEAD_FRAMES = ("base_link", "ptu_base", "ptu_pan_link", "ptu_tilt_link", "ptu_link", "camera_link", "camera_depth_frame",
-               OPTICAL)
+HEAD_FRAMES = ("base_link", "ptu_base", "ptu_pan_link", "ptu_tilt_link", "ptu_link", "camera_link",
+               "camera_depth_frame", OPTICAL)
 
 
 class FrameTree:
@@ -114,8 +114,8 @@ class HeadFramesTest(unittest.TestCase):
             if description == "true":
                 expected.append("/robot_state_publisher")
             self.assertTrue(self.wait_for(lambda: nodes_up(expected), 30),
-                            "pipeline head_tf:=%s description:=%s did not start:\n%s" % (head_tf, description,
-                                                                                        launch.output()))
+                            "pipeline head_tf:=%s description:=%s did not start:\n%s"
+                            % (head_tf, description, launch.output()))
             resolves = self.wait_for(lambda: buffer.can_transform(FOOTPRINT, OPTICAL, rospy.Time(0)), 8)
             self.wait_for(lambda: False, 1.5)  # a few more joint states and tf messages
             return tree, resolves, launch.output()

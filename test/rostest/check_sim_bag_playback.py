@@ -70,7 +70,8 @@ class SimBagPlayback(unittest.TestCase):
         cls.tf_buffer = tf2_ros.Buffer(cache_time=rospy.Duration(60))
         cls.tf_listener = tf2_ros.TransformListener(cls.tf_buffer)
         cls.subs = [rospy.Subscriber(t, c, cls.on_msg, callback_args=t, queue_size=1000) for t, c in TOPICS.items()]
-        cls.subs.append(rospy.Subscriber("/clock", Clock, lambda m: cls.clock.append(m.clock.to_sec()), queue_size=1000))
+        cls.subs.append(rospy.Subscriber("/clock", Clock, lambda m: cls.clock.append(m.clock.to_sec()),
+                                         queue_size=1000))
         cls.subs.append(rospy.Subscriber("/tf_static", TFMessage, lambda m: cls.static.extend(m.transforms)))
         cls.subs.append(rospy.Subscriber("/obstacle_points", PointCloud2, cls.on_cloud, queue_size=100))
         cls.camera_heights = []
@@ -171,6 +172,7 @@ class SimBagPlayback(unittest.TestCase):
         self.assertGreater(len(self.clouds), 0.8 * len(self.got["/camera/depth/image_raw"]))
         self.assertTrue(all(h.frame_id == "odom" for h, _, _ in self.clouds))
         # thesis_room does not move: the ground truth at t = 0 holds for the sweep and the drive after it.
+
         def share_near(points, tol):
             sample = points[:: max(1, len(points) // 3000)]
             return sum(inside_or_near(p, polys, tol) for p in sample) / len(sample)

@@ -175,6 +175,7 @@ class Soak(unittest.TestCase):
         print(f"soak: latency frame -> obstacle_points p50 {percentile(points_ms, 50):.1f} ms, "
               f"p95 {percentile(points_ms, 95):.1f} ms; frame -> polygons p50 {percentile(polygons_ms, 50):.1f} ms, "
               f"p95 {percentile(polygons_ms, 95):.1f} ms ({len(polygons_ms)} polygon sets)", flush=True)
+
         def median_rss(middle):
             """MB, the median of the readings within window / 2 of `middle`, kept inside the measurement."""
             middle = min(max(middle, measure_from + window / 2), end - window / 2)

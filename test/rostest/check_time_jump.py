@@ -179,6 +179,7 @@ class TimeJump(unittest.TestCase):
             n = sum(1 for line in resets if f"{name}: time jumped back" in line)
             self.assertEqual(n, len(jumps), f"{name} reset {n} times for {len(jumps)} jumps")
 
+
 if __name__ == "__main__":
     rospy.init_node("check_time_jump")
     rostest.rosrun("depth_polygon_nav", "time_jump_checks", TimeJump)
