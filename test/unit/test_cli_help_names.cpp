@@ -79,6 +79,7 @@ struct Choice {
   std::string command, option;
   std::set<std::string> must_offer;  ///< names the help is known to list: proves the text was found and read
   std::function<std::string(const std::string&)> run;  ///< the command line with the name chosen
+  std::set<int> accepted = {0};                        ///< exit codes of a run that took the name
 };
 
 class CliHelpNames : public ::testing::Test {
@@ -125,6 +126,8 @@ TEST_F(CliHelpNames, EveryOfferedNameIsAccepted) {
   const std::string out = " --out " + path("out.json");
   const std::string plan = "plan --polygons " + path("scenarios/two_boxes.json") +
                            " --start 0,0 --goal 5,0.3 --radius 0.2 --time-budget 0.2" + out;
+  // dpn plan exits 3 when the planner ran but found no path in its budget (a loaded machine): the name was taken.
+  const std::set<int> kPlanned = {0, 3};
   const std::vector<Choice> choices = {
       {"cluster",
        "--method",
@@ -141,11 +144,13 @@ TEST_F(CliHelpNames, EveryOfferedNameIsAccepted) {
       {"plan",
        "--planner",
        {"depth_polygon_nav/TangentVisibilityPlanner", "depth_polygon_nav/GridAStarPlanner"},
-       [&](const std::string& n) { return plan + " --planner " + n; }},
+       [&](const std::string& n) { return plan + " --planner " + n; },
+       kPlanned},
       {"plan",
        "--ompl-planner",
        {"RRTstar", "RRTConnect"},
-       [&](const std::string& n) { return plan + " --planner depth_polygon_nav/OmplPlanner --ompl-planner " + n; }},
+       [&](const std::string& n) { return plan + " --planner depth_polygon_nav/OmplPlanner --ompl-planner " + n; },
+       kPlanned},
       {"benchmark-planners",
        "--planners",
        {"ours", "grid_astar", "ompl_rrtconnect"},
@@ -166,9 +171,9 @@ TEST_F(CliHelpNames, EveryOfferedNameIsAccepted) {
       EXPECT_TRUE(names.count(n)) << "dpn " << c.command << " --help no longer offers " << c.option << " " << n;
     for (const std::string& n : names) {
       const CommandOutput r = dpn(c.run(n));
-      EXPECT_EQ(r.exit_code, 0) << "dpn " << c.command << " --help offers " << c.option << " " << n
-                                << ", which it refuses:\n"
-                                << r.output;
+      EXPECT_TRUE(c.accepted.count(r.exit_code))
+          << "dpn " << c.command << " --help offers " << c.option << " " << n << ", which it refuses:\n"
+          << r.output;
     }
   }
 }
