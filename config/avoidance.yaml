@@ -19,10 +19,26 @@ rotate_in_place_angle: 1.0  # rad: a steering target further off the heading is 
 robot_radius: 0.25          # m, as the Planner's
 margin: 0.05                # m added to robot_radius (less where the planned path has less room, not below robot_radius)
 check_distance: 1.2         # m of path ahead of the robot
+point_scatter: 0.02         # m points scatter beyond the planner's polygons: a narrow gap is checked this much inside
 clear_time: 1.0             # s the old path must stay clear before it is driven on
 replan_timeout: 15.0        # s stopped without a plan before the state becomes failed (action: ABORTED, timeout)
 wait_time: 2.0              # s after a stop a path around the blocker is held back: someone walking past clears first
 prediction_time: 3.0        # s ahead people who walk are predicted (where they will be, not where they are); 0: off
+# People who walk (prediction_time > 0): braking, one more step or driving on through their way is weighed.
+# Live as well: drive_on_factor, clearance_growth, crossing_memory (and point_scatter above).
+drive_on_factor: 2.0        # x prediction_time s the drive-on plan drives before braking: across their way and beyond
+min_step_time: 0.1          # s: a shorter control step still counts this long when checking one more step ahead
+escape_gain: 0.05           # m one plan must come less close than the other to step into or stop in someone's lane
+imminent_time: 1.5          # s: a standing robot escapes into someone's way only if they would reach it this soon
+approach_time: 1.0          # s of driving (then braking) that must stay clear while a stopped robot draws nearer
+clearance_growth: 0.1       # m of clearance added per second ahead: walkers change speed and heading
+wall_turn_distance: 0.75    # m before an obstacle in their way that a walker turns around (about arm's length)
+walker_half_width: 0.3      # m either side of a walker's line that puts an obstacle in their way (shoulders)
+walker_outline: 0.3         # m ahead of a walker in which static points are their own outline, not a wall
+walking_speed: 1.0          # m/s a walker's lane is taken at, at least (a walker turning is measured slow)
+crossing_memory: 6.0        # s a place someone crossed the path stays out of bounds to stand in (they walk back)
+crossing_cell: 0.1          # m, the grid those places are kept in
+crossing_along_path_cosine: 0.8  # |cos| of the angle to the path above which someone walks along it, not across
 obstacle_timeout: 1.0       # s after which a sensor's points (depth, scan, virtual_scan) no longer block
 # move_base action (server /move_base)
 max_plan_failures: 5        # failed plans in a row before a first path: ABORTED (no path / start in collision)

@@ -10,29 +10,13 @@
 namespace depth_polygon_nav {
 
 namespace {
-// s: a control step shorter than this still counts as this long when checking one more step ahead.
-constexpr double kMinStep = 0.1;
-// m of slack by which driving on must beat standing before a standing robot starts out of someone's way (a
-// near tie is not worth stepping into their lane for), and by which standing must beat driving on before a
-// moving robot stops in someone's way (a near tie is not worth standing in it for).
-constexpr double kEscapeGain = 0.05;
-// s: from a standstill only someone about to walk into the robot this soon is escaped into their way; a
-// conflict further ahead of a standing robot is waited out, its prediction is too uncertain to act on.
-constexpr double kImminent = 1.5;
-// Where someone crossing the path walked: remembered in cells of kWalkedCell m for kWalkedMemory s (about
-// half the round trip of someone pacing a 4 m hall), at most kMaxWalkedCells of them. Walking within
-// kAlongPath (cosine) of the path's direction is walking along it, not across.
-constexpr double kWalkedCell = 0.1;
-constexpr double kWalkedMemory = 6.0;
-constexpr size_t kMaxWalkedCells = 4096;
-constexpr double kAlongPath = 0.8;
-constexpr double kFar = 1e6;  // m: a moving point this far out is a bad measurement, not someone to meet
-// s of driving, then braking, that a robot stopped for someone walking must be able to make while it draws
-// nearer to their way (it stops short of where it may no longer stand, with a second to spare).
-constexpr double kApproach = 1.0;
-// m: what the sensors' points of an obstacle scatter beyond the polygon the planner kept the clearance from
-// (depth noise, the smoothing's tolerances): a path through a narrow gap is checked this much inside it.
-constexpr double kPointScatter = 0.02;
+// Bounds, not settings (the tuned values are SupervisorParams'): a moving point this far out (m) is a bad
+// measurement, not someone to meet; moving points are thinned to one per cell of kWalkerCell m (a walking person
+// gives thousands of depth points, one per 5 cm is enough to predict where they go); the path's direction at the
+// robot is taken over kDirectionSpan m of it.
+constexpr double kFar = 1e6;
+constexpr double kWalkerCell = 0.05;
+constexpr double kDirectionSpan = 0.1;
 }  // namespace
 
 std::string toString(AvoidanceState s) {
@@ -57,6 +41,8 @@ std::string toString(AvoidanceState s) {
 
 void SupervisorParams::validate() const {
   follower.validate();
+  prediction.validate();
+  crossing.validate();
   for (const auto& [value, name] : {std::pair{robot_radius, "robot_radius"},
                                     {margin, "margin"},
                                     {check_distance, "check_distance"},
@@ -65,7 +51,13 @@ void SupervisorParams::validate() const {
                                     {stopped_speed, "stopped_speed"},
                                     {yaw_goal_tolerance, "yaw_goal_tolerance"},
                                     {wait_time, "wait_time"},
-                                    {prediction_time, "prediction_time"}}) {
+                                    {prediction_time, "prediction_time"},
+                                    {drive_on_factor, "drive_on_factor"},
+                                    {min_step_time, "min_step_time"},
+                                    {escape_gain, "escape_gain"},
+                                    {imminent_time, "imminent_time"},
+                                    {approach_time, "approach_time"},
+                                    {point_scatter, "point_scatter"}}) {
     if (!(value >= 0.0) || !std::isfinite(value))
       throw ParameterError(std::string("avoidance supervisor: ") + name + " must be >= 0, got " +
                            std::to_string(value));
@@ -75,6 +67,8 @@ void SupervisorParams::validate() const {
 SupervisorParams SupervisorParams::from(const ParameterSource& src) {
   SupervisorParams p;
   p.follower = FollowerParams::from(src);
+  p.prediction = PredictionParams::from(src);
+  p.crossing = CrossingMemoryParams::from(src);
   for (auto [field, name] : {std::pair{&p.robot_radius, "robot_radius"},
                              {&p.margin, "margin"},
                              {&p.check_distance, "check_distance"},
@@ -83,13 +77,20 @@ SupervisorParams SupervisorParams::from(const ParameterSource& src) {
                              {&p.stopped_speed, "stopped_speed"},
                              {&p.yaw_goal_tolerance, "yaw_goal_tolerance"},
                              {&p.wait_time, "wait_time"},
-                             {&p.prediction_time, "prediction_time"}})
+                             {&p.prediction_time, "prediction_time"},
+                             {&p.drive_on_factor, "drive_on_factor"},
+                             {&p.min_step_time, "min_step_time"},
+                             {&p.escape_gain, "escape_gain"},
+                             {&p.imminent_time, "imminent_time"},
+                             {&p.approach_time, "approach_time"},
+                             {&p.point_scatter, "point_scatter"}})
     *field = src.get(name, *field);
   p.validate();
   return p;
 }
 
-AvoidanceSupervisor::AvoidanceSupervisor(const SupervisorParams& params) : params_(params), follower_(params.follower) {
+AvoidanceSupervisor::AvoidanceSupervisor(const SupervisorParams& params)
+    : params_(params), follower_(params.follower), moving_thinning_(kWalkerCell), crossings_(params.crossing) {
   params_.validate();
 }
 
@@ -98,7 +99,8 @@ void AvoidanceSupervisor::setPath(const Path& path, double clearance) {
   // The goal's position is reached: the planner's replans of it (from where the robot stands) would restart
   // following on every plan and keep interrupting the turn on the spot.
   if (state_ == AvoidanceState::kTurning) return;
-  if (stoppedForBlocker() && last_time_ - state_since_ < params_.wait_time) {
+  // Within wait_time of the stop, as of the last update.
+  if (stoppedForBlocker() && !in_state_.ranFor(params_.wait_time, last_step_.since().value_or(0.0))) {
     held_path_ = PlannedPath{path, clearance};  // the blocker may walk on: the old path gets wait_time to clear
     return;
   }
@@ -110,13 +112,15 @@ void AvoidanceSupervisor::setPath(const Path& path, double clearance) {
 }
 
 double AvoidanceSupervisor::checkRadius() const {
-  const double planned = path_clearance_ - kPointScatter;  // NaN (a bad message) compares false: the full radius
+  // NaN (a bad message) compares false: the full radius.
+  const double planned = path_clearance_ - params_.point_scatter;
   return std::max(params_.robot_radius, std::min(params_.robot_radius + params_.margin, planned));
 }
 
 void AvoidanceSupervisor::setParams(const SupervisorParams& params) {
   params.validate();
   follower_.setParams(params.follower);
+  crossings_.setParams(params.crossing);
   params_ = params;
 }
 
@@ -145,48 +149,28 @@ void AvoidanceSupervisor::setObstacles(const Points2& points, const Points2& vel
   // A walking person gives thousands of depth points: one per 5 cm cell is enough to predict where they go.
   for (const size_t i : moving_thinning_.keep(walking)) moving_.push_back({walking[i], walking_velocity[i]});
   for (MovingPoint& m : moving_)
-    m.turn_after = turnDistance(m.position, m.velocity, obstacles_, m.velocity.norm() * params_.prediction_time);
+    m.turn_after = turnDistance(m.position, m.velocity, obstacles_, m.velocity.norm() * params_.prediction_time,
+                                params_.prediction);
 }
 
 PlanOutcome AvoidanceSupervisor::walkerOutcome(double drive_time) const {
-  if ((moving_.empty() && walked_.empty()) || !follower_.hasPath()) return {};
+  if ((moving_.empty() && crossings_.empty()) || !follower_.hasPath()) return {};
   return predictPlan(follower_.track(), follower_.progress(), follower_.lastCommand().linear, drive_time,
                      params_.follower, moving_, params_.robot_radius + params_.margin, params_.prediction_time,
-                     walked_);
+                     crossings_.points(), params_.prediction);
 }
 
-void AvoidanceSupervisor::rememberWalked(double now) {
-  // Someone crossing the path walks back the same way: where they walked stays out of bounds for standing a
-  // while. Someone walking along the path (ahead of the robot, or towards it) is not remembered: the robot would
-  // never find a place to stop behind them.
+void AvoidanceSupervisor::rememberCrossings(double now) {
+  Point2 along = Point2::Zero();  // without a path nobody crosses it: the memory only ages
   if (follower_.hasPath()) {
     const double s0 = follower_.progress();
-    const Point2 along = follower_.track().at(s0 + 0.1) - follower_.track().at(s0);
-    for (const MovingPoint& m : moving_) {
-      const double speed = m.velocity.norm();
-      if (!(along.norm() > 0.0) || std::abs(m.velocity.dot(along)) > kAlongPath * speed * along.norm()) continue;
-      const auto cell = cellKey(m.position, 1.0 / kWalkedCell);
-      if (!cell) continue;
-      const auto known = walked_cells_.find(*cell);
-      if (known != walked_cells_.end())
-        known->second = {m.position, now};  // refreshed also when the memory is full
-      else if (walked_cells_.size() < kMaxWalkedCells)
-        walked_cells_.emplace(*cell, std::make_pair(m.position, now));
-    }
+    along = follower_.track().at(s0 + kDirectionSpan) - follower_.track().at(s0);
   }
-  walked_.clear();
-  for (auto it = walked_cells_.begin(); it != walked_cells_.end();) {
-    if (now - it->second.second > kWalkedMemory || now < it->second.second) {
-      it = walked_cells_.erase(it);
-    } else {
-      walked_.push_back(it->second.first);
-      ++it;
-    }
-  }
+  crossings_.update(moving_, along, now);
 }
 
 bool AvoidanceSupervisor::walkerAllowsStep(double dt, const PlanOutcome& drive) const {
-  return drive.clear() || walkerOutcome(std::max(dt, kMinStep)).clear();
+  return drive.clear() || walkerOutcome(std::max(dt, params_.min_step_time)).clear();
 }
 
 bool AvoidanceSupervisor::escapes(const PlanOutcome& drive, double within, double gain) const {
@@ -223,14 +207,13 @@ bool AvoidanceSupervisor::stoppedForBlocker() const {
 
 void AvoidanceSupervisor::enter(AvoidanceState s, double now) {
   state_ = s;
-  state_since_ = now;
+  in_state_.start(now);
 }
 
 SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now) {
-  const double dt = last_time_ < 0.0 ? 0.0 : std::max(0.0, now - last_time_);
-  last_time_ = now;
-  rememberWalked(now);
-  SupervisorOutput out;
+  const double dt = std::max(0.0, last_step_.elapsed(now).value_or(0.0));
+  last_step_.start(now);
+  rememberCrossings(now);
 
   // After a stop every path, new or old, has to stay clear for clear_time before the robot drives it:
   // a person right in front of the sensor is not seen (the Kinect's minimum range), so a path that merely
@@ -240,111 +223,124 @@ SupervisorOutput AvoidanceSupervisor::update(const PlanarPose& pose, double now)
     if (!stoppedForBlocker()) enter(AvoidanceState::kFollowing, now);
   }
 
+  SupervisorOutput out;
   switch (state_) {
     case AvoidanceState::kIdle:
     case AvoidanceState::kDone:
     case AvoidanceState::kFailed:
       out.command = follower_.brake(dt);  // the goal is reached moving slowly: stop within the limits
       break;
-
-    case AvoidanceState::kFollowing: {
-      // Locate the robot on the path first so the check starts where the robot is; command it only once the
-      // way is known to be clear (a stop brakes from the speed it drives at, not from one raised this step).
-      follower_.locate(pose);
-      if (follower_.goalReached()) {
-        enter(goal_yaw_ ? AvoidanceState::kTurning : AvoidanceState::kDone, now);
-        out.command = follower_.brake(dt);
-        break;
-      }
-      if (pathBlocked()) {
-        enter(AvoidanceState::kBlocked, now);
-        static_block_since_ = -1.0;
-        detour_ = false;
-        clear_since_ = -1.0;
-        out.command = follower_.brake(dt);
-        break;
-      }
-      // Someone walking: go on while a stop after the next step would still keep clear of them; else stop,
-      // unless standing still is what meets them sooner (then drive on out of their way).
-      const PlanOutcome drive = walkerOutcome(driveOnTime());
-      if (!walkerAllowsStep(dt, drive) && !escapes(drive, kNoConflict, -kEscapeGain)) {
-        enter(AvoidanceState::kBlocked, now);
-        static_block_since_ = -1.0;
-        detour_ = false;
-        clear_since_ = now - params_.clear_time;  // the static points were clear: only the walker has to pass
-        out.command = follower_.brake(dt);
-        break;
-      }
-      out.command = follower_.update(pose, dt);
+    case AvoidanceState::kFollowing:
+      out.command = follow(pose, now, dt);
       break;
-    }
-
-    case AvoidanceState::kTurning: {
-      // Arrived: brake the forward speed first, then turn on the spot to the goal's heading.
-      const double error = goal_yaw_ ? std::remainder(*goal_yaw_ - pose.yaw, 2.0 * M_PI) : 0.0;
-      if (std::abs(error) <= params_.yaw_goal_tolerance) {
-        out.command = follower_.brake(dt);
-        enter(AvoidanceState::kDone, now);
-        break;
-      }
-      out.command = std::abs(follower_.lastCommand().linear) > params_.stopped_speed ? follower_.brake(dt)
-                                                                                     : follower_.turnBy(error, dt);
+    case AvoidanceState::kTurning:
+      out.command = turn(pose, now, dt);
       break;
-    }
-
     case AvoidanceState::kBlocked:
-    case AvoidanceState::kReplanning: {
-      if (held_path_ && now - state_since_ >= params_.wait_time) {
-        // The blocker stayed: drive the path around it (after clear_time, like every path after a stop).
-        follower_.setPath(held_path_->path);
-        path_clearance_ = held_path_->clearance;
-        held_path_.reset();
-        detour_ = true;
-        clear_since_ = -1.0;
-      }
-      follower_.locate(pose);
-      // A blockage that went away (a person walked past) or a new path around it: drive after clear_time.
-      const bool blocked = pathBlocked();
-      if (blocked) {
-        clear_since_ = -1.0;
-        if (static_block_since_ < 0.0) static_block_since_ = now;
-      } else {
-        static_block_since_ = -1.0;
-        if (clear_since_ < 0.0) clear_since_ = now;
-      }
-      const bool clear_long_enough = !blocked && now - clear_since_ >= params_.clear_time;
-      // Someone walking: drive on as soon as driving on keeps clear of them, or at once when they would walk
-      // into the standing robot and driving on gets it out of their way. Only a way through counts for that:
-      // edging forward while they pass closes in on their lane. Far from their way, though, driving on would
-      // end standing in their lane and never be clear: meanwhile the robot draws nearer, while driving for
-      // kApproach more and braking keeps clear of them and ends where it may stand (it stays stopped for them).
-      const PlanOutcome drive = blocked ? PlanOutcome{} : walkerOutcome(driveOnTime());
-      const bool approach = state_ == AvoidanceState::kReplanning && clear_long_enough && !drive.clear() &&
-                            walkerOutcome(kApproach).clear();
-      out.command = approach ? follower_.update(pose, dt) : follower_.brake(dt);
-      const bool stopped = std::abs(out.command.linear) <= params_.stopped_speed &&
-                           std::abs(out.command.angular) <= params_.stopped_speed;
-      if (state_ == AvoidanceState::kBlocked && stopped) {
-        out.command = VelocityCommand{};
-        follower_.resetCommand();
-        enter(AvoidanceState::kReplanning, now);
-        out.request_replan = true;
-      }
-      if (!blocked && ((clear_long_enough && drive.clear()) || escapes(drive, kImminent, kEscapeGain))) {
-        held_path_.reset();  // the old path cleared first: resume it
-        out.blocker_gone = !detour_;
-        enter(AvoidanceState::kFollowing, now);
-        break;
-      }
-      // Giving up is for what stands in the way; waiting for people to walk past is not timed out.
-      if (state_ == AvoidanceState::kReplanning && static_block_since_ >= 0.0 &&
-          now - std::max(state_since_, static_block_since_) > params_.replan_timeout)
-        enter(AvoidanceState::kFailed, now);
+    case AvoidanceState::kReplanning:
+      waitForClearWay(pose, now, dt, out);
       break;
-    }
   }
   out.state = state_;
   return out;
+}
+
+VelocityCommand AvoidanceSupervisor::follow(const PlanarPose& pose, double now, double dt) {
+  // Locate the robot on the path first so the check starts where the robot is; command it only once the
+  // way is known to be clear (a stop brakes from the speed it drives at, not from one raised this step).
+  follower_.locate(pose);
+  if (follower_.goalReached()) {
+    enter(goal_yaw_ ? AvoidanceState::kTurning : AvoidanceState::kDone, now);
+    return follower_.brake(dt);
+  }
+  if (pathBlocked()) return stop(now, dt, false);
+  // Someone walking: go on while a stop after the next step would still keep clear of them; else stop,
+  // unless standing still is what meets them sooner (then drive on out of their way).
+  const PlanOutcome drive = walkerOutcome(driveOnTime());
+  if (!walkerAllowsStep(dt, drive) && !escapes(drive, kNoConflict, -params_.escape_gain)) return stop(now, dt, true);
+  return follower_.update(pose, dt);
+}
+
+VelocityCommand AvoidanceSupervisor::stop(double now, double dt, bool for_walker) {
+  enter(AvoidanceState::kBlocked, now);
+  static_block_.reset();
+  detour_ = false;
+  if (for_walker)
+    clear_.start(now - params_.clear_time);  // the static points were clear: only the walker has to pass
+  else
+    clear_.reset();
+  return follower_.brake(dt);
+}
+
+VelocityCommand AvoidanceSupervisor::turn(const PlanarPose& pose, double now, double dt) {
+  // Arrived: brake the forward speed first, then turn on the spot to the goal's heading.
+  const double error = goal_yaw_ ? std::remainder(*goal_yaw_ - pose.yaw, 2.0 * M_PI) : 0.0;
+  if (std::abs(error) <= params_.yaw_goal_tolerance) {
+    enter(AvoidanceState::kDone, now);
+    return follower_.brake(dt);
+  }
+  return std::abs(follower_.lastCommand().linear) > params_.stopped_speed ? follower_.brake(dt)
+                                                                          : follower_.turnBy(error, dt);
+}
+
+void AvoidanceSupervisor::takeHeldPath(double now) {
+  if (!held_path_ || !in_state_.ranFor(params_.wait_time, now)) return;
+  // The blocker stayed: drive the path around it (after clear_time, like every path after a stop).
+  follower_.setPath(held_path_->path);
+  path_clearance_ = held_path_->clearance;
+  held_path_.reset();
+  detour_ = true;
+  clear_.reset();
+}
+
+void AvoidanceSupervisor::timeBlockage(bool blocked, double now) {
+  if (blocked) {
+    clear_.reset();
+    static_block_.keepOrStart(now);
+  } else {
+    static_block_.reset();
+    clear_.keepOrStart(now);
+  }
+}
+
+bool AvoidanceSupervisor::replanTimedOut(double now) const {
+  // Giving up is for what stands in the way; waiting for people to walk past is not timed out.
+  if (state_ != AvoidanceState::kReplanning || !static_block_.running()) return false;
+  return std::min(*in_state_.elapsed(now), *static_block_.elapsed(now)) > params_.replan_timeout;
+}
+
+void AvoidanceSupervisor::waitForClearWay(const PlanarPose& pose, double now, double dt, SupervisorOutput& out) {
+  takeHeldPath(now);
+  follower_.locate(pose);
+  // A blockage that went away (a person walked past) or a new path around it: drive after clear_time.
+  const bool blocked = pathBlocked();
+  timeBlockage(blocked, now);
+  const bool clear_long_enough = !blocked && clear_.ranFor(params_.clear_time, now);
+  // Someone walking: drive on as soon as driving on keeps clear of them, or at once when they would walk
+  // into the standing robot and driving on gets it out of their way. Only a way through counts for that:
+  // edging forward while they pass closes in on their lane. Far from their way, though, driving on would
+  // end standing in their lane and never be clear: meanwhile the robot draws nearer, while driving for
+  // approach_time more and braking keeps clear of them and ends where it may stand (it stays stopped for them).
+  const PlanOutcome drive = blocked ? PlanOutcome{} : walkerOutcome(driveOnTime());
+  const bool approach = state_ == AvoidanceState::kReplanning && clear_long_enough && !drive.clear() &&
+                        walkerOutcome(params_.approach_time).clear();
+  out.command = approach ? follower_.update(pose, dt) : follower_.brake(dt);
+  const bool stopped =
+      std::abs(out.command.linear) <= params_.stopped_speed && std::abs(out.command.angular) <= params_.stopped_speed;
+  if (state_ == AvoidanceState::kBlocked && stopped) {
+    out.command = VelocityCommand{};
+    follower_.resetCommand();
+    enter(AvoidanceState::kReplanning, now);
+    out.request_replan = true;
+  }
+  if (!blocked &&
+      ((clear_long_enough && drive.clear()) || escapes(drive, params_.imminent_time, params_.escape_gain))) {
+    held_path_.reset();  // the old path cleared first: resume it
+    out.blocker_gone = !detour_;
+    enter(AvoidanceState::kFollowing, now);
+    return;
+  }
+  if (replanTimedOut(now)) enter(AvoidanceState::kFailed, now);
 }
 
 }  // namespace depth_polygon_nav

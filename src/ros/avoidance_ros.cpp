@@ -73,6 +73,10 @@ AvoidanceRos::AvoidanceRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
   Live::seed(pnh_, "replan_timeout", defaults.replan_timeout);
   Live::seed(pnh_, "wait_time", defaults.wait_time);
   Live::seed(pnh_, "prediction_time", defaults.prediction_time);
+  Live::seed(pnh_, "drive_on_factor", defaults.drive_on_factor);
+  Live::seed(pnh_, "clearance_growth", defaults.prediction.clearance_growth);
+  Live::seed(pnh_, "crossing_memory", defaults.crossing.memory);
+  Live::seed(pnh_, "point_scatter", defaults.point_scatter);
   Live::seed(pnh_, "xy_goal_tolerance", pnh_.param("goal_tolerance", defaults.follower.goal_tolerance));
   Live::seed(pnh_, "yaw_goal_tolerance", defaults.yaw_goal_tolerance);
   diagnostics_.setState([this](diagnostic_updater::DiagnosticStatusWrapper& status) {

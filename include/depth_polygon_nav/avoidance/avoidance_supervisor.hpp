@@ -26,19 +26,20 @@
 // from a standstill. A stop for someone
 // walking ends as soon as driving on keeps clear of them (not merely one more step: edging forward while they
 // pass would close in on their way). Stopped far from their way, where driving on would end standing in their
-// lane, the robot draws nearer while it waits (replanning), as long as driving a second more and braking keeps
-// clear of them and ends where it may stand.
+// lane, the robot draws nearer while it waits (replanning), as long as driving approach_time more and braking
+// keeps clear of them and ends where it may stand. The tuned figures of all this are SupervisorParams'.
 #pragma once
 
 #include <limits>
 #include <optional>
 #include <string>
-#include <unordered_map>
 
 #include "depth_polygon_nav/common/parameters.hpp"
+#include "depth_polygon_nav/avoidance/crossing_memory.hpp"
 #include "depth_polygon_nav/avoidance/motion_prediction.hpp"
 #include "depth_polygon_nav/avoidance/path_follower.hpp"
 #include "depth_polygon_nav/avoidance/point_thinning.hpp"
+#include "depth_polygon_nav/avoidance/stopwatch.hpp"
 
 namespace depth_polygon_nav {
 
@@ -56,10 +57,31 @@ struct SupervisorParams {
   double yaw_goal_tolerance = 0.1;  ///< rad off the goal's yaw that counts as turned (with a goal yaw)
   double wait_time = 0.0;           ///< s after a stop during which a path around the blocker is held back
   double prediction_time = 3.0;     ///< s moving obstacles are predicted ahead; 0: they block where they are
-  /// Throws ParameterError naming the field for negative or non-finite values (the follower's too).
+  /// The plan of driving on drives drive_on_factor x prediction_time s before it brakes: long enough to cross
+  /// someone's way and stand beyond it.
+  double drive_on_factor = 2.0;
+  /// s: a control step shorter than this still counts as this long when checking one more step ahead.
+  double min_step_time = 0.1;
+  /// m of slack by which driving on must beat standing before a standing robot starts out of someone's way (a
+  /// near tie is not worth stepping into their lane for), and by which standing must beat driving on before a
+  /// moving robot stops in someone's way (a near tie is not worth standing in it for).
+  double escape_gain = 0.05;
+  /// s: from a standstill only someone about to walk into the robot this soon is escaped into their way; a
+  /// conflict further ahead of a standing robot is waited out, its prediction is too uncertain to act on.
+  double imminent_time = 1.5;
+  /// s of driving, then braking, that a robot stopped for someone walking must be able to make while it draws
+  /// nearer to their way (it stops short of where it may no longer stand, with time to spare).
+  double approach_time = 1.0;
+  /// m: what the sensors' points of an obstacle scatter beyond the polygon the planner kept the clearance from
+  /// (depth noise, the smoothing's tolerances): a path through a narrow gap is checked this much inside it.
+  double point_scatter = 0.02;
+  PredictionParams prediction;    ///< how people who walk are predicted
+  CrossingMemoryParams crossing;  ///< where people crossing the path walked lately
+  /// Throws ParameterError naming the parameter for negative or non-finite values (the follower's, the
+  /// prediction's and the crossing memory's too).
   void validate() const;
-  /// Settings by name (the fields' names; the follower's too, e.g. "lookahead"), defaults for missing ones;
-  /// validated (throws ParameterError).
+  /// Settings by name (the fields' names; the follower's, the prediction's and the crossing memory's too, e.g.
+  /// "lookahead", "walking_speed", "crossing_memory"), defaults for missing ones; validated (throws ParameterError).
   static SupervisorParams from(const ParameterSource& source);
 };
 
@@ -114,11 +136,12 @@ class AvoidanceSupervisor {
   /// prediction_time s (predictPlan); clear without moving obstacles or with prediction_time 0.
   PlanOutcome walkerOutcome(double drive_time) const;
   /// s the plan of driving on drives before it brakes: long enough to cross someone's way and stand beyond it.
-  double driveOnTime() const { return 2.0 * params_.prediction_time; }
+  double driveOnTime() const { return params_.drive_on_factor * params_.prediction_time; }
+  /// The places someone crossing the path walked lately (no plan may end standing there).
+  const CrossingMemory& crossings() const { return crossings_; }
 
  private:
   bool stoppedForBlocker() const;  ///< blocked or replanning
-  bool detour_ = false;            ///< a path planned since the last stop was taken
   /// After one more step of `dt` the robot can still keep clear of everyone walking: by braking or by driving on
   /// (`drive`: walkerOutcome(driveOnTime()), computed once a step).
   bool walkerAllowsStep(double dt, const PlanOutcome& drive) const;
@@ -126,30 +149,47 @@ class AvoidanceSupervisor {
   /// (by `gain` m).
   bool escapes(const PlanOutcome& drive, double within, double gain) const;
   void enter(AvoidanceState s, double now);
-  /// Adds where the moving points that cross the path are now, forgets what is older than the memory.
-  void rememberWalked(double now);
+  /// Notes where the moving points that cross the path are now, forgets what is older than the memory.
+  void rememberCrossings(double now);
+
+  // The steps of update(), one per state.
+  /// Following: on along the path, or a stop (blocked) for what is on it or someone walking into it, or arrival.
+  VelocityCommand follow(const PlanarPose& pose, double now, double dt);
+  /// Enters blocked and brakes; `for_walker`: only someone walking stopped the robot (the static points are clear).
+  VelocityCommand stop(double now, double dt, bool for_walker);
+  /// Arrived: brakes the forward speed, then turns on the spot to the goal's yaw; done once there.
+  VelocityCommand turn(const PlanarPose& pose, double now, double dt);
+  /// Blocked or replanning: waits for the way to clear (or the held path's turn), draws nearer to someone's way,
+  /// asks for a plan once stopped, resumes following or gives up.
+  void waitForClearWay(const PlanarPose& pose, double now, double dt, SupervisorOutput& out);
+  /// After wait_time the path held back is driven: the blocker stayed.
+  void takeHeldPath(double now);
+  /// The clear and static-blockage timers after this step's check (`blocked`).
+  void timeBlockage(bool blocked, double now);
+  /// Replanning, static points have blocked the path for replan_timeout (since the stop, at the earliest).
+  bool replanTimedOut(double now) const;
 
   SupervisorParams params_;
   PathFollower follower_;
   Points2 obstacles_;    ///< static points
-  MovingPoints moving_;  ///< one per 5 cm cell
-  PointThinning moving_thinning_{0.05};
-  /// Where someone crossing the path walked lately: cell -> (point, time); and those points.
-  std::unordered_map<uint64_t, std::pair<Point2, double>> walked_cells_;
-  Points2 walked_;
+  MovingPoints moving_;  ///< one per walker cell
+  PointThinning moving_thinning_;
+  CrossingMemory crossings_;
   AvoidanceState state_ = AvoidanceState::kIdle;
   bool new_path_ = false;
+  bool detour_ = false;  ///< a path planned since the last stop was taken
   struct PlannedPath {
     Path path;
     double clearance;  ///< as setPath() was given it
   };
   std::optional<PlannedPath> held_path_;  ///< a path that came within wait_time of the stop
+
   double path_clearance_ = std::numeric_limits<double>::infinity();  ///< the driven path's
   std::optional<double> goal_yaw_;
-  double state_since_ = 0.0;
-  double clear_since_ = -1.0;  ///< time the path was first seen clear again; < 0 while blocked
-  double static_block_since_ = -1.0;  ///< since when static points block the path while stopped; < 0: they do not
-  double last_time_ = -1.0;
+  Stopwatch in_state_;      ///< since the state was entered
+  Stopwatch clear_;         ///< since the path was seen clear again after a stop; stopped while blocked
+  Stopwatch static_block_;  ///< since static points block the path while stopped; stopped while they do not
+  Stopwatch last_step_;     ///< since the last update (its time)
 };
 
 }  // namespace depth_polygon_nav

@@ -12,8 +12,30 @@
 #include <vector>
 
 #include "depth_polygon_nav/avoidance/path_follower.hpp"
+#include "depth_polygon_nav/common/parameters.hpp"
 
 namespace depth_polygon_nav {
+
+/// How people who walk are predicted (the names are the parameters').
+struct PredictionParams {
+  /// m of clearance added per second ahead: someone walking changes speed and heading, so the predicted position
+  /// is trusted less the further ahead it lies.
+  double clearance_growth = 0.1;
+  /// m between the point seen of someone and the obstacle they turn around at. People turn at about arm's length
+  /// from a wall (their centre ~0.5 m from it, the side seen ~0.2 m nearer); turning early is the cautious guess.
+  double wall_turn_distance = 0.75;
+  /// m either side of someone's line within which an obstacle is in their way (their shoulders).
+  double walker_half_width = 0.3;
+  /// m ahead of the point seen of someone within which static points are their own outline (parts the tracker has
+  /// not joined to them yet) as often as a wall they are about to turn at: not taken for a wall.
+  double walker_outline = 0.3;
+  /// m/s someone's line of walking is taken at, at least (a velocity measured while they turn is slow).
+  double walking_speed = 1.0;
+  /// Throws ParameterError naming the parameter for a negative or non-finite value.
+  void validate() const;
+  /// Settings by the fields' names, defaults for missing ones; validated.
+  static PredictionParams from(const ParameterSource& source);
+};
 
 struct MovingPoint {
   Point2 position;
@@ -26,9 +48,10 @@ using MovingPoints = std::vector<MovingPoint, Eigen::aligned_allocator<MovingPoi
 Point2 predictedPosition(const MovingPoint& m, double t);
 
 /// How far someone at `position` walking at `velocity` gets before turning back in front of the nearest of
-/// `obstacles` in their way (within their shoulder width of their line); infinity with nothing in the way
-/// within `reach` metres.
-double turnDistance(const Point2& position, const Point2& velocity, const Points2& obstacles, double reach);
+/// `obstacles` in their way (within walker_half_width of their line, beyond walker_outline, turning
+/// wall_turn_distance before it); infinity with nothing in the way within `reach` metres.
+double turnDistance(const Point2& position, const Point2& velocity, const Points2& obstacles, double reach,
+                    const PredictionParams& prediction = {});
 
 constexpr double kNoConflict = std::numeric_limits<double>::infinity();
 
@@ -46,10 +69,11 @@ struct PlanOutcome {
 /// limits.max_linear at limits.max_linear_accel) for `drive_time` s, brakes at max_linear_accel to a
 /// standstill and stands there for `stand_time` s (a plan is only safe if it ends somewhere the robot may
 /// stay: stopping in the middle of someone's way is not). The clearance to every moving point's predicted
-/// position is `clearance` + 0.1 m per second ahead, growing for at most `stand_time` s. The path's end stops
-/// the robot. Where it comes to stand must also be out of everyone's way: their line of walking (on or back,
-/// at walking speed for stand_time) and the places someone crossing the path walked lately (`walked`).
+/// position is `clearance` + clearance_growth per second ahead, growing for at most `stand_time` s. The path's end
+/// stops the robot. Where it comes to stand must also be out of everyone's way: their line of walking (on or back,
+/// at walking_speed for stand_time) and the places someone crossing the path walked lately (`walked`).
 PlanOutcome predictPlan(const SampledPath& track, double s0, double v0, double drive_time, const FollowerParams& limits,
-                        const MovingPoints& moving, double clearance, double stand_time, const Points2& walked = {});
+                        const MovingPoints& moving, double clearance, double stand_time, const Points2& walked = {},
+                        const PredictionParams& prediction = {});
 
 }  // namespace depth_polygon_nav
