@@ -1,6 +1,7 @@
 // The avoidance supervisor's settings: every one read by name into its own field, every bad value refused naming
-// it, and the walkers' settings used where they apply.
+// it, the defaults those of config/avoidance.yaml, and the walkers' settings used where they apply.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <functional>
@@ -116,6 +117,33 @@ TEST(SupervisorParams, EachNameSetsItsOwnFieldAndNoOther) {
     for (const auto& [other, other_field] : fields()) {
       if (other == key || (key == "xy_goal_tolerance" && other == "goal_tolerance")) continue;
       EXPECT_EQ(other_field(p), other_field(defaults)) << key << " also set " << other;
+    }
+  }
+}
+
+TEST(SupervisorParams, DefaultsAreTheValuesOfTheYaml) {
+  const YAML::Node yaml = YAML::LoadFile(std::string(DPN_SOURCE_DIR) + "/config/avoidance.yaml");
+  const SupervisorParams defaults;
+  std::set<std::string> compared;
+  for (const auto& entry : yaml) {
+    const std::string key = entry.first.as<std::string>();
+    const auto field = fields().find(key);
+    if (field == fields().end()) continue;  // the nodelet's own (rate, obstacle_timeout, ...)
+    compared.insert(key);
+    // Not aligned yet: the struct's 0 s (a path around a blocker is driven at once, as the loop of
+    // test_avoidance with default settings expects) against the robot's 2 s.
+    if (key == "wait_time") {
+      EXPECT_NE(entry.second.as<double>(), field->second(defaults)) << "wait_time agrees now: drop the exception";
+      continue;
+    }
+    EXPECT_EQ(entry.second.as<double>(), field->second(defaults)) << key << " differs between the yaml and the struct";
+  }
+  // Every tuned value is in the yaml, with its reason; the follower's numerics (sample_spacing, search_window),
+  // stopped_speed and the older goal_tolerance name are not.
+  const std::set<std::string> not_in_yaml = {"sample_spacing", "search_window", "stopped_speed", "goal_tolerance"};
+  for (const auto& [key, field] : fields()) {
+    if (not_in_yaml.count(key) == 0) {
+      EXPECT_EQ(compared.count(key), 1u) << key << " is missing from config/avoidance.yaml";
     }
   }
 }

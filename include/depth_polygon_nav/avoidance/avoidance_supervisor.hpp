@@ -49,10 +49,10 @@ std::string toString(AvoidanceState s);
 struct SupervisorParams {
   FollowerParams follower;
   double robot_radius = 0.25;       ///< m, the robot as a disc
-  double margin = 0.0;              ///< m added to robot_radius for the blocking test (thesis: none)
-  double check_distance = 1.5;      ///< m of path ahead of the robot that is checked
+  double margin = 0.05;             ///< m added to robot_radius for the blocking test (thesis: none)
+  double check_distance = 1.2;      ///< m of path ahead of the robot that is checked
   double clear_time = 1.0;          ///< s the old path must stay clear before it is resumed
-  double replan_timeout = 10.0;     ///< s blocked by static points without a plan before giving up (failed)
+  double replan_timeout = 15.0;     ///< s blocked by static points without a plan before giving up (failed)
   double stopped_speed = 0.02;      ///< m/s (and rad/s) below which the robot counts as stopped
   double yaw_goal_tolerance = 0.1;  ///< rad off the goal's yaw that counts as turned (with a goal yaw)
   double wait_time = 0.0;           ///< s after a stop during which a path around the blocker is held back

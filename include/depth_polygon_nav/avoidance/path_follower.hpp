@@ -28,7 +28,7 @@ struct FollowerParams {
   double lookahead = 0.4;              ///< m of path ahead of the progress point to steer at
   double max_linear = 0.4;             ///< m/s
   double max_angular = 1.2;            ///< rad/s
-  double max_linear_accel = 0.6;       ///< m/s^2, also the braking deceleration towards the goal
+  double max_linear_accel = 1.0;       ///< m/s^2, also the braking deceleration towards the goal
   double max_angular_accel = 3.0;      ///< rad/s^2
   double goal_tolerance = 0.1;         ///< m from the path's end counts as arrived (name: xy_goal_tolerance)
   double rotate_in_place_angle = 1.0;  ///< rad; a steering target further off the heading turns on the spot
