@@ -59,7 +59,7 @@ endif()
 # Core: ROS-free algorithms, one folder per stage (src/<stage>/ mirrors include/depth_polygon_nav/<stage>/).
 # No core, io or sim target sees catkin's include directories; Debian's ROS headers are in /usr/include
 # anyway, so test_ros_free_core is what keeps ROS out of them.
-set(DPN_CORE_STAGES common perception world clustering hull polygon planning avoidance grid)
+set(DPN_CORE_STAGES common perception world clustering hull polygon planning tracking avoidance grid)
 set(DPN_CORE_SOURCES)
 foreach(stage ${DPN_CORE_STAGES})
   file(GLOB stage_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${stage}/*.cpp)

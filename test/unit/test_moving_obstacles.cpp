@@ -8,7 +8,7 @@
 
 #include "depth_polygon_nav/avoidance/avoidance_supervisor.hpp"
 #include "depth_polygon_nav/avoidance/motion_prediction.hpp"
-#include "depth_polygon_nav/avoidance/obstacle_tracker.hpp"
+#include "depth_polygon_nav/tracking/obstacle_tracker.hpp"
 #include "unicycle.hpp"
 
 using namespace depth_polygon_nav;

@@ -13,8 +13,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::string> kCoreStages{"common",  "perception", "world",     "clustering", "hull",
-                                           "polygon", "planning",   "avoidance", "grid"};
+const std::vector<std::string> kCoreStages{"common",  "perception", "world",    "clustering", "hull",
+                                           "polygon", "planning",   "tracking", "avoidance",  "grid"};
 
 // Header prefixes that belong to ROS (or need it): roscpp, nodelet, pluginlib, tf, messages, transports.
 const std::regex kRosHeader(

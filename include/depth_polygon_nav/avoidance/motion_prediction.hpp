@@ -12,15 +12,9 @@
 #include <vector>
 
 #include "depth_polygon_nav/avoidance/path_follower.hpp"
+#include "depth_polygon_nav/tracking/moving_point.hpp"
 
 namespace depth_polygon_nav {
-
-struct MovingPoint {
-  Point2 position;
-  Point2 velocity;                                              ///< m/s
-  double turn_after = std::numeric_limits<double>::infinity();  ///< m walked before turning back (turnDistance)
-};
-using MovingPoints = std::vector<MovingPoint, Eigen::aligned_allocator<MovingPoint>>;
 
 /// Where `m` is predicted `t` seconds from now: on at its velocity, back the same way after turn_after metres.
 Point2 predictedPosition(const MovingPoint& m, double t);

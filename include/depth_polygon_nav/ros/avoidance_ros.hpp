@@ -66,7 +66,7 @@
 #include "depth_polygon_nav/AvoidanceConfig.h"
 #include "depth_polygon_nav/LineArcPath.h"
 #include "depth_polygon_nav/avoidance/avoidance_supervisor.hpp"
-#include "depth_polygon_nav/avoidance/obstacle_tracker.hpp"
+#include "depth_polygon_nav/tracking/obstacle_tracker.hpp"
 #include "depth_polygon_nav/avoidance/point_thinning.hpp"
 #include "depth_polygon_nav/ros/live_parameters.hpp"
 #include "depth_polygon_nav/ros/stage_diagnostics.hpp"

@@ -47,7 +47,7 @@
 #include "depth_polygon_nav/ros/robot_position.hpp"
 #include "depth_polygon_nav/ros/stage_diagnostics.hpp"
 #include "depth_polygon_nav/ros/tf_wait_queue.hpp"
-#include "depth_polygon_nav/avoidance/obstacle_tracker.hpp"
+#include "depth_polygon_nav/tracking/obstacle_tracker.hpp"
 #include "depth_polygon_nav/ros/time_jump_watch.hpp"
 #include "depth_polygon_nav/world/world_model.hpp"
 

@@ -1,4 +1,4 @@
-#include "depth_polygon_nav/avoidance/obstacle_tracker.hpp"
+#include "depth_polygon_nav/tracking/obstacle_tracker.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -10,9 +10,9 @@
 #include <limits>
 #include <vector>
 
-#include "depth_polygon_nav/avoidance/motion_prediction.hpp"
 #include "depth_polygon_nav/common/geometry.hpp"
 #include "depth_polygon_nav/common/parameters.hpp"
+#include "depth_polygon_nav/tracking/moving_point.hpp"
 
 namespace depth_polygon_nav {
 
