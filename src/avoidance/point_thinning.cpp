@@ -9,9 +9,6 @@
 namespace depth_polygon_nav {
 
 namespace {
-// Cell indices are kept within +-2^30 (2^30 cells of 1 cm is 10,000 km): beyond, points are passed through.
-constexpr double kMaxIndex = 1 << 30;
-
 uint64_t mix(uint64_t k) {  // splitmix64's finaliser: neighbouring cells land far apart
   k ^= k >> 30;
   k *= 0xbf58476d1ce4e5b9ULL;
@@ -20,13 +17,6 @@ uint64_t mix(uint64_t k) {  // splitmix64's finaliser: neighbouring cells land f
   return k ^ (k >> 31);
 }
 }  // namespace
-
-std::optional<uint64_t> cellKey(const Point2& p, double inv_cell) {
-  const double ci = std::floor(p.x() * inv_cell), cj = std::floor(p.y() * inv_cell);
-  if (!(std::abs(ci) < kMaxIndex && std::abs(cj) < kMaxIndex)) return std::nullopt;
-  return static_cast<uint64_t>(static_cast<int64_t>(ci) + (1LL << 30)) << 32 |
-         static_cast<uint64_t>(static_cast<int64_t>(cj) + (1LL << 30));
-}
 
 PointThinning::PointThinning(double cell) {
   if (!(cell > 0.0) || !std::isfinite(cell))

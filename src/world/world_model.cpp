@@ -6,6 +6,8 @@
 #include <limits>
 #include <numeric>
 
+#include "depth_polygon_nav/common/cell_key.hpp"
+
 namespace depth_polygon_nav {
 
 WorldUpdateMode worldUpdateModeFromString(const std::string& s) {
@@ -142,12 +144,11 @@ class FootprintBound {
 WorldModel::WorldModel(const WorldModelParams& params) : params_(params) { params_.validate(); }
 
 WorldModel::CellKey WorldModel::cellOf(const Point2& p) const {
-  constexpr double kLimit = static_cast<double>(std::numeric_limits<int32_t>::max());
-  auto index = [&](double v) {
-    const double c = std::floor(v / params_.resolution);
-    return static_cast<int32_t>(std::clamp(c, -kLimit, kLimit));
-  };
-  return (static_cast<CellKey>(static_cast<uint32_t>(index(p.x()))) << 32) | static_cast<uint32_t>(index(p.y()));
+  // Every stored point is finite and has a cell: one beyond the key's range (10,000 km at 1 cm) shares the
+  // outermost cell of its row or column.
+  constexpr double kLimit = kMaxCellIndex - 1.0;
+  const auto index = [&](double v) { return std::clamp(std::floor(v / params_.resolution), -kLimit, kLimit); };
+  return packCell(index(p.x()), index(p.y())).value_or(0);
 }
 
 bool WorldModel::insert(const Point2& p, double time, LastCell& last) {

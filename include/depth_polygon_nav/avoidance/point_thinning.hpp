@@ -4,16 +4,12 @@
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <vector>
 
+#include "depth_polygon_nav/common/cell_key.hpp"
 #include "depth_polygon_nav/common/geometry.hpp"
 
 namespace depth_polygon_nav {
-
-/// The cell of `p` in a grid of `inv_cell` cells per metre, both indices packed into one key; nullopt for a
-/// point that is not finite or lies beyond 2^30 cells.
-std::optional<uint64_t> cellKey(const Point2& p, double inv_cell);
 
 class PointThinning {
  public:

@@ -117,7 +117,7 @@ class WorldModel {
   Points2 points_;
   std::vector<double> confirmed_;  ///< time points_[i] was last seen
   std::vector<CellKey> keys_;      ///< cell of points_[i] (empty when dedup is off)
-  struct CellHash {                // keys pack two int32 cell indices; mix them so neighbours spread over buckets
+  struct CellHash {                // keys pack two cell indices (packCell); mixed, neighbours spread over buckets
     size_t operator()(CellKey k) const {
       k ^= k >> 33;
       k *= 0xff51afd7ed558ccdULL;
