@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "depth_polygon_nav/clustering/connected_components.hpp"
 #include "depth_polygon_nav/common/errors.hpp"
 
 namespace depth_polygon_nav {
@@ -184,22 +185,110 @@ constexpr int kNearFirst[24][2] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1},  {1, 1}, {
 constexpr int kForward[12][2] = {{1, 0}, {0, 1}, {-1, 1}, {1, 1}, {2, 0},  {-2, 1},
                                  {2, 1}, {0, 2}, {-1, 2}, {1, 2}, {-2, 2}, {2, 2}};
 
-class DisjointSets {
- public:
-  explicit DisjointSets(size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0u); }
-  uint32_t find(uint32_t a) {
-    while (parent_[a] != a) a = parent_[a] = parent_[parent_[a]];
-    return a;
-  }
-  void unite(uint32_t a, uint32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-
- private:
-  std::vector<uint32_t> parent_;
+// Slots [grid.begin(c), end[c]) of each cell c hold its core points (findCorePoints moves them to the front).
+struct CoreSlots {
+  std::vector<uint32_t> end;
+  bool any(const CellGrid& grid, size_t c) const { return end[c] != grid.begin(c); }
 };
+
+// Does the point at (px, py) have more than `need` points closer than eps (itself and the `own` others of its
+// cell included)? Nearest cells first, skipping those whose box is out of reach, until it has enough.
+bool isCore(const CellGrid& grid, const int64_t (&near)[24], uint32_t own, double px, double py, double eps2,
+            uint32_t need) {
+  uint32_t count = own;
+  for (int k = 0; k < 24 && count <= need; ++k) {
+    if (near[k] < 0) continue;
+    const auto n = static_cast<size_t>(near[k]);
+    if (grid.gap2(n, px, py) >= eps2) continue;
+    for (uint32_t t = grid.begin(n), te = grid.end(n); t < te && count <= need; ++t) {
+      const double dx = grid.x(t) - px, dy = grid.y(t) - py;
+      if (dx * dx + dy * dy < eps2) ++count;
+    }
+  }
+  return count > need;
+}
+
+// 1. Core points. A cell holding more than N_min points is all core (its points are mutual neighbours); one
+// whose whole 5 x 5 block holds no more has none. Otherwise each point counts its neighbours.
+CoreSlots findCorePoints(CellGrid& grid, double eps2, uint32_t need) {
+  CoreSlots core{std::vector<uint32_t>(grid.cellCount())};
+  for (size_t c = 0; c < grid.cellCount(); ++c) {
+    const uint32_t b = grid.begin(c), e = grid.end(c), own = e - b;
+    if (own > need) {
+      core.end[c] = e;
+      continue;
+    }
+    int64_t near[24];
+    uint32_t block = own;
+    for (int k = 0; k < 24; ++k) {
+      near[k] = grid.neighbour(c, kNearFirst[k][0], kNearFirst[k][1]);
+      if (near[k] >= 0) block += grid.end(static_cast<size_t>(near[k])) - grid.begin(static_cast<size_t>(near[k]));
+    }
+    uint32_t next_core = b;
+    for (uint32_t s = b; s < e && block > need; ++s)
+      if (isCore(grid, near, own, grid.x(s), grid.y(s), eps2, need)) grid.swapSlots(s, next_core++);
+    core.end[c] = next_core;
+  }
+  return core;
+}
+
+// Is some core point of cell c closer than eps to some core point of cell n?
+bool coreCellsTouch(const CellGrid& grid, const CoreSlots& core, size_t c, size_t n, double eps2) {
+  for (uint32_t s = grid.begin(c); s < core.end[c]; ++s) {
+    const double px = grid.x(s), py = grid.y(s);
+    if (grid.gap2(n, px, py) >= eps2) continue;
+    for (uint32_t t = grid.begin(n); t < core.end[n]; ++t) {
+      const double dx = grid.x(t) - px, dy = grid.y(t) - py;
+      if (dx * dx + dy * dy < eps2) return true;
+    }
+  }
+  return false;
+}
+
+// 2. Clusters of core cells: two cells join when some pair of their core points is closer than eps.
+DisjointSets joinCoreCells(const CellGrid& grid, const CoreSlots& core, double eps2) {
+  DisjointSets sets(grid.cellCount());
+  for (size_t c = 0; c < grid.cellCount(); ++c) {
+    if (!core.any(grid, c)) continue;
+    for (const auto& offset : kForward) {
+      const int64_t id = grid.neighbour(c, offset[0], offset[1]);
+      if (id < 0) continue;
+      const auto n = static_cast<size_t>(id);
+      if (!core.any(grid, n) || sets.find(static_cast<uint32_t>(c)) == sets.find(static_cast<uint32_t>(n))) continue;
+      if (coreCellsTouch(grid, core, c, n, eps2)) sets.unite(static_cast<uint32_t>(c), static_cast<uint32_t>(n));
+    }
+  }
+  return sets;
+}
+
+// 3. Labels: clusters numbered by their first core point in input order; -1 for a cell without core points.
+std::vector<int> numberClusters(const CellGrid& grid, const CoreSlots& core, DisjointSets& sets) {
+  std::vector<uint32_t> first_input(grid.cellCount(), kNoRank);
+  for (size_t c = 0; c < grid.cellCount(); ++c)
+    for (uint32_t s = grid.begin(c); s < core.end[c]; ++s) first_input[c] = std::min(first_input[c], grid.original(s));
+  return componentLabels(sets, first_input);
+}
+
+// The cluster of the core point nearest to the border point in `slot` of cell c (closer than eps), or -1.
+int nearestCoreLabel(const CellGrid& grid, const CoreSlots& core, const std::vector<int>& cell_label, size_t c,
+                     uint32_t slot, double eps2) {
+  double best = eps2;
+  int label = -1;
+  auto consider = [&](size_t n) {
+    if (!core.any(grid, n) || grid.gap2(n, grid.x(slot), grid.y(slot)) >= best) return;
+    for (uint32_t t = grid.begin(n); t < core.end[n]; ++t) {
+      const double dx = grid.x(t) - grid.x(slot), dy = grid.y(t) - grid.y(slot);
+      const double d2 = dx * dx + dy * dy;
+      if (d2 < best) {
+        best = d2;
+        label = cell_label[n];
+      }
+    }
+  };
+  consider(c);
+  grid.forNeighbours(c, consider);
+  return label;
+}
 
 }  // namespace
 
@@ -214,105 +303,17 @@ ClusteringResult dbscan(const Points2& points, double eps, int min_points) {
 
   CellGrid grid(points, eps);
   const double eps2 = eps * eps;
-  const size_t cells = grid.cellCount();
-  const auto need = static_cast<uint32_t>(min_points);  // core: more than `need` points in N_eps(p)
-  std::vector<uint32_t> core_end(cells);                // slots [begin, core_end) of a cell are core points
-
-  // 1. Core points. A cell holding more than N_min points is all core (its points are mutual neighbours); one
-  // whose whole 5 x 5 block holds no more has none. Otherwise each point counts its neighbours, nearest cells
-  // first, skipping cells whose box is out of reach, until it has enough.
-  for (size_t c = 0; c < cells; ++c) {
-    const uint32_t b = grid.begin(c), e = grid.end(c), own = e - b;
-    if (own > need) {
-      core_end[c] = e;
-      continue;
-    }
-    int64_t near[24];
-    uint32_t block = own;
-    for (int k = 0; k < 24; ++k) {
-      near[k] = grid.neighbour(c, kNearFirst[k][0], kNearFirst[k][1]);
-      if (near[k] >= 0) block += grid.end(static_cast<size_t>(near[k])) - grid.begin(static_cast<size_t>(near[k]));
-    }
-    uint32_t next_core = b;
-    for (uint32_t s = b; s < e && block > need; ++s) {
-      uint32_t count = own;
-      const double px = grid.x(s), py = grid.y(s);
-      for (int k = 0; k < 24 && count <= need; ++k) {
-        if (near[k] < 0) continue;
-        const auto n = static_cast<size_t>(near[k]);
-        if (grid.gap2(n, px, py) >= eps2) continue;
-        for (uint32_t t = grid.begin(n), te = grid.end(n); t < te && count <= need; ++t) {
-          const double dx = grid.x(t) - px, dy = grid.y(t) - py;
-          if (dx * dx + dy * dy < eps2) ++count;
-        }
-      }
-      if (count > need) grid.swapSlots(s, next_core++);
-    }
-    core_end[c] = next_core;
-  }
-
-  // 2. Clusters of core cells: two cells join when some pair of their core points is closer than eps.
-  DisjointSets sets(cells);
-  for (size_t c = 0; c < cells; ++c) {
-    if (core_end[c] == grid.begin(c)) continue;
-    for (const auto& offset : kForward) {
-      const int64_t id = grid.neighbour(c, offset[0], offset[1]);
-      if (id < 0) continue;
-      const auto n = static_cast<size_t>(id);
-      if (core_end[n] == grid.begin(n) || sets.find(static_cast<uint32_t>(c)) == sets.find(static_cast<uint32_t>(n)))
-        continue;
-      bool joined = false;
-      for (uint32_t s = grid.begin(c); s < core_end[c] && !joined; ++s) {
-        const double px = grid.x(s), py = grid.y(s);
-        if (grid.gap2(n, px, py) >= eps2) continue;
-        for (uint32_t t = grid.begin(n); t < core_end[n] && !joined; ++t) {
-          const double dx = grid.x(t) - px, dy = grid.y(t) - py;
-          joined = dx * dx + dy * dy < eps2;
-        }
-      }
-      if (joined) sets.unite(static_cast<uint32_t>(c), static_cast<uint32_t>(n));
-    }
-  }
-
-  // 3. Labels: clusters numbered by their first core point in input order.
-  std::vector<uint32_t> first_input(cells, std::numeric_limits<uint32_t>::max());
-  for (size_t c = 0; c < cells; ++c) {
-    if (core_end[c] == grid.begin(c)) continue;
-    uint32_t& f = first_input[sets.find(static_cast<uint32_t>(c))];
-    for (uint32_t s = grid.begin(c); s < core_end[c]; ++s) f = std::min(f, grid.original(s));
-  }
-  std::vector<uint32_t> roots;
-  for (size_t c = 0; c < cells; ++c)
-    if (first_input[c] != std::numeric_limits<uint32_t>::max()) roots.push_back(static_cast<uint32_t>(c));
-  std::sort(roots.begin(), roots.end(), [&](uint32_t a, uint32_t b) { return first_input[a] < first_input[b]; });
-  std::vector<int> cluster_of_root(cells, -1);
-  for (size_t k = 0; k < roots.size(); ++k) cluster_of_root[roots[k]] = static_cast<int>(k);
-  result.clusters = static_cast<int>(roots.size());
-  std::vector<int> cell_label(cells, -1);
-  for (size_t c = 0; c < cells; ++c)
-    if (core_end[c] != grid.begin(c)) cell_label[c] = cluster_of_root[sets.find(static_cast<uint32_t>(c))];
+  // Core: more than N_min points in N_eps(p).
+  const CoreSlots core = findCorePoints(grid, eps2, static_cast<uint32_t>(min_points));
+  DisjointSets sets = joinCoreCells(grid, core, eps2);
+  const std::vector<int> cell_label = numberClusters(grid, core, sets);
+  result.clusters = 1 + *std::max_element(cell_label.begin(), cell_label.end());
 
   // 4. Core points take their cell's cluster; border points the cluster of their nearest core point.
-  for (size_t c = 0; c < cells; ++c) {
-    for (uint32_t s = grid.begin(c); s < core_end[c]; ++s) result.labels[grid.original(s)] = cell_label[c];
-    for (uint32_t s = core_end[c]; s < grid.end(c); ++s) {
-      double best = eps2;
-      int label = -1;
-      auto consider = [&](size_t n) {
-        if (core_end[n] == grid.begin(n) || grid.gap2(n, grid.x(s), grid.y(s)) >= best) return;
-        for (uint32_t t = grid.begin(n); t < core_end[n]; ++t) {
-          const double dx = grid.x(t) - grid.x(s), dy = grid.y(t) - grid.y(s);
-          const double d2 = dx * dx + dy * dy;
-          if (d2 < best) {
-            best = d2;
-            label = cell_label[n];
-          }
-        }
-      };
-      consider(c);
-      grid.forNeighbours(c, consider);
-      result.labels[grid.original(s)] = label;
-    }
+  for (size_t c = 0; c < grid.cellCount(); ++c) {
+    for (uint32_t s = grid.begin(c); s < core.end[c]; ++s) result.labels[grid.original(s)] = cell_label[c];
+    for (uint32_t s = core.end[c]; s < grid.end(c); ++s)
+      result.labels[grid.original(s)] = nearestCoreLabel(grid, core, cell_label, c, s, eps2);
   }
   return result;
 }
