@@ -24,5 +24,12 @@ replan_timeout: 15.0        # s stopped without a plan before the state becomes 
 wait_time: 2.0              # s after a stop a path around the blocker is held back: someone walking past clears first
 prediction_time: 3.0        # s ahead people who walk are predicted (where they will be, not where they are); 0: off
 obstacle_timeout: 1.0       # s after which a sensor's points (depth, scan, virtual_scan) no longer block
+# Obstacle tracker, one per sensor: who walks and how fast (live: cell size, min speed, max object size)
+tracker_cell_size: 0.1        # m; points in touching cells are one object: a person's outline holds together
+tracker_max_object_size: 1.0  # m, bounding-box diagonal; bigger objects (walls, rows of chairs) are static
+tracker_max_speed: 2.5        # m/s an object may move between frames and still be the same one (a brisk walk)
+tracker_min_speed: 0.3        # m/s; slower objects are static: a wall's centroid creeps as more of it is seen
+tracker_history: 0.5          # s of centroids fitted for the velocity; longer is smoother but later
+tracker_coast_time: 3.0       # s someone no longer seen is predicted on (round the robot's side, out of view)
 # move_base action (server /move_base)
 max_plan_failures: 5        # failed plans in a row before a first path: ABORTED (no path / start in collision)

@@ -9,6 +9,13 @@ world_model:
   decay_time: 0.3        # s a stored point in sensed free space (Kinect view, laser beams) survives unconfirmed
   clear_with_scan: false # true: the laser's beams forget stored points; it passes under tables the Kinect sees
   ignore_moving: true    # people seen walking are not stored (no trail, no detour); the avoidance predicts them
+  # The tracker that tells who walks (as the Avoidance nodelet's; live: cell size, min speed, max object size)
+  tracker_cell_size: 0.1        # m; points in touching cells are one object: a person's outline holds together
+  tracker_max_object_size: 1.0  # m, bounding-box diagonal; bigger objects (walls, rows of chairs) are static at once
+  tracker_max_speed: 2.5        # m/s an object may move between frames and still be the same one (a brisk walk)
+  tracker_min_speed: 0.3        # m/s; slower objects are static: a wall's centroid creeps as more of it is seen
+  tracker_history: 0.5          # s of centroids fitted for the velocity; longer is smoother but later
+  tracker_coast_time: 3.0       # s someone no longer seen is predicted on (round the robot's side, out of view)
   laser_clear_margin: 0.05  # m short of a laser hit where its beam stops freeing space
   # fixed_frame: the launch files\' fixed_frame arg (default odom, REP-105)
   robot_frame: base_footprint

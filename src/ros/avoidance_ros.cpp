@@ -101,6 +101,7 @@ AvoidanceRos::~AvoidanceRos() {
 
 void AvoidanceRos::applyParameters(const ParameterSource& source) {
   const SupervisorParams next = SupervisorParams::from(source);  // throws ParameterError
+  const TrackerParams tracking = TrackerParams::from(source);    // throws ParameterError
   const double rate = source.get("rate", rate_);
   if (!(rate > 0.0) || !std::isfinite(rate)) throw ParameterError("rate must be > 0 Hz, got " + std::to_string(rate));
   const int failures = source.get("max_plan_failures", max_plan_failures_);
@@ -115,6 +116,7 @@ void AvoidanceRos::applyParameters(const ParameterSource& source) {
     } else {
       supervisor_ = std::make_unique<AvoidanceSupervisor>(next);
     }
+    for (ObstacleTracker& t : trackers_) t.setParams(tracking);  // keeps the tracks
     rate_ = rate;
     max_plan_failures_ = failures;
     obstacle_timeout_ = obstacle_timeout;

@@ -36,6 +36,10 @@ WorldModelRos::WorldModelRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   Live::seed(pnh_, "window_radius", defaults.window_radius);
   Live::seed(pnh_, "max_points", static_cast<int>(defaults.max_points));
   Live::seed(pnh_, "decay_time", defaults.decay_time);
+  const TrackerParams tracking;
+  Live::seed(pnh_, "tracker_cell_size", tracking.cell_size);
+  Live::seed(pnh_, "tracker_min_speed", tracking.min_speed);
+  Live::seed(pnh_, "tracker_max_object_size", tracking.max_object_size);
   diagnostics_.setState([this](diagnostic_updater::DiagnosticStatusWrapper& status) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!model_) return;
@@ -66,7 +70,9 @@ size_t WorldModelRos::size() const {
 
 void WorldModelRos::applyParameters(const ParameterSource& source) {
   const WorldModelParams next = WorldModelParams::from(source);  // throws ParameterError
+  const TrackerParams tracking = TrackerParams::from(source);    // throws ParameterError
   std::lock_guard<std::mutex> lock(mutex_);
+  tracker_.setParams(tracking);  // keeps the tracks
   if (model_) {
     model_->setParams(next);  // keeps the points; re-bins them for a new resolution
     if (published_) publishIfChanged();

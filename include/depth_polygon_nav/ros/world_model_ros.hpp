@@ -15,8 +15,10 @@
 //               ~ignore_moving (default true: only points the ObstacleTracker knows to stand still are stored,
 //               so a person leaves no trail and the planner no detour around where they were; a new small
 //               object joins the map after the tracker's history; the Avoidance nodelet predicts walkers);
+//               ~tracker_* (TrackerParams::from: the ObstacleTracker of ~ignore_moving);
 //               live (cfg/WorldModel.cfg): ~mode (FRA/AWR), ~resolution, ~window_radius, ~max_points,
-//               ~decay_time (s a stored point in sensed free space survives unconfirmed)
+//               ~decay_time (s a stored point in sensed free space survives unconfirmed), ~tracker_cell_size,
+//               ~tracker_min_speed, ~tracker_max_object_size
 // A frame waits in a queue (not in a manager thread) until tf knows the robot at its stamp; one still unknown
 // ~tf_timeout after its stamp is integrated around the last known robot position (RobotPosition's answer).
 // Both inputs stay subscribed in either mode, so a live mode change needs no new subscriptions.

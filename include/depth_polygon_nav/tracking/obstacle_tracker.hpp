@@ -23,13 +23,21 @@ struct TrackerParams {
   double min_speed = 0.3;        ///< m/s; slower objects count as static
   double history = 0.5;          ///< s of centroids fitted for the velocity
   double coast_time = 3.0;       ///< s a moving object that is no longer seen is predicted on
-  /// Throws ParameterError naming the field for a non-positive or non-finite value.
+  /// Throws ParameterError naming the parameter for a non-positive or non-finite value, or a min_speed that is
+  /// not below max_speed (nothing could be seen moving).
   void validate() const;
+  /// Keys "tracker_cell_size", "tracker_max_object_size", "tracker_max_speed", "tracker_min_speed",
+  /// "tracker_history", "tracker_coast_time" (the fields above); missing ones keep the defaults. Validated.
+  static TrackerParams from(const ParameterSource& source);
 };
 
 class ObstacleTracker {
  public:
   explicit ObstacleTracker(const TrackerParams& params = {});
+  /// New settings (validated: ParameterError, tracker unchanged); the tracks stay, the values apply from the
+  /// next update.
+  void setParams(const TrackerParams& params);
+  const TrackerParams& params() const { return params_; }
 
   /// The velocity (m/s, world frame) of every point of `points`, seen at `time` (s, increasing); zero for
   /// points of static objects. A time earlier than the last one (a replayed bag) starts the tracks afresh.
@@ -53,9 +61,24 @@ class ObstacleTracker {
     std::deque<std::pair<double, Point2>> centroids;  ///< (time, centroid), oldest first
     Point2 velocity = Point2::Zero();
     double first_seen = 0.0;
-    Points2 outline;  ///< one point per cell, as last seen
+    Points2 outline;                                               ///< one point per cell, as last seen
     double last_moved = -std::numeric_limits<double>::infinity();  ///< time of the last frame it moved in
   };
+  struct Object;  ///< occupied cells of one frame that touch
+  struct Frame;   ///< one update's objects and what became of them
+  // The steps of update(), in order.
+  Frame groupIntoObjects(const Points2& points) const;
+  void matchTracks(Frame& frame, double time) const;
+  void findPiecesOfWalkers(Frame& frame, double time) const;
+  std::vector<Track> updateTracks(Frame& frame, double time);
+  void addOutlines(const Frame& frame, const Points2& points, std::vector<Track>& next) const;
+  void coastUnseen(const Frame& frame, double time, std::vector<Track>& next);
+
+  bool personSized(const Object& o) const;
+  /// Where t is now (at `time`), had it gone on at its velocity since it was last seen.
+  static Point2 predicted(const Track& t, double time);
+  /// Adds the frame's centroid of the object to t and brings its velocity up to date.
+  void advance(Track& t, const Point2& centroid, double time) const;
   Point2 fitVelocity(const Track& t) const;
 
   TrackerParams params_;
