@@ -1,5 +1,5 @@
-// Messages waiting for tf: handed on in order once their transform exists, dropped after the timeout or
-// when too many wait.
+// Messages waiting for tf: handed on in order once their transform exists, dropped after the timeout (from
+// the stamp, or from the push when that came later) or when too many wait.
 #include <gtest/gtest.h>
 #include <ros/time.h>
 #include <tf2_ros/buffer.h>
@@ -62,10 +62,38 @@ TEST(TfWaitQueue, DropsWhatStaysUnplaceablePastTheTimeout) {
   tf2_ros::Buffer tf;
   Log log;
   TfWaitQueue<int> q(tf, "world", 10, 0.5, log.onReady(), log.onDropped());
-  q.push(7, "nowhere", ros::Time::now() - ros::Duration(1.0));  // already older than 0.5 s
-  q.push(8, "nowhere", ros::Time::now());
+  const ros::Time t(100.0);
+  ros::Time::setNow(t);
+  q.push(7, "nowhere", t);
+  ros::Time::setNow(t + ros::Duration(0.3));
+  q.push(8, "nowhere", t + ros::Duration(0.3));
+  q.process();
+  EXPECT_TRUE(log.dropped.empty());
+  ros::Time::setNow(t + ros::Duration(0.6));  // 7 waited 0.6 s, 8 0.3 s
+  q.process();
   EXPECT_EQ(log.dropped, std::vector<int>({7}));
   EXPECT_EQ(q.size(), 1u);  // 8 may still get its transform
+}
+
+TEST(TfWaitQueue, AnItemPushedLateStillWaitsTheTimeoutForItsTransform) {
+  tf2_ros::Buffer tf;
+  Log log;
+  TfWaitQueue<int> q(tf, "world", 10, 0.5, log.onReady(), log.onDropped());
+  const ros::Time t(200.0);
+  ros::Time::setNow(t + ros::Duration(1.0));  // its callback ran 1 s after the stamp (a busy CPU)
+  q.push(5, "camera", t);
+  EXPECT_TRUE(log.dropped.empty());
+  tf.setTransform(transform("world", "camera", t), "test");  // the transform, right behind it
+  q.process();
+  EXPECT_EQ(log.ready, std::vector<int>({5}));
+  q.push(6, "nowhere", t + ros::Duration(0.1));
+  ros::Time::setNow(t + ros::Duration(1.4));
+  q.process();
+  EXPECT_TRUE(log.dropped.empty());  // 0.4 s since it came
+  ros::Time::setNow(t + ros::Duration(1.6));
+  q.process();
+  EXPECT_EQ(log.dropped, std::vector<int>({6}));
+  EXPECT_TRUE(log.overflow.empty());
 }
 
 TEST(TfWaitQueue, DropsTheOldestWhenFull) {

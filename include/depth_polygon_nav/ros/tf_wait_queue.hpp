@@ -10,6 +10,7 @@
 #include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/buffer.h>
 
+#include <algorithm>
 #include <deque>
 #include <functional>
 #include <string>
@@ -39,7 +40,9 @@ class TfWaitQueue {
   /// Queues an item whose `frame` is to be placed at `stamp` (the oldest is dropped when the queue is
   /// full), then processes the queue.
   void push(const Item& item, const std::string& frame, const ros::Time& stamp) {
-    pending_.push_back({item, frame, stamp});
+    // The wait starts when the item is handed over, if that is after its stamp: an item whose callback ran late
+    // (a busy CPU) would otherwise be given up at once, although its transform sits next in the callback queue.
+    pending_.push_back({item, frame, stamp, std::max(stamp, ros::Time::now())});
     if (pending_.size() > capacity_) {
       dropped_(pending_.front().item, "too many messages wait for their transform", true);
       pending_.pop_front();
@@ -48,7 +51,8 @@ class TfWaitQueue {
   }
 
   /// In arrival order: hands every item tf can place now to `ready`; drops one still unplaceable
-  /// `timeout` seconds after its stamp. Stops at the first item that may still get its transform.
+  /// `timeout` seconds after its stamp or, if it was pushed later than that, after it was pushed.
+  /// Stops at the first item that may still get its transform.
   /// Call it whenever tf changes (TfWakeListener), and periodically for the timeouts.
   void process() {
     while (!pending_.empty()) {
@@ -63,7 +67,7 @@ class TfWaitQueue {
         }
         continue;
       }
-      if ((ros::Time::now() - e.stamp).toSec() <= timeout_) return;  // tf may still come
+      if ((ros::Time::now() - e.waits_since).toSec() <= timeout_) return;  // tf may still come
       pending_.pop_front();
       dropped_(e.item, error, false);
     }
@@ -78,6 +82,7 @@ class TfWaitQueue {
     Item item;
     std::string frame;
     ros::Time stamp;
+    ros::Time waits_since;  ///< the later of the stamp and the push
   };
   const tf2_ros::Buffer& tf_;
   std::string target_;
