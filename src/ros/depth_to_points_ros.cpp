@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 
 #include "depth_polygon_nav/ViewFootprintStamped.h"
 #include "depth_polygon_nav/common/errors.hpp"
@@ -38,6 +39,10 @@ DepthToPointsRos::DepthToPointsRos(ros::NodeHandle nh, ros::NodeHandle pnh, cons
     std::lock_guard<std::mutex> lock(mutex_);
     status.add("points in last frame", result_.points.size());
     status.add("frames waiting for tf", pending_ ? pending_->size() : 0u);
+    status.add("dropped for a full queue", dropped_full_);
+    std::string stamps;  // which frames went, for a reader (or a test) to match against what was sent
+    for (const std::string& d : recent_drops_) stamps += (stamps.empty() ? "" : "; ") + d;
+    status.add("dropped stamps", stamps);
   });
   // Applies the load-time values at once; with a bad one nothing is subscribed until it is fixed.
   live_ = std::make_unique<Live>(pnh_, diagnostics_, [this](const ParameterSource& s) { applyParameters(s); });
@@ -51,7 +56,7 @@ void DepthToPointsRos::start() {
   pending_ = std::make_unique<ros_conv::TfWaitQueue<Frame>>(
       tf_buffer_, fixed_frame_, static_cast<size_t>(queue_size_), tf_timeout_,
       [this](const Frame& f, const geometry_msgs::TransformStamped& pose) { projectFrame(*f.first, *f.second, pose); },
-      [this](const Frame& f, const std::string& why, bool) { dropFrame(f, why); });
+      [this](const Frame& f, const std::string& why, bool full) { dropFrame(f, why, full); });
   try {
     camera_sub_ =
         it_->subscribeCamera("depth/image_raw", static_cast<uint32_t>(queue_size_), &DepthToPointsRos::onDepth, this,
@@ -95,8 +100,13 @@ void DepthToPointsRos::onTimer(const ros::TimerEvent&) {
   pending_->process();
 }
 
-void DepthToPointsRos::dropFrame(const Frame& f, const std::string& why) {
+void DepthToPointsRos::dropFrame(const Frame& f, const std::string& why, bool full) {
   diagnostics_.droppedTf(why);
+  if (full) ++dropped_full_;
+  char stamp[32];
+  std::snprintf(stamp, sizeof stamp, "%.3f", f.first->header.stamp.toSec());
+  recent_drops_.push_back(std::string(stamp) + " (" + (full ? "queue full" : why) + ")");
+  while (recent_drops_.size() > kRecentDrops) recent_drops_.pop_front();
   const auto counts = diagnostics_.counts();
   ROS_WARN_THROTTLE(5.0, "%s: no transform %s <- %s at %.3f, frame dropped (%lu of %lu so far): %s", name_.c_str(),
                     fixed_frame_.c_str(), f.first->header.frame_id.c_str(), f.first->header.stamp.toSec(),

@@ -3,7 +3,12 @@
 `rosbag play --clock` and checks what arrives: every topic, its rate in bag time, frames and encodings, the
 depth images themselves, the head tf chain at depth stamps, and DepthToPoints' obstacle points lying on the
 simulator's ground-truth footprints. The bag's odometry drifts (dpn simulate --odom-drift): the points come
-out in odom, and only with the bag's map -> odom do they lie on the footprints (which are in map)."""
+out in odom, and only with the bag's map -> odom do they lie on the footprints (which are in map).
+
+Every depth frame is accounted for: delivered as a cloud, or dropped by DepthToPoints with the reason its
+/diagnostics give for that stamp, or lost on the way; none may be lost to a queue. The callbacks only store
+what arrives (a callback that works holds up its topic's socket, and the publisher's queue then drops clouds);
+everything is read after playback, once DepthToPoints has reported every frame."""
 import json
 import os
 import shutil
@@ -22,11 +27,13 @@ import rospy
 import rostest
 import tf2_ros
 from catkin.find_in_workspaces import find_in_workspaces
+from diagnostic_msgs.msg import DiagnosticArray
 from rosgraph_msgs.msg import Clock
 from sensor_msgs import point_cloud2
 from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan, PointCloud2
 from tf2_msgs.msg import TFMessage
 
+SETTLE_TIMEOUT = 30.0  # s (wall) after playback for DepthToPoints to report every frame and its clouds to arrive
 TOPICS = {"/tf": TFMessage, "/joint_states": JointState, "/scan": LaserScan,
           "/camera/depth/image_raw": Image, "/camera/depth/camera_info": CameraInfo}
 
@@ -66,17 +73,25 @@ class SimBagPlayback(unittest.TestCase):
         cls.got = {t: [] for t in TOPICS}
         cls.clock = []
         cls.static = []
-        cls.clouds = []
+        cls.cloud_msgs = []
+        cls.depth_status = None  # the last /diagnostics values of DepthToPoints
         cls.tf_buffer = tf2_ros.Buffer(cache_time=rospy.Duration(60))
         cls.tf_listener = tf2_ros.TransformListener(cls.tf_buffer)
         cls.subs = [rospy.Subscriber(t, c, cls.on_msg, callback_args=t, queue_size=1000) for t, c in TOPICS.items()]
         cls.subs.append(rospy.Subscriber("/clock", Clock, lambda m: cls.clock.append(m.clock.to_sec()), queue_size=1000))
         cls.subs.append(rospy.Subscriber("/tf_static", TFMessage, lambda m: cls.static.extend(m.transforms)))
         cls.subs.append(rospy.Subscriber("/obstacle_points", PointCloud2, cls.on_cloud, queue_size=100))
-        cls.camera_heights = []
+        cls.subs.append(rospy.Subscriber("/diagnostics", DiagnosticArray, cls.on_diagnostics, queue_size=10))
+        cls.clock_pub = rospy.Publisher("/clock", Clock, queue_size=10)
         time.sleep(1.0)  # let the subscriptions connect before playback starts
-        subprocess.check_call(["rosbag", "play", "--clock", "-q", "-r", "2", cls.bag])
-        time.sleep(1.0)
+        # -d: after advertising each topic, time for every subscriber to connect (0.2 s by default: on a busy
+        # machine the first joint states were missed).
+        subprocess.check_call(["rosbag", "play", "--clock", "-q", "-r", "2", "-d", "1", cls.bag])
+        cls.settle()
+        cls.camera_heights = [z for z in map(cls.camera_height, cls.got["/camera/depth/image_raw"]) if z is not None]
+        cls.clouds = [c for c in map(cls.place, cls.cloud_msgs) if c is not None]
+        cls.report = cls.account()
+        print("\n".join(cls.report))
 
     @classmethod
     def tearDownClass(cls):
@@ -89,26 +104,81 @@ class SimBagPlayback(unittest.TestCase):
         stamp = msg.transforms[0].header.stamp if topic == "/tf" else msg.header.stamp
         with cls.lock:
             cls.got[topic].append((stamp.to_sec(), msg))
-        if topic == "/camera/depth/image_raw":
-            try:
-                t = cls.tf_buffer.lookup_transform("map", msg.header.frame_id, msg.header.stamp, rospy.Duration(1.0))
-                cls.camera_heights.append(t.transform.translation.z)
-            except tf2_ros.TransformException:
-                pass
 
     @classmethod
     def on_cloud(cls, msg):
-        pts = [(p[0], p[1]) for p in point_cloud2.read_points(msg, field_names=("x", "y"), skip_nans=True)]
+        with cls.lock:
+            cls.cloud_msgs.append(msg)
+
+    @classmethod
+    def on_diagnostics(cls, msg):
+        for s in msg.status:
+            if s.name.split(":")[0].strip("/") == "depth_to_points":
+                with cls.lock:
+                    cls.depth_status = {kv.key: kv.value for kv in s.values}
+
+    @classmethod
+    def settle(cls):
+        """After playback: runs the clock on (the nodelets' timers and diagnostics run on ROS time, which stopped
+        with the bag) until DepthToPoints has reported every depth frame and each cloud it published arrived."""
+        now = max(cls.clock)
+        deadline = time.time() + SETTLE_TIMEOUT
+        while time.time() < deadline:
+            now += 0.01
+            cls.clock_pub.publish(Clock(clock=rospy.Time.from_sec(now)))
+            time.sleep(0.01)
+            with cls.lock:
+                s, frames, clouds = cls.depth_status, len(cls.got["/camera/depth/image_raw"]), len(cls.cloud_msgs)
+            if s is None or int(s["received"]) < frames or int(s["frames waiting for tf"]) > 0:
+                continue
+            done = int(s["processed"]) + int(s["dropped for tf"]) + int(s["dropped for bad input"])
+            if done >= int(s["received"]) and clouds >= int(s["processed"]):
+                break
+
+    @classmethod
+    def camera_height(cls, stamped):
+        msg = stamped[1]
         try:
-            t = cls.tf_buffer.lookup_transform("map", msg.header.frame_id, msg.header.stamp, rospy.Duration(1.0))
+            return cls.tf_buffer.lookup_transform("map", msg.header.frame_id, msg.header.stamp).transform.translation.z
         except tf2_ros.TransformException:
-            return
+            return None
+
+    @classmethod
+    def place(cls, msg):
+        """(header, points in odom, the same points in map), or None without map -> odom at the stamp."""
+        try:
+            t = cls.tf_buffer.lookup_transform("map", msg.header.frame_id, msg.header.stamp)
+        except tf2_ros.TransformException:
+            return None
+        pts = [(p[0], p[1]) for p in point_cloud2.read_points(msg, field_names=("x", "y"), skip_nans=True)]
         q = t.transform.rotation
         yaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
         c, s, tx, ty = math.cos(yaw), math.sin(yaw), t.transform.translation.x, t.transform.translation.y
-        in_map = [(tx + c * x - s * y, ty + s * x + c * y) for x, y in pts]
-        with cls.lock:
-            cls.clouds.append((msg.header, pts, in_map))
+        return msg.header, pts, [(tx + c * x - s * y, ty + s * x + c * y) for x, y in pts]
+
+    @classmethod
+    def account(cls):
+        """One line per depth frame that did not come back as a cloud, saying where it went."""
+        s = cls.depth_status or {}
+        dropped = {}
+        for entry in filter(None, s.get("dropped stamps", "").split("; ")):
+            stamp, _, why = entry.partition(" ")
+            dropped[stamp] = why
+        delivered = {"%.3f" % m.header.stamp.to_sec() for m in cls.cloud_msgs}
+        placed = {"%.3f" % h.stamp.to_sec() for h, _, _ in cls.clouds}
+        depth = ["%.3f" % st for st, _ in cls.got["/camera/depth/image_raw"]]
+        lines = ["depth frames %d; DepthToPoints received %s, projected %s, dropped for tf %s (of them for a full "
+                 "queue %s); clouds delivered %d, placed in map %d"
+                 % (len(depth), s.get("received"), s.get("processed"), s.get("dropped for tf"),
+                    s.get("dropped for a full queue"), len(delivered), len(placed))]
+        for stamp in depth:
+            if stamp in placed:
+                continue
+            why = ("delivered, but map -> odom unknown at its stamp" if stamp in delivered else
+                   "dropped by DepthToPoints " + dropped[stamp] if stamp in dropped else
+                   "lost on the way (no cloud, no drop reported)")
+            lines.append("  frame %s: %s" % (stamp, why))
+        return lines
 
     def test_1_bag_reads_back(self):
         counts = {}
@@ -189,6 +259,17 @@ class SimBagPlayback(unittest.TestCase):
         print("last frames of the drive: within 0.10 m in odom %.4f, in map %.4f" % (odom_near, map_near))
         self.assertGreater(map_near, 0.95)
         self.assertLess(odom_near, map_near - 0.1)
+
+    def test_6_no_frame_lost_to_a_queue(self):
+        s = self.depth_status
+        self.assertIsNotNone(s, "no /diagnostics status from depth_to_points")
+        report = "\n".join(self.report)
+        # Each queue on the way is deep enough for a pipeline that keeps up on average: the subscriber's and
+        # the image/camera_info sync's (every frame arrives), the tf wait queue's, the publisher's.
+        self.assertEqual(int(s["received"]), len(self.got["/camera/depth/image_raw"]), report)
+        self.assertEqual(int(s["dropped for a full queue"]), 0, report)
+        self.assertGreaterEqual(len(self.cloud_msgs), int(s["processed"]), report)
+        self.assertEqual(int(s["frames waiting for tf"]), 0, report)
 
 
 if __name__ == "__main__":

@@ -9,9 +9,10 @@
 //               live (cfg/DepthToPoints.cfg): ~min_range, ~max_range, ~h_min, ~h_max, ~footprint_columns,
 //               ~footprint_margin, ~max_image_pixels (a bigger camera's frames are dropped naming it)
 // A frame waits (in a queue, not blocking a manager thread) until tf knows the camera pose at its stamp;
-// one still unknown ~tf_timeout after its stamp is dropped and counted. Bad frames are reported
-// (throttled) and dropped; the stage keeps running. When ROS time jumps back (a looped bag), the tf buffer and
-// the waiting frames are reset (ros/time_jump_watch.hpp).
+// one still unknown ~tf_timeout after its stamp (or after it arrived, if later) is dropped and counted;
+// /diagnostics name the stamps of the last dropped frames and count those dropped because more than ~queue_size
+// waited. Bad frames are reported (throttled) and dropped; the stage keeps running. When ROS time jumps back (a looped
+// bag), the tf buffer and the waiting frames are reset (ros/time_jump_watch.hpp).
 #pragma once
 
 #include <geometry_msgs/TransformStamped.h>
@@ -22,6 +23,8 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <cstdint>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -50,7 +53,7 @@ class DepthToPointsRos {
   void start();  ///< subscribes and advertises, once, after the first accepted parameters
   void onDepth(const sensor_msgs::ImageConstPtr& image, const sensor_msgs::CameraInfoConstPtr& info);
   void onTimer(const ros::TimerEvent&);
-  void dropFrame(const Frame& f, const std::string& why);
+  void dropFrame(const Frame& f, const std::string& why, bool full);
   void projectFrame(const sensor_msgs::Image& image, const sensor_msgs::CameraInfo& info,
                     const geometry_msgs::TransformStamped& pose);
   void publishOutline(const ViewFootprint& footprint, const std_msgs::Header& header);
@@ -71,6 +74,9 @@ class DepthToPointsRos {
   ros::Publisher points_pub_, footprint_pub_, outline_pub_;
   std::unique_ptr<DepthProjector> projector_;
   ProjectionResult result_;
+  static constexpr size_t kRecentDrops = 10;               ///< dropped frames named on /diagnostics
+  uint64_t dropped_full_ = 0;                              ///< frames given up because too many waited for tf
+  std::deque<std::string> recent_drops_;                   ///< "stamp (reason)" of the last kRecentDrops dropped frames
   std::unique_ptr<ros_conv::TfWaitQueue<Frame>> pending_;  ///< frames waiting for their camera pose
   ros::Timer timer_;
   std::unique_ptr<LiveParameters<DepthToPointsConfig>> live_;
