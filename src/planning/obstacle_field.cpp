@@ -58,20 +58,31 @@ Box2 segmentBox(const Point2& a, const Point2& b) { return Box2{a.cwiseMin(b), a
 
 }  // namespace
 
+namespace {
+bool usable(const Point2& p) { return isFinite(p) && p.cwiseAbs().maxCoeff() <= kMaxCoordinate; }
+
+/// Why p is not usable.
+std::string describeBad(const std::string& what, const Point2& p) {
+  if (!isFinite(p)) return what + " is not finite";
+  std::ostringstream os;
+  os << what << " (" << p.x() << ", " << p.y() << ") is beyond " << kMaxCoordinate << " m";
+  return os.str();
+}
+}  // namespace
+
 std::string findBadInput(const Polygons& polygons, const Point2& start, const Point2& goal, double radius) {
-  // Beyond kMaxPlanningCoordinate the obstacle grid's sizes and squared distances would overflow.
-  const auto usable = [](const Point2& p) { return isFinite(p) && p.cwiseAbs().maxCoeff() <= kMaxPlanningCoordinate; };
-  if (!usable(start)) return "start is not finite or out of range";
-  if (!usable(goal)) return "goal is not finite or out of range";
-  if (!std::isfinite(radius) || radius < 0.0 || radius > kMaxPlanningCoordinate)
-    return "radius must be finite, >= 0 and in range";
+  if (!usable(start)) return describeBad("start", start);
+  if (!usable(goal)) return describeBad("goal", goal);
+  if (!std::isfinite(radius) || radius < 0.0 || radius > kMaxCoordinate) {
+    std::ostringstream os;
+    os << "radius must be finite, >= 0 and at most " << kMaxCoordinate << " m";
+    return os.str();
+  }
   for (size_t i = 0; i < polygons.size(); ++i)
     for (const Point2& p : polygons[i].vertices)
-      if (!usable(p)) {
-        std::ostringstream os;
-        os << "polygon " << i << " (id " << polygons[i].id << ") has a non-finite or out-of-range vertex";
-        return os.str();
-      }
+      if (!usable(p))
+        return describeBad("a vertex of polygon " + std::to_string(i) + " (id " + std::to_string(polygons[i].id) + ")",
+                           p);
   return "";
 }
 

@@ -34,33 +34,15 @@ PlanResult makeResult(PlanStatus status, const std::string& message) {
   return r;
 }
 
-namespace {
-bool absurd(const Point2& p) { return std::abs(p.x()) > kMaxCoordinate || std::abs(p.y()) > kMaxCoordinate; }
-
-std::string describe(const char* what, const Point2& p) {
-  std::ostringstream os;
-  os << what << " (" << p.x() << ", " << p.y() << ") is beyond " << kMaxCoordinate << " m";
-  return os.str();
-}
-
-std::string findAbsurdCoordinate(const PlanRequest& request) {
-  if (absurd(request.start)) return describe("start", request.start);
-  if (absurd(request.goal)) return describe("goal", request.goal);
-  if (request.radius > kMaxCoordinate) return "radius is beyond " + std::to_string(kMaxCoordinate) + " m";
-  for (size_t i = 0; i < request.polygons.size(); ++i)
-    for (const Point2& p : request.polygons[i].vertices)
-      if (absurd(p)) return describe(("a vertex of polygon " + std::to_string(i)).c_str(), p);
-  return "";
-}
-}  // namespace
-
 std::optional<PlanResult> rejectInput(const PlanRequest& request) {
   std::string bad = findBadInput(request.polygons, request.start, request.goal, request.radius);
-  if (bad.empty() && !(std::abs(request.safety_radius) <= kMaxPlanningCoordinate))
-    bad = "safety radius is not finite or out of range";
+  if (bad.empty() && !(std::abs(request.safety_radius) <= kMaxCoordinate)) {
+    std::ostringstream os;
+    os << "safety radius is not finite or beyond " << kMaxCoordinate << " m";
+    bad = os.str();
+  }
   if (bad.empty() && !(request.time_budget > 0.0)) bad = "time budget must be > 0";
   if (bad.empty() && !(request.max_path_length > 0.0)) bad = "max_path_length must be > 0";
-  if (bad.empty()) bad = findAbsurdCoordinate(request);
   if (bad.empty() && (request.goal - request.start).norm() > request.max_path_length)
     bad = "goal is " + std::to_string((request.goal - request.start).norm()) + " m from the start, beyond " +
           "max_path_length " + std::to_string(request.max_path_length) + " m";

@@ -8,7 +8,7 @@ namespace depth_polygon_nav {
 double boxGap(const Box2& a, const Box2& b) {
   const double dx = std::max({0.0, b.min.x() - a.max.x(), a.min.x() - b.max.x()});
   const double dy = std::max({0.0, b.min.y() - a.max.y(), a.min.y() - b.max.y()});
-  return std::sqrt(dx * dx + dy * dy);  // coordinates are bounded (kMaxPlanningCoordinate): no overflow
+  return std::sqrt(dx * dx + dy * dy);  // coordinates are bounded (kMaxCoordinate): no overflow
 }
 
 double pointBoxDistance(const Point2& p, const Box2& b) { return boxGap(Box2{p, p}, b); }

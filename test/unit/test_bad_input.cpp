@@ -75,6 +75,31 @@ TEST(BadPlanRequest, AbsurdVertexIsNamed) {
   EXPECT_NE(r.message.find("polygon 1"), std::string::npos) << r.message;
 }
 
+TEST(BadPlanRequest, CoordinatesUpToTheLimitPlanAndBeyondItAreNamed) {
+  PlanRequest req;
+  req.polygons = {box(kMaxCoordinate - 3, -1, kMaxCoordinate - 2, 1)};
+  req.start = Point2(kMaxCoordinate - 5, 0);
+  req.goal = Point2(kMaxCoordinate, 0);
+  req.radius = 0.2;
+  req.time_budget = 1.0;
+  for (const char* type : kPlanners) {
+    auto planner = g_loader->create(type, "planner", MapParameterSource());
+    const PlanResult ok = planner->plan(req);
+    EXPECT_EQ(ok.status, PlanStatus::kOk) << type << ": " << ok.message;
+    PlanRequest beyond = req;
+    beyond.goal.x() = std::nextafter(kMaxCoordinate, HUGE_VAL);
+    PlanResult r = planner->plan(beyond);
+    EXPECT_EQ(r.status, PlanStatus::kInvalidInput) << type;
+    EXPECT_NE(r.message.find("goal ("), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find("is beyond 100000 m"), std::string::npos) << r.message;
+    beyond = req;
+    beyond.safety_radius = 2.0 * kMaxCoordinate;
+    r = planner->plan(beyond);
+    EXPECT_EQ(r.status, PlanStatus::kInvalidInput) << type;
+    EXPECT_NE(r.message.find("safety radius"), std::string::npos) << r.message;
+  }
+}
+
 TEST(BadPlanRequest, AFarButSaneGoalStillPlans) {
   auto planner = g_loader->create(kPlanners[0], "planner", MapParameterSource());
   const PlanResult r = planner->plan(request(Point2(900, 0)));

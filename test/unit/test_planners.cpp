@@ -223,9 +223,9 @@ TEST_P(PlannerConformance, AdversarialInputsGiveStatusesNotCrashes) {
   r = base;  // the robot covers everything
   r.radius = 10.0;
   cases.push_back(r);
-  r = base;  // far-away coordinates
-  r.start = Point2(-1e5, 0.0);
-  r.goal = Point2(1e5, 3.0);
+  r = base;  // the farthest coordinates a request may hold
+  r.start = Point2(-kMaxCoordinate, 0.0);
+  r.goal = Point2(kMaxCoordinate, 3.0);
   cases.push_back(r);
   for (size_t k = 0; k < cases.size(); ++k) {
     const PlanResult res = run(cases[k]);

@@ -124,12 +124,14 @@ int reuseOrGrow(std::vector<int>& free, Grow&& grow) {
   return id;
 }
 
-/// Largest coordinate or radius a request may hold (m): far beyond any world, small enough that the obstacle
-/// grid and squared distances stay finite.
-constexpr double kMaxPlanningCoordinate = 1e9;
+/// Largest coordinate or radius (m) a plan request may hold. 100 km is far beyond any map a robot plans on,
+/// so a larger number is a mistake (a unit or frame mix-up) and is refused before any geometry is built from
+/// it; and it keeps every size the planners derive finite and precise: obstacle grid cell counts, squared
+/// distances (1e10) and the rounding margins of the visibility horizon, which grow with the coordinates.
+constexpr double kMaxCoordinate = 1e5;
 
-/// A message naming the first non-finite or out-of-range number or negative radius in the request, or "" when it
-/// is fine.
+/// A message naming the first non-finite or out-of-range (beyond kMaxCoordinate) number or negative radius in
+/// the request, or "" when it is fine.
 std::string findBadInput(const Polygons& polygons, const Point2& start, const Point2& goal, double radius);
 
 }  // namespace depth_polygon_nav

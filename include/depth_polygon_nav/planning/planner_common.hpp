@@ -13,9 +13,6 @@ namespace depth_polygon_nav::planning {
 using Clock = std::chrono::steady_clock;
 
 PlanResult makeResult(PlanStatus status, const std::string& message = "");
-/// Coordinates (m) beyond this are absurd for a robot and refused before any geometry is built from them.
-constexpr double kMaxCoordinate = 1e5;
-
 /// invalid_input for non-finite or absurd numbers (beyond kMaxCoordinate), a negative radius / budget, a goal
 /// farther than max_path_length from the start; nullopt when the request is usable.
 std::optional<PlanResult> rejectInput(const PlanRequest& request);
