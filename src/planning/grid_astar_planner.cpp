@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <queue>
+#include <utility>
+#include <vector>
 
 #include "depth_polygon_nav/planning/planner_common.hpp"
 
@@ -65,6 +68,108 @@ void rasterize(Grid& g, const ObstacleField& field, double inflate) {
   }
 }
 
+/// How the start or the goal joins the grid: free cells near it that it sees directly, with their distance.
+using Connectors = std::vector<std::pair<int, double>>;
+
+Connectors connectors(const Grid& g, const ObstacleField& field, const Point2& p, double radius) {
+  Connectors out;
+  const int ci = static_cast<int>(std::floor((p.x() - g.origin.x()) / g.h));
+  const int cj = static_cast<int>(std::floor((p.y() - g.origin.y()) / g.h));
+  for (int j = cj - 2; j <= cj + 2; ++j)
+    for (int i = ci - 2; i <= ci + 2; ++i) {
+      if (i < 0 || j < 0 || i >= g.nx || j >= g.ny || g.occupied[g.index(i, j)]) continue;
+      const Point2 c = g.center(i, j);
+      if (field.segmentFree(p, c, radius)) out.push_back({g.index(i, j), (c - p).norm()});
+    }
+  return out;
+}
+
+/// 8-connected A* over the free cells of a grid, from the cells the start joins to those the goal joins.
+class CellSearch {
+ public:
+  CellSearch(const Grid& g, const Point2& goal, const Connectors& sources, const Connectors& targets)
+      : g_(g),
+        goal_(goal),
+        goal_extra_(g.occupied.size(), -1.0),
+        cost_(g.occupied.size(), std::numeric_limits<float>::infinity()),
+        parent_(g.occupied.size(), -1),
+        closed_(g.occupied.size(), 0) {
+    for (const auto& [c, d] : targets) goal_extra_[c] = d;
+    for (const auto& [c, d] : sources) {
+      cost_[c] = static_cast<float>(d);
+      open_.push({d + heuristic(c), c});
+    }
+  }
+
+  /// kOk (a cell the goal joins is reached: found()), kNoPath, or kTimeout when the budget (s) since t0 ran out.
+  PlanStatus run(planning::Clock::time_point t0, double budget) {
+    while (!open_.empty()) {
+      if ((++pops_ & 4095) == 0 && planning::secondsSince(t0) > budget) return PlanStatus::kTimeout;
+      const int c = open_.top().second;
+      open_.pop();
+      if (closed_[c]) continue;
+      closed_[c] = 1;
+      if (goal_extra_[c] >= 0.0) {
+        found_ = c;
+        return PlanStatus::kOk;
+      }
+      expand(c);
+    }
+    return PlanStatus::kNoPath;
+  }
+
+  size_t pops() const { return pops_; }
+  /// The cell centres from the start's cell to the goal's (after run() found it), start and goal included.
+  Points2 cellPath(const Point2& start) const {
+    Points2 pts{goal_};
+    for (int c = found_; c >= 0; c = parent_[c]) pts.push_back(g_.center(c % g_.nx, c / g_.nx));
+    pts.push_back(start);
+    std::reverse(pts.begin(), pts.end());
+    return pts;
+  }
+
+ private:
+  double heuristic(int c) const { return (g_.center(c % g_.nx, c / g_.nx) - goal_).norm(); }
+
+  void expand(int c) {
+    static constexpr int kDi[8] = {1, -1, 0, 0, 1, 1, -1, -1}, kDj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+    const int i = c % g_.nx, j = c / g_.nx;
+    for (int k = 0; k < 8; ++k) {
+      const int ni = i + kDi[k], nj = j + kDj[k];
+      if (ni < 0 || nj < 0 || ni >= g_.nx || nj >= g_.ny) continue;
+      const int n = g_.index(ni, nj);
+      if (g_.occupied[n] || closed_[n]) continue;
+      const double step = (k < 4 ? 1.0 : std::sqrt(2.0)) * g_.h;
+      const double ng = cost_[c] + step;
+      if (ng < cost_[n]) {
+        cost_[n] = static_cast<float>(ng);
+        parent_[n] = c;
+        open_.push({ng + (goal_extra_[n] >= 0.0 ? goal_extra_[n] : heuristic(n)), n});
+      }
+    }
+  }
+
+  using Item = std::pair<double, int>;
+  const Grid& g_;
+  const Point2 goal_;
+  std::vector<double> goal_extra_;  ///< per cell: its distance to the goal when the goal joins it, else -1
+  std::vector<float> cost_;
+  std::vector<int> parent_;
+  std::vector<uint8_t> closed_;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open_;
+  size_t pops_ = 0;
+  int found_ = -1;
+};
+
+/// The path through the corners of a cell path: runs of equal moves become one segment (same length).
+void addCorners(const Points2& pts, double h, Path& path) {
+  Points2 corners{pts.front()};
+  for (size_t k = 1; k + 1 < pts.size(); ++k)
+    if (std::abs(cross(corners.back(), pts[k], pts[k + 1])) > 1e-12 * h * h) corners.push_back(pts[k]);
+  corners.push_back(pts.back());
+  for (size_t k = 0; k + 1 < corners.size(); ++k) path.addSegment(corners[k], corners[k + 1]);
+}
+
 }  // namespace
 
 PlanResult GridAStarPlanner::plan(const PlanRequest& req) const {
@@ -99,85 +204,17 @@ void GridAStarPlanner::search(const PlanRequest& req, const ObstacleField& field
     result.path.addSegment(req.start, req.goal);
     return;
   }
-  // Start and goal join the grid through nearby free cells they see directly.
-  auto connectors = [&](const Point2& p) {
-    std::vector<std::pair<int, double>> out;
-    const int ci = static_cast<int>(std::floor((p.x() - g.origin.x()) / g.h));
-    const int cj = static_cast<int>(std::floor((p.y() - g.origin.y()) / g.h));
-    for (int j = cj - 2; j <= cj + 2; ++j)
-      for (int i = ci - 2; i <= ci + 2; ++i) {
-        if (i < 0 || j < 0 || i >= g.nx || j >= g.ny || g.occupied[g.index(i, j)]) continue;
-        const Point2 c = g.center(i, j);
-        if (field.segmentFree(p, c, req.radius)) out.push_back({g.index(i, j), (c - p).norm()});
-      }
-    return out;
-  };
-  const auto sources = connectors(req.start);
-  const auto targets = connectors(req.goal);
-  std::vector<double> goal_extra(g.occupied.size(), -1.0);
-  for (const auto& [c, d] : targets) goal_extra[c] = d;
-
-  std::vector<float> cost(g.occupied.size(), std::numeric_limits<float>::infinity());
-  std::vector<int> parent(g.occupied.size(), -1);
-  std::vector<uint8_t> closed(g.occupied.size(), 0);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  auto h = [&](int c) { return (g.center(c % g.nx, c / g.nx) - req.goal).norm(); };
-  for (const auto& [c, d] : sources) {
-    cost[c] = static_cast<float>(d);
-    open.push({d + h(c), c});
-  }
-  const int di[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  int found = -1;
-  size_t pops = 0;
-  result.status = PlanStatus::kNoPath;
-  while (!open.empty()) {
-    if ((++pops & 4095) == 0 && planning::secondsSince(t0) > req.time_budget) {
-      result.status = PlanStatus::kTimeout;
-      break;
-    }
-    const auto [f, c] = open.top();
-    open.pop();
-    if (closed[c]) continue;
-    closed[c] = 1;
-    if (goal_extra[c] >= 0.0) {
-      found = c;
-      result.status = PlanStatus::kOk;
-      break;
-    }
-    const int i = c % g.nx, j = c / g.nx;
-    for (int k = 0; k < 8; ++k) {
-      const int ni = i + di[k], nj = j + dj[k];
-      if (ni < 0 || nj < 0 || ni >= g.nx || nj >= g.ny) continue;
-      const int n = g.index(ni, nj);
-      if (g.occupied[n] || closed[n]) continue;
-      const double step = (k < 4 ? 1.0 : std::sqrt(2.0)) * g.h;
-      const double ng = cost[c] + step;
-      if (ng < cost[n]) {
-        cost[n] = static_cast<float>(ng);
-        parent[n] = c;
-        const int nn = n;
-        open.push({ng + (goal_extra[nn] >= 0.0 ? goal_extra[nn] : h(nn)), nn});
-      }
-    }
-  }
-  result.stats["cells_expanded"] = static_cast<double>(pops);
-  if (found >= 0) {
-    Points2 pts{req.goal};
-    for (int c = found; c >= 0; c = parent[c]) pts.push_back(g.center(c % g.nx, c / g.nx));
-    pts.push_back(req.start);
-    std::reverse(pts.begin(), pts.end());
-    // Merge runs of equal moves into one segment; the length is unchanged.
-    Points2 corners{pts.front()};
-    for (size_t k = 1; k + 1 < pts.size(); ++k)
-      if (std::abs(cross(corners.back(), pts[k], pts[k + 1])) > 1e-12 * g.h * g.h) corners.push_back(pts[k]);
-    corners.push_back(pts.back());
-    for (size_t k = 0; k + 1 < corners.size(); ++k) result.path.addSegment(corners[k], corners[k + 1]);
-  } else if (result.status == PlanStatus::kNoPath) {
+  const Connectors sources = connectors(g, field, req.start, req.radius);
+  const Connectors targets = connectors(g, field, req.goal, req.radius);
+  CellSearch cell_search(g, req.goal, sources, targets);
+  result.status = cell_search.run(t0, req.time_budget);
+  result.stats["cells_expanded"] = static_cast<double>(cell_search.pops());
+  if (result.status == PlanStatus::kOk)
+    addCorners(cell_search.cellPath(req.start), g.h, result.path);
+  else if (result.status == PlanStatus::kNoPath)
     result.message = "no free grid path between start and goal";
-  } else {
+  else
     result.message = "time budget exhausted";
-  }
 }
 
 }  // namespace depth_polygon_nav

@@ -277,6 +277,30 @@ void TangentGraph::departuresFrom(const VertexCircle& point, std::vector<Departu
 void TangentGraph::build(const VertexCircle& from, int self, int side, std::vector<Departure>& out,
                          std::vector<int>* cells) {
   resizeSlots();
+  horizon_.reset(from.c, from.rho, side, r_, max_rho_);
+  if (pruning_ && !from.full) restrictToCone(from, side);
+  gatherCandidates(from.c, cells);
+  for (int slot : candidates_) {
+    if (pruning_ && !mayReachSlot(slot)) continue;
+    ensureCircles(slot);
+    for (int id : slot_circles_[slot])
+      if (id != self) addTangents(from, side, id, out);
+  }
+}
+
+void TangentGraph::restrictToCone(const VertexCircle& from, int side) {
+  // Departures leave where the outward direction n1 lies in the cone (widened by its tolerances): along
+  // n1 turned a quarter towards the side.
+  const double widen = std::asin(std::min(1.0, std::max(from.tol_a, from.tol_b))) + 1e-6;
+  if (!(from.width + 2.0 * widen < 2.0 * M_PI - 1e-6)) return;
+  const auto along = [&](double a) {
+    const Point2 n = from.dir(a);
+    return side > 0 ? Point2(-n.y(), n.x()) : Point2(n.y(), -n.x());
+  };
+  horizon_.restrict(along(from.start_angle - widen), along(from.start_angle + from.width + widen));
+}
+
+void TangentGraph::gatherCandidates(const Point2& from, std::vector<int>* cells) {
   const auto& polygons = field_.polygons();
   if (slot_seen_.size() < polygons.size()) slot_seen_.resize(polygons.size(), 0u);
   if (++seen_serial_ == 0) {
@@ -284,65 +308,51 @@ void TangentGraph::build(const VertexCircle& from, int self, int side, std::vect
     seen_serial_ = 1;
   }
   candidates_.clear();
-  horizon_.reset(from.c, from.rho, side, r_, max_rho_);
-  if (pruning_ && !from.full) {
-    // Departures leave where the outward direction n1 lies in the cone (widened by its tolerances): along
-    // n1 turned a quarter towards the side.
-    const double widen = std::asin(std::min(1.0, std::max(from.tol_a, from.tol_b))) + 1e-6;
-    if (from.width + 2.0 * widen < 2.0 * M_PI - 1e-6) {
-      const auto along = [&](double a) {
-        const Point2 n = from.dir(a);
-        return side > 0 ? Point2(-n.y(), n.x()) : Point2(n.y(), -n.x());
-      };
-      horizon_.restrict(along(from.start_angle - widen), along(from.start_angle + from.width + widen));
-    }
-  }
-  auto take = [&](int slot) {
-    if (slot_seen_[slot] == seen_serial_) return;
-    slot_seen_[slot] = seen_serial_;
-    candidates_.push_back(slot);
-    const CleanPolygon& poly = polygons[slot];
-    if (pruning_ && horizon_.mayLower(0.5 * (poly.box.min + poly.box.max), 0.5 * (poly.box.max - poly.box.min).norm()))
-      horizon_.addObstacle(poly.vertices, !poly.degenerate, poly.convex, pointBoxDistance(from.c, poly.box));
-  };
   if (pruning_) {
     const UniformGrid& grid = field_.polygonGrid();
     horizon_.sweep(grid, [&](int cell) {
       if (cells) cells->push_back(cell);
-      for (const int* it = grid.begin(cell); it != grid.end(cell); ++it) take(*it);
+      for (const int* it = grid.begin(cell); it != grid.end(cell); ++it) takeCandidate(*it, from);
     });
   } else {
     for (size_t s = 0; s < polygons.size(); ++s)
-      if (polygons[s].live()) take(static_cast<int>(s));
+      if (polygons[s].live()) takeCandidate(static_cast<int>(s), from);
   }
-  for (int slot : candidates_) {
-    if (pruning_) {
-      const Box2& box = polygons[slot].box;
-      if (!horizon_.mayReachCircle(0.5 * (box.min + box.max), 0.5 * (box.max - box.min).norm() + max_rho_)) continue;
-      if (!horizon_.mayReach(box.grown(max_rho_))) continue;
-    }
-    ensureCircles(slot);
-    for (int id : slot_circles_[slot]) {
-      if (id == self) continue;
-      const VertexCircle& to = circles_[id];
-      if (pruning_ && !horizon_.mayReachCircle(to.c, to.rho)) continue;
-      for (int to_side : {1, -1}) {
-        Point2 p1, p2, n1, n2;
-        if (!tangentLine(from, side, to, to_side, p1, p2, n1, n2)) continue;
-        if (!from.inCone(n1) || !to.inCone(n2)) continue;
-        const double length = (p2 - p1).norm();
-        if (pruning_ && horizon_.blocked(p2 - p1, length)) continue;
-        Departure d;
-        d.to = id;
-        d.to_side = to_side;
-        d.p1 = p1;
-        d.p2 = p2;
-        d.length = length;
-        d.angle1 = std::atan2(n1.y(), n1.x());
-        d.angle2 = std::atan2(n2.y(), n2.x());
-        out.push_back(d);
-      }
-    }
+}
+
+inline void TangentGraph::takeCandidate(int slot, const Point2& from) {
+  if (slot_seen_[slot] == seen_serial_) return;
+  slot_seen_[slot] = seen_serial_;
+  candidates_.push_back(slot);
+  const CleanPolygon& poly = field_.polygons()[slot];
+  if (pruning_ && horizon_.mayLower(0.5 * (poly.box.min + poly.box.max), 0.5 * (poly.box.max - poly.box.min).norm()))
+    horizon_.addObstacle(poly.vertices, !poly.degenerate, poly.convex, pointBoxDistance(from, poly.box));
+}
+
+bool TangentGraph::mayReachSlot(int slot) const {
+  const Box2& box = field_.polygons()[slot].box;
+  return horizon_.mayReachCircle(0.5 * (box.min + box.max), 0.5 * (box.max - box.min).norm() + max_rho_) &&
+         horizon_.mayReach(box.grown(max_rho_));
+}
+
+void TangentGraph::addTangents(const VertexCircle& from, int side, int id, std::vector<Departure>& out) const {
+  const VertexCircle& to = circles_[id];
+  if (pruning_ && !horizon_.mayReachCircle(to.c, to.rho)) return;
+  for (int to_side : {1, -1}) {
+    Point2 p1, p2, n1, n2;
+    if (!tangentLine(from, side, to, to_side, p1, p2, n1, n2)) continue;
+    if (!from.inCone(n1) || !to.inCone(n2)) continue;
+    const double length = (p2 - p1).norm();
+    if (pruning_ && horizon_.blocked(p2 - p1, length)) continue;
+    Departure d;
+    d.to = id;
+    d.to_side = to_side;
+    d.p1 = p1;
+    d.p2 = p2;
+    d.length = length;
+    d.angle1 = std::atan2(n1.y(), n1.x());
+    d.angle2 = std::atan2(n2.y(), n2.x());
+    out.push_back(d);
   }
 }
 

@@ -78,6 +78,20 @@ void VisibilityHorizon::cover(double lo, double hi, double distance) {
   }
 }
 
+// Distance, usability and the band's lifted pseudo-angles of one vertex (its d set).
+inline void VisibilityHorizon::place(Vertex& v) const {
+  v.dist = v.d.norm();
+  v.usable = v.dist > keep_out_;
+  if (!v.usable) return;
+  v.p = pseudoAngle(v.d);
+  if (band_) {
+    v.lo = turn(v, o_hi_, 1.0);
+    v.hi = turn(v, o_lo_, -1.0);
+  } else {
+    v.lo = v.hi = o_ == 0.0 ? 0.0 : shifted(v.d, v.p, o_) - v.p;
+  }
+}
+
 void VisibilityHorizon::addObstacle(const Points2& vertices, bool solid, bool convex, double near) {
   const size_t n = vertices.size();
   vertices_.resize(n);
@@ -88,101 +102,97 @@ void VisibilityHorizon::addObstacle(const Points2& vertices, bool solid, bool co
   const bool cull = solid && n >= 3 && near > 4.0 * keep_out_;
   for (size_t k = 0; k < n; ++k) vertices_[k].d = vertices[k] - c_;
   if (cull && convex) {
-    // The chord between the vertices seen at the extreme directions lies inside the polygon and covers its
-    // whole silhouette: an obstacle point as good as its edges, for two vertices' work.
-    size_t lo = 0, hi = 0;
-    double p = pseudoAngle(vertices_[0].d), p_lo = p, p_hi = p, prev = p;
-    for (size_t k = 1; k < n; ++k) {
-      const double q = pseudoAngle(vertices_[k].d);
-      p += wrapPseudo(q - prev);
-      prev = q;
-      if (p < p_lo) p_lo = p, lo = k;
-      if (p > p_hi) p_hi = p, hi = k;
-    }
-    for (size_t k : {lo, hi}) {
-      Vertex& v = vertices_[k];
-      v.dist = v.d.norm();
-      v.usable = v.dist > keep_out_;
-      v.p = pseudoAngle(v.d);
-      v.lo = band_ ? turn(v, o_hi_, 1.0) : (o_ == 0.0 ? 0.0 : shifted(v.d, v.p, o_) - v.p);
-      v.hi = band_ ? turn(v, o_lo_, -1.0) : v.lo;
-    }
-    Interval iv;
-    p = vertices_[lo].p;
-    if (vertices_[lo].usable && vertices_[hi].usable && edgeInterval(static_cast<int>(lo), static_cast<int>(hi), p, iv))
-      cover(iv.lo + iv.mu, iv.hi - iv.mu, iv.far);
+    coverSilhouetteChord();
     return;
   }
-  if (cull) {
-    for (size_t k = 0; k < n; ++k) vertices_[k].front = false;
-    for (size_t k = 0; k < n; ++k) {
-      // Outward normal of a counter-clockwise edge a -> b is (b - a) turned clockwise.
-      const size_t next = (k + 1) % n;
-      const Point2 e = vertices_[next].d - vertices_[k].d;
-      const bool facing = -vertices_[k].d.dot(Point2(e.y(), -e.x())) > 0.0;
-      vertices_[k].facing = facing;
-      if (facing) vertices_[k].front = vertices_[next].front = true;
-    }
-  }
-  for (size_t k = 0; k < n; ++k) {
-    Vertex& v = vertices_[k];
+  if (cull) markFrontEdges();
+  for (Vertex& v : vertices_) {
     v.usable = false;
-    if (cull && !v.front) continue;
-    v.dist = v.d.norm();
-    v.usable = v.dist > keep_out_;
-    if (!v.usable) continue;
-    v.p = pseudoAngle(v.d);
-    if (band_) {
-      v.lo = turn(v, o_hi_, 1.0);
-      v.hi = turn(v, o_lo_, -1.0);
-    } else {
-      v.lo = v.hi = o_ == 0.0 ? 0.0 : shifted(v.d, v.p, o_) - v.p;
-    }
+    if (!cull || v.front) place(v);
   }
+  coverEdgeChains(cull);
+}
+
+void VisibilityHorizon::coverSilhouetteChord() {
+  // The chord between the vertices seen at the extreme directions lies inside the polygon and covers its
+  // whole silhouette: an obstacle point as good as its edges, for two vertices' work.
+  const size_t n = vertices_.size();
+  size_t lo = 0, hi = 0;
+  double p = pseudoAngle(vertices_[0].d), p_lo = p, p_hi = p, prev = p;
+  for (size_t k = 1; k < n; ++k) {
+    const double q = pseudoAngle(vertices_[k].d);
+    p += wrapPseudo(q - prev);
+    prev = q;
+    if (p < p_lo) p_lo = p, lo = k;
+    if (p > p_hi) p_hi = p, hi = k;
+  }
+  place(vertices_[lo]);
+  place(vertices_[hi]);
+  if (!vertices_[lo].usable || !vertices_[hi].usable) return;
   Interval iv;
-  if (n == 1) {
-    double p = vertices_[0].p;
-    if (vertices_[0].usable && edgeInterval(0, 0, p, iv)) cover(iv.lo + iv.mu, iv.hi - iv.mu, iv.far);
-    return;
+  p = vertices_[lo].p;
+  if (edgeInterval(static_cast<int>(lo), static_cast<int>(hi), p, iv)) cover(iv.lo + iv.mu, iv.hi - iv.mu, iv.far);
+}
+
+void VisibilityHorizon::markFrontEdges() {
+  const size_t n = vertices_.size();
+  for (Vertex& v : vertices_) v.front = false;
+  for (size_t k = 0; k < n; ++k) {
+    // Outward normal of a counter-clockwise edge a -> b is (b - a) turned clockwise.
+    const size_t next = (k + 1) % n;
+    const Point2 e = vertices_[next].d - vertices_[k].d;
+    const bool facing = -vertices_[k].d.dot(Point2(e.y(), -e.x())) > 0.0;
+    vertices_[k].facing = facing;
+    if (facing) vertices_[k].front = vertices_[next].front = true;
   }
+}
+
+void VisibilityHorizon::Chain::extend(const Interval& iv) {
+  span.lo = edges == 0 ? iv.lo : std::min(span.lo, iv.lo);
+  span.hi = edges == 0 ? iv.hi : std::max(span.hi, iv.hi);
+  span.far = edges == 0 ? iv.far : std::max(span.far, iv.far);
+  span.mu = edges == 0 ? iv.mu : std::max(span.mu, iv.mu);
+  ++edges;
+}
+
+void VisibilityHorizon::flush(Chain& chain) {
+  if (chain.edges > 1) cover(chain.span.lo + chain.span.mu, chain.span.hi - chain.span.mu, chain.span.far);
+  chain.edges = 0;
+}
+
+void VisibilityHorizon::coverEdgeChains(bool cull) {
   // Each edge covers its own interval with its own distance. Consecutive edges share a vertex, so the union
   // of a chain of them is one interval: covering it too closes the gaps where no single edge covers a whole
-  // bin.
+  // bin. A single vertex is an edge from itself to itself.
+  const size_t n = vertices_.size();
   const size_t edges = n == 2 ? 1 : n;
   auto usable = [&](size_t k) {
     return vertices_[k].usable && vertices_[(k + 1) % n].usable && (!cull || vertices_[k].facing);
   };
-  size_t first = 0;
+  size_t first = 0;  // a chain's first edge: one after an unusable edge, if there is one
   for (size_t k = 0; k < edges; ++k)
     if (!usable((k + edges - 1) % edges)) {
       first = k;
       break;
     }
-  double lo = 0.0, hi = 0.0, far = 0.0, mu = 0.0, p = 0.0;
-  size_t chain = 0;
-  auto flush = [&]() {
-    if (chain > 1) cover(lo + mu, hi - mu, far);
-    chain = 0;
-  };
+  Chain chain;
+  Interval iv;
+  double p = 0.0;
   for (size_t step = 0; step < edges; ++step) {
     const size_t k = (first + step) % edges, next = (k + 1) % n;
     if (!usable(k)) {
-      flush();
+      flush(chain);
       continue;
     }
-    if (chain == 0) p = vertices_[k].p;
+    if (chain.edges == 0) p = vertices_[k].p;
     if (!edgeInterval(static_cast<int>(k), static_cast<int>(next), p, iv)) {
-      flush();
+      flush(chain);
       continue;
     }
     cover(iv.lo + iv.mu, iv.hi - iv.mu, iv.far);
-    lo = chain == 0 ? iv.lo : std::min(lo, iv.lo);
-    hi = chain == 0 ? iv.hi : std::max(hi, iv.hi);
-    far = chain == 0 ? iv.far : std::max(far, iv.far);
-    mu = chain == 0 ? iv.mu : std::max(mu, iv.mu);
-    ++chain;
+    chain.extend(iv);
   }
-  flush();
+  flush(chain);
 }
 
 // The interval of edge (i, j); `p` is the lifted pseudo-angle of vertex i and becomes that of vertex j.

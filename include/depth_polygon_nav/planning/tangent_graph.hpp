@@ -89,6 +89,13 @@ class TangentGraph {
     std::vector<Departure> deps;
   };
   void build(const VertexCircle& from, int self, int side, std::vector<Departure>& out, std::vector<int>* cells);
+  // The steps of build(): the horizon told where departures may leave, the polygons it may see gathered
+  // (lowering the horizon as they come), then the tangents to their circles.
+  void restrictToCone(const VertexCircle& from, int side);
+  void gatherCandidates(const Point2& from, std::vector<int>* cells);  ///< into candidates_; cells: those walked
+  void takeCandidate(int slot, const Point2& from);
+  bool mayReachSlot(int slot) const;  ///< false when no departure can end on a circle of the slot
+  void addTangents(const VertexCircle& from, int side, int id, std::vector<Departure>& out) const;
   void ensureCircles(int slot);
   void dropCircles(int slot);
   void dropList(int index);

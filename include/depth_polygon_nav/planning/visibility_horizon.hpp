@@ -101,6 +101,18 @@ class VisibilityHorizon {
   };
   std::vector<Vertex> vertices_;
   double turn(const Vertex& v, double o, double inward) const;
+  void place(Vertex& v) const;
+  // The steps of addObstacle, on vertices_ (their d set).
+  void coverSilhouetteChord();  ///< a convex ring far from c: the chord between its extreme directions
+  void markFrontEdges();        ///< sets facing and front
+  void coverEdgeChains(bool cull);
+  /// A run of consecutive usable edges and the union of their intervals.
+  struct Chain {
+    Interval span{};
+    size_t edges = 0;
+    void extend(const Interval& iv);
+  };
+  void flush(Chain& chain);  ///< covers the union of a chain of two or more edges, and empties it
   // sweep() scratch
   std::vector<unsigned> seen_;
   unsigned serial_ = 0;
