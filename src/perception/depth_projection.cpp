@@ -381,6 +381,44 @@ ColumnWorkspace& columnWorkspace(int width) {
   return ws;
 }
 
+/// The pixel loop's view of a frame: the image, the rays, the pose and the limits in float, and where it
+/// writes (room for every pixel's point, the frame's column workspace).
+ScanJob frameJob(const DepthView& depth, const Eigen::Isometry3d& world_T_optical, const DepthProjectionParams& params,
+                 const std::vector<float>& ray_x, const std::vector<float>& ray_y, bool separable, Point2* points,
+                 ColumnWorkspace& columns) {
+  ScanJob job;
+  job.data = static_cast<const uint8_t*>(depth.data);
+  job.step = depth.step;
+  job.width = depth.width;
+  job.height = depth.height;
+  job.millimetres = depth.encoding == DepthView::Encoding::kMillimetres16U;
+  job.separable = separable;
+  job.ray_x = ray_x.data();
+  job.ray_y = ray_y.data();
+  const Eigen::Matrix3f R = world_T_optical.linear().cast<float>();
+  for (int i = 0; i < 9; ++i) job.r[i] = R(i / 3, i % 3);
+  for (int i = 0; i < 3; ++i) job.t[i] = static_cast<float>(world_T_optical.translation()[i]);
+  job.min_r = static_cast<float>(params.min_range);
+  // Clamped so that an infinite 32FC1 depth stays invalid whatever max_range says.
+  job.max_r = static_cast<float>(std::min(params.max_range, double(std::numeric_limits<float>::max())));
+  job.h_min = static_cast<float>(params.h_min);
+  job.h_max = static_cast<float>(params.h_max);
+  job.points = points;
+  job.far_sq = columns.far_sq.data();
+  job.obstacle_sq = columns.obstacle_sq.data();
+  if (separable) {
+    for (int u = 0; u < depth.width; ++u) {
+      columns.x[u] = job.r[0] * ray_x[u];
+      columns.y[u] = job.r[3] * ray_x[u];
+      columns.z[u] = job.r[6] * ray_x[u];
+    }
+  }
+  job.column_x = columns.x.data();
+  job.column_y = columns.y.data();
+  job.column_z = columns.z.data();
+  return job;
+}
+
 }  // namespace
 
 DepthProjector::DepthProjector(const CameraModel& camera, const DepthProjectionParams& params)
@@ -468,20 +506,22 @@ ProjectionResult DepthProjector::project(const DepthView& depth, const Eigen::Is
   return out;
 }
 
-void DepthProjector::project(const DepthView& depth, const Eigen::Isometry3d& world_T_optical,
-                             ProjectionResult& out) const {
+void DepthProjector::checkFrame(const DepthView& depth, const Eigen::Isometry3d& world_T_optical) const {
   if (depth.width != camera_.width || depth.height != camera_.height)
     throw InputError("depth image is " + std::to_string(depth.width) + "x" + std::to_string(depth.height) +
                      " but the camera info says " + std::to_string(camera_.width) + "x" +
                      std::to_string(camera_.height));
-  const bool millimetres = depth.encoding == DepthView::Encoding::kMillimetres16U;
-  const size_t pixel_bytes = millimetres ? 2 : 4;
+  const size_t pixel_bytes = depth.encoding == DepthView::Encoding::kMillimetres16U ? 2 : 4;
   if (depth.data == nullptr || depth.step < pixel_bytes * depth.width)
     throw InputError("depth image row step " + std::to_string(depth.step) + " is shorter than its width");
-  // The loop below works in float: a pose beyond its range would turn into infinite points.
+  // The pixel loop works in float: a pose beyond its range would turn into infinite points.
   if (!world_T_optical.matrix().allFinite() || !world_T_optical.matrix().cast<float>().allFinite())
     throw InputError("camera pose is not finite");
+}
 
+void DepthProjector::project(const DepthView& depth, const Eigen::Isometry3d& world_T_optical,
+                             ProjectionResult& out) const {
+  checkFrame(depth, world_T_optical);
   out.counts = ProjectionCounts();
   out.counts.pixels = static_cast<size_t>(depth.width) * depth.height;
   // Storage a much larger earlier frame left behind is given back, so the reused buffer stays bounded.
@@ -490,37 +530,8 @@ void DepthProjector::project(const DepthView& depth, const Eigen::Isometry3d& wo
   // constructor does nothing, so this costs no pass over the memory, and a reused `out` allocates once.
   out.points.resize(out.counts.pixels);
   ColumnWorkspace& columns = columnWorkspace(depth.width);
-
-  ScanJob job;
-  job.data = static_cast<const uint8_t*>(depth.data);
-  job.step = depth.step;
-  job.width = depth.width;
-  job.height = depth.height;
-  job.millimetres = millimetres;
-  job.separable = !camera_.distorted();
-  job.ray_x = ray_x_.data();
-  job.ray_y = ray_y_.data();
-  const Eigen::Matrix3f R = world_T_optical.linear().cast<float>();
-  for (int i = 0; i < 9; ++i) job.r[i] = R(i / 3, i % 3);
-  for (int i = 0; i < 3; ++i) job.t[i] = static_cast<float>(world_T_optical.translation()[i]);
-  job.min_r = static_cast<float>(params_.min_range);
-  // Clamped so that an infinite 32FC1 depth stays invalid whatever max_range says.
-  job.max_r = static_cast<float>(std::min(params_.max_range, double(std::numeric_limits<float>::max())));
-  job.h_min = static_cast<float>(params_.h_min);
-  job.h_max = static_cast<float>(params_.h_max);
-  job.points = out.points.data();
-  job.far_sq = columns.far_sq.data();
-  job.obstacle_sq = columns.obstacle_sq.data();
-  if (job.separable) {
-    for (int u = 0; u < depth.width; ++u) {
-      columns.x[u] = job.r[0] * ray_x_[u];
-      columns.y[u] = job.r[3] * ray_x_[u];
-      columns.z[u] = job.r[6] * ray_x_[u];
-    }
-  }
-  job.column_x = columns.x.data();
-  job.column_y = columns.y.data();
-  job.column_z = columns.z.data();
+  const ScanJob job =
+      frameJob(depth, world_T_optical, params_, ray_x_, ray_y_, !camera_.distorted(), out.points.data(), columns);
 #if DPN_HAVE_AVX2
   const ScanCounts counts = avx2_ ? scanAvx2(job) : scanSse2(job);
 #else
@@ -529,10 +540,13 @@ void DepthProjector::project(const DepthView& depth, const Eigen::Isometry3d& wo
   out.points.resize(counts.in_band);
   out.counts.valid = counts.valid;
   out.counts.in_band = counts.in_band;
+  traceFootprint(world_T_optical, columns.far_sq.data(), columns.obstacle_sq.data(), out.footprint);
+}
 
+void DepthProjector::traceFootprint(const Eigen::Isometry3d& world_T_optical, const int32_t* far_sq_bits,
+                                    const int32_t* obstacle_sq_bits, ViewFootprint& fp) const {
   // Bearing of each bin: its centre column's optical ray (at the principal row) projected on the ground.
   // The footprint's vectors keep their storage from frame to frame.
-  ViewFootprint& fp = out.footprint;
   fp.apex = Point2(world_T_optical.translation().x(), world_T_optical.translation().y());
   fp.centre_bearing = 0.0;
   fp.bearings.clear();
@@ -545,25 +559,31 @@ void DepthProjector::project(const DepthView& depth, const Eigen::Isometry3d& wo
   const double origin_z = world_T_optical.translation().z();
   for (size_t b = 0; b + 1 < bin_begin_.size(); ++b) {
     const auto first = bin_begin_[b], last = bin_begin_[b + 1];
-    const float far_sq = rangeOfBits(*std::max_element(&columns.far_sq[first], &columns.far_sq[last]));
-    const float obstacle_sq = rangeOfBits(*std::min_element(&columns.obstacle_sq[first], &columns.obstacle_sq[last]));
     const Eigen::Vector3d centre = R_d * footprint_columns_[b].centre;
     fp.bearings.push_back(wrapAngle(std::atan2(centre.y(), centre.x()) - fp.centre_bearing));
-    // Near end: where the column's lowest ray comes down to h_min. Nearer than that, a low obstacle
-    // would pass under the view, so stored points there were not re-observed.
-    const Eigen::Vector3d low = R_d * footprint_columns_[b].low;
-    double near = 0.0;
-    if (origin_z > params_.h_min) {
-      near = low.z() < 0 ? (params_.h_min - origin_z) / low.z() * std::hypot(low.x(), low.y())
-                         : std::numeric_limits<double>::infinity();
-    }
-    fp.near.push_back(std::max(near, params_.min_range * std::hypot(low.x(), low.y()) / low.norm()));
-    // The margin lets a re-observed surface replace its own earlier, slightly noisier points.
-    double far = far_sq > 0.0f ? std::sqrt(far_sq) + params_.footprint_margin : 0.0;
-    if (obstacle_sq < kInf) far = std::min(far, std::sqrt(obstacle_sq) + params_.footprint_margin);
-    fp.far.push_back(far);
+    fp.near.push_back(nearEnd(R_d * footprint_columns_[b].low, origin_z));
+    fp.far.push_back(farEnd(rangeOfBits(*std::max_element(far_sq_bits + first, far_sq_bits + last)),
+                            rangeOfBits(*std::min_element(obstacle_sq_bits + first, obstacle_sq_bits + last))));
   }
   sortByBearing(fp);
+}
+
+double DepthProjector::nearEnd(const Eigen::Vector3d& low, double origin_z) const {
+  // Where the column's lowest ray comes down to h_min. Nearer than that, a low obstacle would pass under the
+  // view, so stored points there were not re-observed.
+  double near = 0.0;
+  if (origin_z > params_.h_min) {
+    near = low.z() < 0 ? (params_.h_min - origin_z) / low.z() * std::hypot(low.x(), low.y())
+                       : std::numeric_limits<double>::infinity();
+  }
+  return std::max(near, params_.min_range * std::hypot(low.x(), low.y()) / low.norm());
+}
+
+double DepthProjector::farEnd(float far_sq, float obstacle_sq) const {
+  // The margin lets a re-observed surface replace its own earlier, slightly noisier points.
+  double far = far_sq > 0.0f ? std::sqrt(far_sq) + params_.footprint_margin : 0.0;
+  if (obstacle_sq < kInf) far = std::min(far, std::sqrt(obstacle_sq) + params_.footprint_margin);
+  return far;
 }
 
 }  // namespace depth_polygon_nav

@@ -106,6 +106,15 @@ class DepthProjector {
   };
 
   void requireFinite(float ray_x, float ray_y, size_t pixel) const;  ///< throws InputError naming the pixel
+  /// Throws InputError when the image does not fit the camera or the pose is not finite (in float too).
+  void checkFrame(const DepthView& depth, const Eigen::Isometry3d& world_T_optical) const;
+  /// The frame's footprint from the per-column extremes the pixel loop left (squared ranges as rangeBits).
+  void traceFootprint(const Eigen::Isometry3d& world_T_optical, const int32_t* far_sq_bits,
+                      const int32_t* obstacle_sq_bits, ViewFootprint& fp) const;
+  /// A bin's near end (m) seen along its lowest ray (world frame) from a camera at height origin_z.
+  double nearEnd(const Eigen::Vector3d& low, double origin_z) const;
+  /// A bin's far end (m) from its farthest valid and its nearest in-band squared range.
+  double farEnd(float far_sq, float obstacle_sq) const;
 
   CameraModel camera_;
   DepthProjectionParams params_;
