@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <opencv2/calib3d.hpp>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -364,64 +365,99 @@ cv::Mat metresWithNaN(const cv::Mat& mm) {
 constexpr double kPointTolerance = 1e-5;
 constexpr double kEdge = 1e-5;
 
-/// The projection of every pixel in double, each membership test as yes / maybe (within kEdge of a
-/// limit) / no, compared with what the projector gave. Returns the largest point error (m).
-double expectMatchesReference(const DepthProjector& projector, const DepthImage& image, const Eigen::Isometry3d& pose,
-                              const ProjectionResult& r) {
+/// One pixel projected in double, each membership test as yes (sure) / maybe (within kEdge of a limit).
+struct ReferencePixel {
+  Eigen::Vector3d w;  ///< world point
+  double r2;          ///< squared horizontal range from the camera's ground point
+  bool valid_sure, band_maybe, band_sure;
+};
+
+/// False when the pixel is not even maybe valid (or its ray could not be undistorted).
+bool referencePixel(const DepthProjector& projector, const DepthImage& image, const Eigen::Matrix3d& R,
+                    const Eigen::Vector3d& t, int u, int v, ReferencePixel& px) {
+  const CameraModel& cam = projector.camera();
+  const DepthProjectionParams& p = projector.params();
+  Eigen::Vector2d ray((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy);
+  if (cam.distorted() && !projector.ray(u, v, ray)) return false;  // its own test checks the undistortion
+  const double d = image.metres(u, v);
+  if (!(std::isfinite(d) && d > 0 && d >= p.min_range - kEdge && d <= p.max_range + kEdge)) return false;
+  px.valid_sure = d >= p.min_range + kEdge && d <= p.max_range - kEdge;
+  px.w = R * (d * Eigen::Vector3d(ray.x(), ray.y(), 1.0)) + t;
+  px.band_maybe = px.w.z() > p.h_min - kEdge && px.w.z() < p.h_max + kEdge;
+  px.band_sure = px.valid_sure && px.w.z() > p.h_min + kEdge && px.w.z() < p.h_max - kEdge;
+  px.r2 = (px.w.head<2>() - t.head<2>()).squaredNorm();
+  return true;
+}
+
+/// What the reference saw: per footprint bin the squared far and obstacle ranges, and the valid pixels, with
+/// the doubtful pixels left out (strict) or counted (loose).
+struct ReferenceFrame {
+  explicit ReferenceFrame(int bins)
+      : far_strict(bins, 0), far_loose(bins, 0), obstacle_strict(bins, HUGE_VAL), obstacle_loose(bins, HUGE_VAL) {}
+  /// `sampled`: on a row the projector samples the far ends on.
+  void add(const ReferencePixel& px, int b, bool sampled) {
+    valid_strict += px.valid_sure;
+    ++valid_loose;
+    if (sampled) {
+      far_loose[b] = std::max(far_loose[b], px.r2);
+      if (px.valid_sure) far_strict[b] = std::max(far_strict[b], px.r2);
+    }
+    if (px.band_sure) {
+      obstacle_strict[b] = std::min(obstacle_strict[b], px.r2);
+      obstacle_loose[b] = std::min(obstacle_loose[b], px.r2);
+    } else if (px.band_maybe) {
+      obstacle_loose[b] = std::min(obstacle_loose[b], px.r2);
+    }
+  }
+  std::vector<double> far_strict, far_loose, obstacle_strict, obstacle_loose;
+  size_t valid_strict = 0, valid_loose = 0;
+};
+
+/// Walks every pixel of the reference against the projector's points (in image order) and counts; fills
+/// `ref`. The largest point error (m), or nullopt when a pixel the reference keeps is missing.
+std::optional<double> expectSamePoints(const DepthProjector& projector, const DepthImage& image,
+                                       const Eigen::Isometry3d& pose, const ProjectionResult& r, ReferenceFrame& ref) {
+  const CameraModel& cam = projector.camera();
+  const int bins = std::min(projector.params().footprint_columns, cam.width);
+  const Eigen::Matrix3d R = pose.linear();
+  const Eigen::Vector3d t = pose.translation();
+  size_t next = 0;
+  double worst = 0;
+  for (int v = 0; v < cam.height; ++v)
+    for (int u = 0; u < cam.width; ++u) {
+      ReferencePixel px;
+      if (!referencePixel(projector, image, R, t, u, v, px)) continue;
+      ref.add(px, static_cast<int>(static_cast<long>(u) * bins / cam.width), (v & 3) == 0 || v == cam.height - 1);
+      if (px.band_sure) {
+        if (next >= r.points.size()) {
+          ADD_FAILURE() << "pixel " << u << "," << v << " missing";
+          return std::nullopt;
+        }
+        worst = std::max(worst, (r.points[next++] - px.w.head<2>()).norm());
+      } else if (px.band_maybe) {
+        if (next < r.points.size() && (r.points[next] - px.w.head<2>()).norm() < 1e-4) ++next;
+      }
+    }
+  EXPECT_EQ(next, r.points.size()) << "points beyond the reference's";
+  EXPECT_GE(r.counts.valid, ref.valid_strict);
+  EXPECT_LE(r.counts.valid, ref.valid_loose);
+  EXPECT_EQ(r.counts.in_band, r.points.size());
+  return worst;
+}
+
+struct ExpectedBin {
+  double bearing, near, far_lo, far_hi;
+};
+
+/// Each bin's bearing (relative to centre_bearing), near end and far-end bounds, in increasing bearing as the
+/// projector sorts them.
+std::vector<ExpectedBin> expectedBins(const DepthProjector& projector, const Eigen::Isometry3d& pose,
+                                      const ReferenceFrame& ref, double centre_bearing) {
   const CameraModel& cam = projector.camera();
   const DepthProjectionParams& p = projector.params();
   const Eigen::Matrix3d R = pose.linear();
   const Eigen::Vector3d t = pose.translation();
   const int bins = std::min(p.footprint_columns, cam.width);
-  // Per bin: the squared far and obstacle ranges with the doubtful pixels left out (strict) or counted.
-  std::vector<double> far_strict(bins, 0), far_loose(bins, 0);
-  std::vector<double> obstacle_strict(bins, HUGE_VAL), obstacle_loose(bins, HUGE_VAL);
-  size_t valid_strict = 0, valid_loose = 0, next = 0;
-  double worst = 0;
-  for (int v = 0; v < cam.height; ++v)
-    for (int u = 0; u < cam.width; ++u) {
-      Eigen::Vector2d ray((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy);
-      if (cam.distorted() && !projector.ray(u, v, ray)) continue;  // its own test checks the undistortion
-      const double d = image.metres(u, v);
-      if (!(std::isfinite(d) && d > 0 && d >= p.min_range - kEdge && d <= p.max_range + kEdge)) continue;
-      const bool valid_sure = d >= p.min_range + kEdge && d <= p.max_range - kEdge;
-      const Eigen::Vector3d w = R * (d * Eigen::Vector3d(ray.x(), ray.y(), 1.0)) + t;
-      const bool band_maybe = w.z() > p.h_min - kEdge && w.z() < p.h_max + kEdge;
-      const bool band_sure = valid_sure && w.z() > p.h_min + kEdge && w.z() < p.h_max - kEdge;
-      const double r2 = (w.head<2>() - t.head<2>()).squaredNorm();
-      const int b = static_cast<int>(static_cast<long>(u) * bins / cam.width);
-      valid_strict += valid_sure;
-      ++valid_loose;
-      if ((v & 3) == 0 || v == cam.height - 1) {
-        far_loose[b] = std::max(far_loose[b], r2);
-        if (valid_sure) far_strict[b] = std::max(far_strict[b], r2);
-      }
-      if (band_sure) {
-        obstacle_strict[b] = std::min(obstacle_strict[b], r2);
-        obstacle_loose[b] = std::min(obstacle_loose[b], r2);
-        if (next >= r.points.size()) {
-          ADD_FAILURE() << "pixel " << u << "," << v << " missing";
-          return HUGE_VAL;
-        }
-        worst = std::max(worst, (r.points[next++] - w.head<2>()).norm());
-      } else if (band_maybe) {
-        obstacle_loose[b] = std::min(obstacle_loose[b], r2);
-        if (next < r.points.size() && (r.points[next] - w.head<2>()).norm() < 1e-4) ++next;
-      }
-    }
-  EXPECT_EQ(next, r.points.size()) << "points beyond the reference's";
-  EXPECT_GE(r.counts.valid, valid_strict);
-  EXPECT_LE(r.counts.valid, valid_loose);
-  EXPECT_EQ(r.counts.in_band, r.points.size());
-
-  // Footprint: each bin's bearing, near end and far end, in increasing bearing as the projector sorts them.
-  const ViewFootprint& fp = r.footprint;
-  EXPECT_NEAR(fp.centre_bearing, std::atan2(R(1, 2), R(0, 2)), 1e-12);
-  EXPECT_EQ(fp.apex, Point2(t.x(), t.y()));
-  struct Bin {
-    double bearing, near, far_lo, far_hi;
-  };
-  std::vector<Bin> expected;
   const int cy = std::clamp(static_cast<int>(std::lround(cam.cy)), 0, cam.height - 1);
   auto worldRay = [&](int u, int v) {
     Eigen::Vector2d ray((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy);
@@ -432,16 +468,27 @@ double expectMatchesReference(const DepthProjector& projector, const DepthImage&
     double f = far_sq > 0 ? std::sqrt(far_sq) + p.footprint_margin : 0.0;
     return obstacle_sq < HUGE_VAL ? std::min(f, std::sqrt(obstacle_sq) + p.footprint_margin) : f;
   };
+  std::vector<ExpectedBin> expected;
   for (int b = 0; b < bins; ++b) {
     const int u = std::min(cam.width - 1, static_cast<int>((b + 0.5) * cam.width / bins));
     const Eigen::Vector3d centre = worldRay(u, cy), low = worldRay(u, cam.height - 1);
     double near = t.z() > p.h_min ? (low.z() < 0 ? (p.h_min - t.z()) / low.z() * low.head<2>().norm() : HUGE_VAL) : 0;
     near = std::max(near, p.min_range * low.head<2>().norm() / low.norm());
-    const double bearing = std::remainder(std::atan2(centre.y(), centre.x()) - fp.centre_bearing, 2 * M_PI);
-    expected.push_back(
-        {bearing, near, farEnd(far_strict[b], obstacle_loose[b]), farEnd(far_loose[b], obstacle_strict[b])});
+    const double bearing = std::remainder(std::atan2(centre.y(), centre.x()) - centre_bearing, 2 * M_PI);
+    expected.push_back({bearing, near, farEnd(ref.far_strict[b], ref.obstacle_loose[b]),
+                        farEnd(ref.far_loose[b], ref.obstacle_strict[b])});
   }
-  std::sort(expected.begin(), expected.end(), [](const Bin& a, const Bin& b) { return a.bearing < b.bearing; });
+  std::sort(expected.begin(), expected.end(),
+            [](const ExpectedBin& a, const ExpectedBin& b) { return a.bearing < b.bearing; });
+  return expected;
+}
+
+void expectFootprint(const DepthProjector& projector, const Eigen::Isometry3d& pose, const ReferenceFrame& ref,
+                     const ViewFootprint& fp) {
+  const Eigen::Matrix3d R = pose.linear();
+  EXPECT_NEAR(fp.centre_bearing, std::atan2(R(1, 2), R(0, 2)), 1e-12);
+  EXPECT_EQ(fp.apex, Point2(pose.translation().x(), pose.translation().y()));
+  const std::vector<ExpectedBin> expected = expectedBins(projector, pose, ref, fp.centre_bearing);
   EXPECT_EQ(fp.bearings.size(), expected.size());
   for (size_t i = 0; i < std::min(expected.size(), fp.bearings.size()); ++i) {
     EXPECT_NEAR(fp.bearings[i], expected[i].bearing, 1e-6) << "bin " << i;
@@ -453,7 +500,17 @@ double expectMatchesReference(const DepthProjector& projector, const DepthImage&
     EXPECT_GE(fp.far[i], expected[i].far_lo - kPointTolerance) << "bin " << i;
     EXPECT_LE(fp.far[i], expected[i].far_hi + kPointTolerance) << "bin " << i;
   }
-  return worst;
+}
+
+/// The projection of every pixel in double, each membership test as yes / maybe (within kEdge of a
+/// limit) / no, compared with what the projector gave. Returns the largest point error (m).
+double expectMatchesReference(const DepthProjector& projector, const DepthImage& image, const Eigen::Isometry3d& pose,
+                              const ProjectionResult& r) {
+  ReferenceFrame ref(std::min(projector.params().footprint_columns, projector.camera().width));
+  const std::optional<double> worst = expectSamePoints(projector, image, pose, r, ref);
+  if (!worst) return HUGE_VAL;
+  expectFootprint(projector, pose, ref, r.footprint);
+  return *worst;
 }
 
 }  // namespace

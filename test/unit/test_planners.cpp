@@ -392,95 +392,116 @@ TEST(TangentOptimality, ZeroRadiusMatchesBruteForceVisibilityGraph) {
   EXPECT_GT(compared, 200);
 }
 
+// Tangent points of the line touching circle (c1, r1) and (c2, r2) on sides s1, s2 (see the planner).
+bool discTangent(const Point2& c1, double r1, int s1, const Point2& c2, double r2, int s2, Point2& p1, Point2& p2) {
+  const Point2 d = c2 - c1;
+  const double dist = d.norm();
+  if (dist < 1e-12) return false;
+  const double sinb = -(s2 * r2 - s1 * r1) / dist;
+  if (std::abs(sinb) > 1.0) return false;
+  const double cosb = std::sqrt(1.0 - sinb * sinb);
+  const Point2 w = d / dist, u(cosb * w.x() - sinb * w.y(), sinb * w.x() + cosb * w.y()), left(-u.y(), u.x());
+  p1 = c1 - s1 * r1 * left;
+  p2 = c2 - s2 * r2 * left;
+  return true;
+}
+
 // r > 0: a plain graph over every tangent point of circles of radius r around every vertex (convex or not):
 // all four common tangents of every pair, the tangents from start and goal, and the arcs between neighbouring
 // tangent points on each circle, every edge kept only when the PathChecker accepts it. No cones, no turning
 // directions, no lazy checks: its shortest path is the optimum the planner must reach.
-double bruteForceDiscShortest(const PlanRequest& req) {
-  const double r = req.radius;
-  Points2 centers;
-  for (const auto& p : req.polygons) centers.insert(centers.end(), p.vertices.begin(), p.vertices.end());
-  Points2 nodes{req.start, req.goal};
-  std::vector<std::vector<std::pair<int, double>>> adj(2);
-  std::vector<std::vector<int>> on_circle(centers.size());
-  PathChecker checker(req.polygons);
-  auto addNode = [&](const Point2& p, int circle) {
-    nodes.push_back(p);
-    adj.emplace_back();
-    if (circle >= 0) on_circle[circle].push_back(static_cast<int>(nodes.size()) - 1);
-    return static_cast<int>(nodes.size()) - 1;
-  };
-  auto tryEdge = [&](int a, int b) {
+class DiscGraph {
+ public:
+  explicit DiscGraph(const PlanRequest& req)
+      : r_(req.radius), nodes_{req.start, req.goal}, adj_(2), checker_(req.polygons) {
+    for (const auto& p : req.polygons) centers_.insert(centers_.end(), p.vertices.begin(), p.vertices.end());
+    on_circle_.resize(centers_.size());
+    tryEdge(0, 1);
+    for (size_t i = 0; i < centers_.size(); ++i) addTangents(i);
+    for (size_t i = 0; i < centers_.size(); ++i) addArcs(i);
+  }
+
+  /// Dijkstra from the start (node 0) to the goal (node 1); inf when the goal cannot be reached.
+  double shortest() const {
+    std::vector<double> dist(nodes_.size(), std::numeric_limits<double>::infinity());
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+    dist[0] = 0.0;
+    open.push({0.0, 0});
+    while (!open.empty()) {
+      const auto [d, u] = open.top();
+      open.pop();
+      if (d > dist[u]) continue;
+      if (u == 1) return d;
+      for (const auto& [v, w] : adj_[u])
+        if (d + w < dist[v]) {
+          dist[v] = d + w;
+          open.push({dist[v], v});
+        }
+    }
+    return std::numeric_limits<double>::infinity();
+  }
+
+ private:
+  int addNode(const Point2& p, int circle) {
+    nodes_.push_back(p);
+    adj_.emplace_back();
+    if (circle >= 0) on_circle_[circle].push_back(static_cast<int>(nodes_.size()) - 1);
+    return static_cast<int>(nodes_.size()) - 1;
+  }
+
+  void tryEdge(int a, int b) {
     Path seg;
-    seg.addSegment(nodes[a], nodes[b]);
-    if (!checker.check(seg, nodes[a], nodes[b], r).valid) return;
-    const double d = (nodes[b] - nodes[a]).norm();
-    adj[a].push_back({b, d});
-    adj[b].push_back({a, d});
-  };
-  // Tangent points of the line touching circle (c1, r1) and (c2, r2) on sides s1, s2 (see the planner).
-  auto tangent = [&](const Point2& c1, double r1, int s1, const Point2& c2, double r2, int s2, Point2& p1, Point2& p2) {
-    const Point2 d = c2 - c1;
-    const double dist = d.norm();
-    if (dist < 1e-12) return false;
-    const double sinb = -(s2 * r2 - s1 * r1) / dist;
-    if (std::abs(sinb) > 1.0) return false;
-    const double cosb = std::sqrt(1.0 - sinb * sinb);
-    const Point2 w = d / dist, u(cosb * w.x() - sinb * w.y(), sinb * w.x() + cosb * w.y()), left(-u.y(), u.x());
-    p1 = c1 - s1 * r1 * left;
-    p2 = c2 - s2 * r2 * left;
-    return true;
-  };
-  tryEdge(0, 1);
-  for (size_t i = 0; i < centers.size(); ++i) {
+    seg.addSegment(nodes_[a], nodes_[b]);
+    if (!checker_.check(seg, nodes_[a], nodes_[b], r_).valid) return;
+    const double d = (nodes_[b] - nodes_[a]).norm();
+    adj_[a].push_back({b, d});
+    adj_[b].push_back({a, d});
+  }
+
+  /// The tangents from start and goal to circle i, and the common tangents of circle i and every later one.
+  void addTangents(size_t i) {
     for (int end = 0; end < 2; ++end)
       for (int s = -1; s <= 1; s += 2) {
         Point2 p1, p2;
-        if (!tangent(nodes[end], 0.0, 1, centers[i], r, s, p1, p2)) continue;
+        if (!discTangent(nodes_[end], 0.0, 1, centers_[i], r_, s, p1, p2)) continue;
         const int b = addNode(p2, static_cast<int>(i));
         tryEdge(end, b);
       }
-    for (size_t j = i + 1; j < centers.size(); ++j)
+    for (size_t j = i + 1; j < centers_.size(); ++j)
       for (int s1 = -1; s1 <= 1; s1 += 2)
         for (int s2 = -1; s2 <= 1; s2 += 2) {
           Point2 p1, p2;
-          if (!tangent(centers[i], r, s1, centers[j], r, s2, p1, p2)) continue;
+          if (!discTangent(centers_[i], r_, s1, centers_[j], r_, s2, p1, p2)) continue;
           const int a = addNode(p1, static_cast<int>(i)), b = addNode(p2, static_cast<int>(j));
           tryEdge(a, b);
         }
   }
-  for (size_t i = 0; i < centers.size(); ++i) {
-    auto& pts = on_circle[i];
-    auto angle = [&](int n) { return std::atan2(nodes[n].y() - centers[i].y(), nodes[n].x() - centers[i].x()); };
+
+  /// The arcs between neighbouring tangent points on circle i.
+  void addArcs(size_t i) {
+    auto& pts = on_circle_[i];
+    auto angle = [&](int n) { return std::atan2(nodes_[n].y() - centers_[i].y(), nodes_[n].x() - centers_[i].x()); };
     std::sort(pts.begin(), pts.end(), [&](int a, int b) { return angle(a) < angle(b); });
     for (size_t k = 0; k < pts.size() && pts.size() > 1; ++k) {
       const int a = pts[k], b = pts[(k + 1) % pts.size()];
-      Arc arc{centers[i], r, nodes[a], nodes[b], true};
+      Arc arc{centers_[i], r_, nodes_[a], nodes_[b], true};
       Path p;
       p.addArc(arc);
-      if (!p.empty() && !checker.check(p, nodes[a], nodes[b], r).valid) continue;
-      adj[a].push_back({b, arc.length()});
-      adj[b].push_back({a, arc.length()});
+      if (!p.empty() && !checker_.check(p, nodes_[a], nodes_[b], r_).valid) continue;
+      adj_[a].push_back({b, arc.length()});
+      adj_[b].push_back({a, arc.length()});
     }
   }
-  std::vector<double> dist(nodes.size(), std::numeric_limits<double>::infinity());
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  dist[0] = 0.0;
-  open.push({0.0, 0});
-  while (!open.empty()) {
-    const auto [d, u] = open.top();
-    open.pop();
-    if (d > dist[u]) continue;
-    if (u == 1) return d;
-    for (const auto& [v, w] : adj[u])
-      if (d + w < dist[v]) {
-        dist[v] = d + w;
-        open.push({dist[v], v});
-      }
-  }
-  return std::numeric_limits<double>::infinity();
-}
+
+  double r_;
+  Points2 centers_, nodes_;
+  std::vector<std::vector<std::pair<int, double>>> adj_;
+  std::vector<std::vector<int>> on_circle_;
+  PathChecker checker_;
+};
+
+double bruteForceDiscShortest(const PlanRequest& req) { return DiscGraph(req).shortest(); }
 
 TEST(TangentOptimality, PositiveRadiusMatchesBruteForceTangentGraph) {
   auto planner = load(kTangent);

@@ -52,12 +52,14 @@ class SimBag : public ::testing::Test {
   Script script_;
 };
 
-TEST_F(SimBag, WrittenAndReadBack) {
-  const std::string path = tempBag("read_back");
-  const auto summary = ros_conv::writeSimulationBag(scene_, script_, SimulatorConfig{}, path);
-  rosbag::Bag bag(path, rosbag::bagmode::Read);
-  rosbag::View all(bag);
-  std::map<std::string, size_t> counts;
+namespace {
+
+/// The stamps of the poses (odom -> base_footprint) and of the sensors' messages, in bag order.
+struct BagStamps {
+  std::vector<double> pose, sensor;
+};
+
+void expectTopicTypes(rosbag::View& all) {
   std::map<std::string, std::string> types;
   for (const auto* c : all.getConnections()) types[c->topic] = c->datatype;
   EXPECT_EQ(types[SimTopics::kTf], "tf2_msgs/TFMessage");
@@ -66,64 +68,85 @@ TEST_F(SimBag, WrittenAndReadBack) {
   EXPECT_EQ(types[SimTopics::kDepth], "sensor_msgs/Image");
   EXPECT_EQ(types[SimTopics::kCameraInfo], "sensor_msgs/CameraInfo");
   EXPECT_EQ(types[SimTopics::kScan], "sensor_msgs/LaserScan");
+}
 
-  std::vector<double> pose_stamps, sensor_stamps;
-  double last_depth = 0;
+void expectTf(const rosbag::MessageInstance& m, const tf2_msgs::TFMessage& tf, BagStamps& stamps) {
+  if (m.getTopic() == SimTopics::kTf) {
+    // REP-105: the localization's map -> odom, then the odometry's odom -> base_footprint.
+    ASSERT_EQ(tf.transforms.size(), 2u);
+    EXPECT_EQ(tf.transforms[0].header.frame_id, "map");
+    EXPECT_EQ(tf.transforms[0].child_frame_id, "odom");
+    const auto& t = tf.transforms[1];
+    EXPECT_EQ(t.header.frame_id, "odom");
+    EXPECT_EQ(t.child_frame_id, "base_footprint");
+    EXPECT_EQ(t.transform.translation.z, 0.0);
+    EXPECT_EQ(tf.transforms[0].header.stamp, t.header.stamp);
+    stamps.pose.push_back(t.header.stamp.toSec());
+  } else {
+    ASSERT_EQ(tf.transforms.size(), 1u);
+    const auto& t = tf.transforms[0];
+    EXPECT_EQ(t.header.frame_id, "base_link");
+    EXPECT_EQ(t.child_frame_id, "laser");
+    EXPECT_NEAR(t.transform.translation.z + 0.24, 0.3, 1e-12);  // the scan plane above the floor
+    EXPECT_EQ(m.getConnectionHeader()->at("latching"), "1");
+  }
+}
+
+void expectDepth(const rosbag::MessageInstance& m, const sensor_msgs::Image& img, BagStamps& stamps) {
+  EXPECT_EQ(img.encoding, sensor_msgs::image_encodings::TYPE_16UC1);
+  EXPECT_EQ(img.header.frame_id, "camera_depth_optical_frame");
+  EXPECT_EQ(img.width, 640u);
+  EXPECT_EQ(img.height, 480u);
+  EXPECT_EQ(img.step, 1280u);
+  size_t valid = 0;
+  for (size_t i = 0; i + 1 < img.data.size(); i += 2) {
+    const uint16_t mm = static_cast<uint16_t>(img.data[i] | (img.data[i + 1] << 8));
+    if (mm == 0) continue;
+    ++valid;
+    EXPECT_GE(mm, 500);
+    EXPECT_LE(mm, 6000);
+  }
+  EXPECT_GT(valid, 640u * 480u / 2);
+  EXPECT_EQ(m.getTime(), img.header.stamp);
+  stamps.sensor.push_back(img.header.stamp.toSec());
+}
+
+/// The contract of the message's topic.
+void expectMessage(const rosbag::MessageInstance& m, BagStamps& stamps) {
+  if (auto tf = m.instantiate<tf2_msgs::TFMessage>()) {
+    expectTf(m, *tf, stamps);
+  } else if (auto js = m.instantiate<sensor_msgs::JointState>()) {
+    ASSERT_EQ(js->name.size(), 2u);
+    EXPECT_EQ(js->name[0], "ptu_pan");
+    EXPECT_EQ(js->name[1], "ptu_tilt");
+    EXPECT_NEAR(js->position[1], 25 * M_PI / 180, 1e-9);  // reported, without the mounting offset
+    stamps.sensor.push_back(js->header.stamp.toSec());
+  } else if (auto img = m.instantiate<sensor_msgs::Image>()) {
+    expectDepth(m, *img, stamps);
+  } else if (auto info = m.instantiate<sensor_msgs::CameraInfo>()) {
+    EXPECT_EQ(info->header.frame_id, "camera_depth_optical_frame");
+    EXPECT_EQ(info->width, 640u);
+    EXPECT_NEAR(info->K[0], CameraModel::kinect().fx, 1e-9);
+  } else if (auto scan = m.instantiate<sensor_msgs::LaserScan>()) {
+    EXPECT_EQ(scan->header.frame_id, "laser");
+    EXPECT_EQ(scan->ranges.size(), 361u);
+    stamps.sensor.push_back(scan->header.stamp.toSec());
+  }
+}
+
+}  // namespace
+
+TEST_F(SimBag, WrittenAndReadBack) {
+  const std::string path = tempBag("read_back");
+  const auto summary = ros_conv::writeSimulationBag(scene_, script_, SimulatorConfig{}, path);
+  rosbag::Bag bag(path, rosbag::bagmode::Read);
+  rosbag::View all(bag);
+  expectTopicTypes(all);
+  std::map<std::string, size_t> counts;
+  BagStamps stamps;
   for (const auto& m : all) {
     ++counts[m.getTopic()];
-    if (auto tf = m.instantiate<tf2_msgs::TFMessage>()) {
-      if (m.getTopic() == SimTopics::kTf) {
-        // REP-105: the localization's map -> odom, then the odometry's odom -> base_footprint.
-        ASSERT_EQ(tf->transforms.size(), 2u);
-        EXPECT_EQ(tf->transforms[0].header.frame_id, "map");
-        EXPECT_EQ(tf->transforms[0].child_frame_id, "odom");
-        const auto& t = tf->transforms[1];
-        EXPECT_EQ(t.header.frame_id, "odom");
-        EXPECT_EQ(t.child_frame_id, "base_footprint");
-        EXPECT_EQ(t.transform.translation.z, 0.0);
-        EXPECT_EQ(tf->transforms[0].header.stamp, t.header.stamp);
-        pose_stamps.push_back(t.header.stamp.toSec());
-      } else {
-        ASSERT_EQ(tf->transforms.size(), 1u);
-        const auto& t = tf->transforms[0];
-        EXPECT_EQ(t.header.frame_id, "base_link");
-        EXPECT_EQ(t.child_frame_id, "laser");
-        EXPECT_NEAR(t.transform.translation.z + 0.24, 0.3, 1e-12);  // the scan plane above the floor
-        EXPECT_EQ(m.getConnectionHeader()->at("latching"), "1");
-      }
-    } else if (auto js = m.instantiate<sensor_msgs::JointState>()) {
-      ASSERT_EQ(js->name.size(), 2u);
-      EXPECT_EQ(js->name[0], "ptu_pan");
-      EXPECT_EQ(js->name[1], "ptu_tilt");
-      EXPECT_NEAR(js->position[1], 25 * M_PI / 180, 1e-9);  // reported, without the mounting offset
-      sensor_stamps.push_back(js->header.stamp.toSec());
-    } else if (auto img = m.instantiate<sensor_msgs::Image>()) {
-      EXPECT_EQ(img->encoding, sensor_msgs::image_encodings::TYPE_16UC1);
-      EXPECT_EQ(img->header.frame_id, "camera_depth_optical_frame");
-      EXPECT_EQ(img->width, 640u);
-      EXPECT_EQ(img->height, 480u);
-      EXPECT_EQ(img->step, 1280u);
-      size_t valid = 0;
-      for (size_t i = 0; i + 1 < img->data.size(); i += 2) {
-        const uint16_t mm = static_cast<uint16_t>(img->data[i] | (img->data[i + 1] << 8));
-        if (mm == 0) continue;
-        ++valid;
-        EXPECT_GE(mm, 500);
-        EXPECT_LE(mm, 6000);
-      }
-      EXPECT_GT(valid, 640u * 480u / 2);
-      EXPECT_EQ(m.getTime(), img->header.stamp);
-      last_depth = img->header.stamp.toSec();
-      sensor_stamps.push_back(last_depth);
-    } else if (auto info = m.instantiate<sensor_msgs::CameraInfo>()) {
-      EXPECT_EQ(info->header.frame_id, "camera_depth_optical_frame");
-      EXPECT_EQ(info->width, 640u);
-      EXPECT_NEAR(info->K[0], CameraModel::kinect().fx, 1e-9);
-    } else if (auto scan = m.instantiate<sensor_msgs::LaserScan>()) {
-      EXPECT_EQ(scan->header.frame_id, "laser");
-      EXPECT_EQ(scan->ranges.size(), 361u);
-      sensor_stamps.push_back(scan->header.stamp.toSec());
-    }
+    ASSERT_NO_FATAL_FAILURE(expectMessage(m, stamps));
   }
   // Rates over 2 s of run: joints go on 1/30 s past the end, poses 0.1 s past that (0.00 ... 2.10 s).
   EXPECT_EQ(counts[SimTopics::kTf], 43u);
@@ -133,11 +156,11 @@ TEST_F(SimBag, WrittenAndReadBack) {
   EXPECT_EQ(counts[SimTopics::kCameraInfo], 9u);
   EXPECT_EQ(counts[SimTopics::kTfStatic], 1u);
   EXPECT_EQ(summary.messages.at(SimTopics::kDepth), 9u);
-  for (double t : sensor_stamps) {
-    EXPECT_GT(t, pose_stamps.front());
-    EXPECT_LT(t, pose_stamps.back());
+  for (double t : stamps.sensor) {
+    EXPECT_GT(t, stamps.pose.front());
+    EXPECT_LT(t, stamps.pose.back());
   }
-  EXPECT_NEAR(pose_stamps.front(), 10.0, 1e-9);  // script start_time
+  EXPECT_NEAR(stamps.pose.front(), 10.0, 1e-9);  // script start_time
   boost::filesystem::remove(path);
 }
 
