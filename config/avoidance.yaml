@@ -24,5 +24,6 @@ replan_timeout: 15.0        # s stopped without a plan before the state becomes 
 wait_time: 2.0              # s after a stop a path around the blocker is held back: someone walking past clears first
 prediction_time: 3.0        # s ahead people who walk are predicted (where they will be, not where they are); 0: off
 obstacle_timeout: 1.0       # s after which a sensor's points (depth, scan, virtual_scan) no longer block
+# Per sensor (default obstacle_timeout): obstacle_points_timeout, scan_timeout, virtual_scan_timeout (s)
 # move_base action (server /move_base)
 max_plan_failures: 5        # failed plans in a row before a first path: ABORTED (no path / start in collision)

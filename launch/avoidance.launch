@@ -1,6 +1,7 @@
 <launch>
   <!-- The Avoidance nodelet: the move_base action server (/move_base; /move_base_simple/goal goes through it),
-       hands the goal to the Planner on /move_base/current_goal, follows the Planner's plan_segments, checks them
+       hands the goal with its id to the Planner on /move_base/accepted_goal (and its id on /move_base/goal_ended
+       when it ends; /move_base/current_goal shows it in rviz), follows the Planner's plan_segments, checks them
        against obstacle_points, the laser scan and the virtual scan, and publishes cmd_vel only while driving.
        Give `manager` to load it into a running nodelet manager (the pipeline's). -->
   <arg name="manager" default="avoidance_manager"/>

@@ -43,8 +43,10 @@
   <include if="$(arg planner)" file="$(find depth_polygon_nav)/launch/planner.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="start_manager" value="false"/>
-    <!-- With avoidance, goals come through its move_base action, which hands them on. -->
-    <arg name="goal_topic" value="$(eval '/move_base/current_goal' if arg('avoidance') else '/move_base_simple/goal')"/>
+    <!-- With avoidance, goals come through its move_base action, which hands them on with their ids (and the
+         Planner's plain goal topic stays its own, unused). -->
+    <arg name="goal_topic" value="$(eval 'goal' if arg('avoidance') else '/move_base_simple/goal')"/>
+    <arg name="action_goal_topic" value="$(eval '/move_base/accepted_goal' if arg('avoidance') else 'action_goal')"/>
     <arg name="clear_goal_topic" value="$(eval '/move_base/goal_ended' if arg('avoidance') else 'clear_goal')"/>
   </include>
   <include if="$(arg avoidance)" file="$(find depth_polygon_nav)/launch/avoidance.launch">

@@ -16,4 +16,16 @@ void PlanarScan::validate() const {
                      std::to_string(range_min));
 }
 
+Points2 scanHits(const PlanarScan& scan, const ScanPose& pose) {
+  Points2 out;
+  out.reserve(scan.ranges.size());
+  for (size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double r = scan.ranges[i];
+    if (!(r >= scan.range_min && r < scan.range_max)) continue;  // NaN and +-inf fail too
+    const double a = pose.bearing(scan.angle(i));
+    out.push_back(pose.origin + r * Point2(std::cos(a), std::sin(a)));
+  }
+  return out;
+}
+
 }  // namespace depth_polygon_nav

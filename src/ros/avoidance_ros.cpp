@@ -1,5 +1,6 @@
 #include "depth_polygon_nav/ros/avoidance_ros.hpp"
 
+#include <actionlib_msgs/GoalID.h>
 #include <geometry_msgs/Twist.h>
 #include <std_msgs/String.h>
 #include <tf2/utils.h>
@@ -11,35 +12,45 @@
 #include <cmath>
 #include <cstdio>
 
+#include "depth_polygon_nav/grid/planar_scan.hpp"
 #include "depth_polygon_nav/planning/blocker_polygons.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
+#include "depth_polygon_nav/ros/grid_conversions.hpp"
 #include "depth_polygon_nav/ros/planner_conversions.hpp"
 
 namespace depth_polygon_nav {
 
 namespace {
-// A path counts as one to the active goal when it ends this close to it (the Planner places the goal with the
-// transform it had; odometry drift between map and odom moves it a little in between).
-constexpr double kGoalMatch = 0.25;     // m
 constexpr double kScanTfTimeout = 0.5;  // s a scan may wait for its transform
 constexpr size_t kScanQueue = 3;
 
-/// The scan's returns within its valid range, in the frame `t` maps the scan's frame into.
-Points2 scanPoints(const sensor_msgs::LaserScan& scan, const geometry_msgs::TransformStamped& t) {
-  const Eigen::Isometry3d to_fixed = tf2::transformToEigen(t);
-  Points2 out;
-  out.reserve(scan.ranges.size());
-  for (size_t i = 0; i < scan.ranges.size(); ++i) {
-    const double r = scan.ranges[i];
-    if (!std::isfinite(r) || r < scan.range_min || r > scan.range_max) continue;
-    const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
-    const Eigen::Vector3d p = to_fixed * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0);
-    out.emplace_back(p.x(), p.y());
-  }
-  return out;
+/// The scan's geometry and ranges, checked (throws InputError naming what is wrong).
+PlanarScan checkedScan(const sensor_msgs::LaserScan& msg) {
+  PlanarScan scan = ros_conv::fromMsg(msg);
+  scan.validate();
+  return scan;
 }
 
-bool isZero(const geometry_msgs::Twist& t) { return t.linear.x == 0.0 && t.angular.z == 0.0; }
+bool validGoal(const geometry_msgs::PoseStamped& goal) {
+  const auto& p = goal.pose.position;
+  const auto& q = goal.pose.orientation;
+  return !goal.header.frame_id.empty() && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(tf2::getYaw(q)) &&
+         q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w >= 1e-12;
+}
+
+move_base_msgs::MoveBaseFeedback feedbackAt(const PlanarPose& pose, const std::string& frame, const ros::Time& now) {
+  move_base_msgs::MoveBaseFeedback f;
+  f.base_position.header.frame_id = frame;
+  f.base_position.header.stamp = now;
+  f.base_position.pose.position.x = pose.position.x();
+  f.base_position.pose.position.y = pose.position.y();
+  tf2::Quaternion q;
+  q.setRPY(0.0, 0.0, pose.yaw);
+  f.base_position.pose.orientation = tf2::toMsg(q);
+  return f;
+}
+
+bool isZero(const VelocityCommand& c) { return c.linear == 0.0 && c.angular == 0.0; }
 }  // namespace
 
 AvoidanceRos::AvoidanceRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
@@ -50,11 +61,7 @@ AvoidanceRos::AvoidanceRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
     std::lock_guard<std::mutex> lock(mutex_);
     for (auto& q : scan_queues_)
       if (q) q->clear();
-    // The points are still where they were in the fixed frame: they count from the new time, not from the old.
-    for (Obstacles& o : obstacles_)
-      if (!o.stamp.isZero()) o.stamp = now;
-    for (ObstacleTracker& t : trackers_) t.reset();
-    newest_.fill(ros::Time());
+    sources_.resetTime(now.toSec());
   });
   pnh_.param<std::string>("fixed_frame", fixed_frame_, "odom");
   pnh_.param<std::string>("robot_frame", robot_frame_, "base_footprint");
@@ -78,11 +85,12 @@ AvoidanceRos::AvoidanceRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
   diagnostics_.setState([this](diagnostic_updater::DiagnosticStatusWrapper& status) {
     std::lock_guard<std::mutex> lock(mutex_);
     status.add("avoidance state", toString(state_));
-    status.add("goal active", active_);
+    status.add("goal active", goals_.active());
+    status.add("goal", toString(goals_.phase()) + (goals_.id().empty() ? "" : " (" + goals_.id() + ")"));
     status.add("cmd_vel", moving_ ? "driving" : "silent");
-    status.add("kinect points", obstacles_[kDepth].points.size());
-    status.add("scan points", obstacles_[kScan].points.size());
-    status.add("virtual scan points", obstacles_[kVirtualScan].points.size());
+    status.add("kinect points", sources_.points(kDepth).size());
+    status.add("scan points", sources_.points(kScan).size());
+    status.add("virtual scan points", sources_.points(kVirtualScan).size());
     if (!supervisor_) return;
     const PathFollower& follower = supervisor_->follower();
     status.add("path length left (m)", follower.hasPath() ? follower.track().length() - follower.progress() : 0.0);
@@ -96,28 +104,26 @@ AvoidanceRos::AvoidanceRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
 AvoidanceRos::~AvoidanceRos() {
   tf_listener_.reset();
   timer_.stop();
-  if (server_) server_->shutdown();
+  server_.reset();  // before the members its callbacks use
 }
 
 void AvoidanceRos::applyParameters(const ParameterSource& source) {
   const SupervisorParams next = SupervisorParams::from(source);  // throws ParameterError
   const double rate = source.get("rate", rate_);
   if (!(rate > 0.0) || !std::isfinite(rate)) throw ParameterError("rate must be > 0 Hz, got " + std::to_string(rate));
-  const int failures = source.get("max_plan_failures", max_plan_failures_);
-  if (failures < 1) throw ParameterError("max_plan_failures must be >= 1, got " + std::to_string(failures));
-  const double obstacle_timeout = source.get("obstacle_timeout", obstacle_timeout_);
-  if (!(obstacle_timeout > 0.0) || !std::isfinite(obstacle_timeout))
-    throw ParameterError("obstacle_timeout must be > 0 s, got " + std::to_string(obstacle_timeout));
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    const int failures = GoalLifecycle::maxPlanFailuresFrom(source, goals_.maxPlanFailures());
+    const std::vector<double> timeouts = sources_.timeoutsFrom(source);  // all checked before any is applied
     if (supervisor_) {
       supervisor_->setParams(next);  // keeps the path and the state
     } else {
       supervisor_ = std::make_unique<AvoidanceSupervisor>(next);
+      // The obstacle trackers' settings, once, before the first frame: sources_.setTrackerParams(...).
     }
     rate_ = rate;
-    max_plan_failures_ = failures;
-    obstacle_timeout_ = obstacle_timeout;
+    goals_.setMaxPlanFailures(failures);
+    sources_.setTimeouts(timeouts);
   }
   start();
 }
@@ -129,26 +135,12 @@ void AvoidanceRos::start() {
   blockers_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("path_blockers", 1);
   state_pub_ = pnh_.advertise<std_msgs::String>("state", 1, true);
   goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("move_base/current_goal", 1, true);
-  goal_ended_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("move_base/goal_ended", 1);
+  planner_goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/accepted_goal", 1, true);
+  goal_ended_pub_ = nh_.advertise<actionlib_msgs::GoalID>("move_base/goal_ended", 5);
   action_goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    publishState(AvoidanceState::kIdle);
-    const auto dropped = [this](const sensor_msgs::LaserScan::ConstPtr&, const std::string& why, bool) {
-      diagnostics_.droppedTf("a scan: " + why);
-    };
-    for (const Source s : {kScan, kVirtualScan}) {
-      const auto ready = [this, s](const sensor_msgs::LaserScan::ConstPtr& scan,
-                                   const geometry_msgs::TransformStamped& t) {
-        storeObstacles(s, scanPoints(*scan, t), scan->header.stamp);  // called under the lock
-      };
-      scan_queues_[s - kScan] =
-          std::make_unique<ScanQueue>(tf_buffer_, fixed_frame_, kScanQueue, kScanTfTimeout, ready, dropped);
-    }
-  }
-  server_ = std::make_unique<Server>(nh_, "move_base", false);
-  server_->registerGoalCallback([this] { onGoal(); });
-  server_->registerPreemptCallback([this] { onPreempt(); });
+  makeScanQueues();
+  server_ = std::make_unique<Server>(
+      nh_, "move_base", [this](GoalHandle h) { onGoal(h); }, [this](GoalHandle h) { onCancel(h); }, false);
   server_->start();
   path_sub_ = nh_.subscribe("plan_segments", 1, &AvoidanceRos::onPath, this);
   status_sub_ = nh_.subscribe("plan_status", 10, &AvoidanceRos::onPlanStatus, this);
@@ -160,6 +152,20 @@ void AvoidanceRos::start() {
       "virtual_scan", 1, ScanCallback([this](const sensor_msgs::LaserScan::ConstPtr& m) { onScan(kVirtualScan, m); }));
   simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &AvoidanceRos::onSimpleGoal, this);
   timer_ = nh_.createTimer(ros::Duration(1.0 / rate_), &AvoidanceRos::onTimer, this);
+}
+
+void AvoidanceRos::makeScanQueues() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  publishState(AvoidanceState::kIdle);
+  const auto dropped = [this](const sensor_msgs::LaserScan::ConstPtr&, const std::string& why, bool) {
+    diagnostics_.droppedTf("a scan: " + why);
+  };
+  for (const Source s : {kScan, kVirtualScan}) {
+    const auto ready = [this, s](const sensor_msgs::LaserScan::ConstPtr& scan,
+                                 const geometry_msgs::TransformStamped& t) { storeScan(s, *scan, t); };
+    scan_queues_[s - kScan] =
+        std::make_unique<ScanQueue>(tf_buffer_, fixed_frame_, kScanQueue, kScanTfTimeout, ready, dropped);
+  }
 }
 
 SupervisorParams AvoidanceRos::params() const {
@@ -181,7 +187,8 @@ bool AvoidanceRos::inFixedFrame(const std_msgs::Header& h, const char* what) {
 }
 
 void AvoidanceRos::onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
-  // As move_base does: the shortcut becomes an action goal, so it preempts and ends like any other.
+  // As move_base does: the shortcut becomes an action goal (the server gives it an id), so it preempts and ends
+  // like any other.
   move_base_msgs::MoveBaseActionGoal goal;
   goal.header.stamp = ros::Time::now();
   goal.goal_id.stamp = goal.header.stamp;
@@ -189,53 +196,73 @@ void AvoidanceRos::onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg)
   action_goal_pub_.publish(goal);
 }
 
-void AvoidanceRos::onGoal() {
-  const geometry_msgs::PoseStamped goal = server_->acceptNewGoal()->target_pose;  // preempts the old one
-  const auto& p = goal.pose.position;
-  const auto& q = goal.pose.orientation;
-  if (goal.header.frame_id.empty() || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(tf2::getYaw(q)) ||
-      q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w < 1e-12) {
-    diagnostics_.droppedBadInput("goal without a frame, with a non-finite position or no orientation");
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (active_) endGoalLocked();
-    }
-    server_->setAborted(move_base_msgs::MoveBaseResult(),
-                        "bad goal: it needs a frame, a finite position and an orientation");
-    return;
-  }
+void AvoidanceRos::onGoal(GoalHandle handle) {
+  handle.setAccepted();
+  const geometry_msgs::PoseStamped goal = handle.getGoal()->target_pose;
+  const actionlib_msgs::GoalID id = handle.getGoalID();  // the handle's calls take the server's lock: not under ours
+  const bool valid = validGoal(goal);
+  if (!valid) diagnostics_.droppedBadInput("goal without a frame, with a non-finite position or no orientation");
+  std::vector<Ending> endings;
+  move_base_msgs::MoveBaseActionGoal to_planner;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    // The robot brakes until the plan to the new goal arrives; the Planner replaces the old goal by itself.
-    if (active_) supervisor_->cancel();
-    action_mode_ = active_ = true;
-    ++goal_seq_;
+    // The robot brakes until the plan to the new goal arrives.
+    if (const auto previous = goals_.accept(id.id)) endings.push_back(endingLocked(*previous, handle_));
+    handle_ = handle;
     goal_ = goal;
-    have_goal_path_ = false;
-    plan_failures_ = 0;
+    to_planner.header.stamp = ros::Time::now();
+    to_planner.goal_id = id;
+    to_planner.goal_id.id = goals_.id();
+    to_planner.goal.target_pose = goal;
+    if (!valid)
+      endings.push_back(
+          endingLocked(*goals_.abort("bad goal: it needs a frame, a finite position and an orientation"), handle));
   }
-  ROS_INFO("%s: new goal (%.2f, %.2f) in '%s'", name_.c_str(), p.x, p.y, goal.header.frame_id.c_str());
+  for (Ending& e : endings) report(e);
+  if (!valid) return;
+  ROS_INFO("%s: new goal '%s' (%.2f, %.2f) in '%s'", name_.c_str(), to_planner.goal_id.id.c_str(), goal.pose.position.x,
+           goal.pose.position.y, goal.header.frame_id.c_str());
   goal_pub_.publish(goal);
+  planner_goal_pub_.publish(to_planner);
 }
 
-void AvoidanceRos::onPreempt() {
-  if (server_->isNewGoalAvailable()) return;  // onGoal follows and preempts the old goal
+void AvoidanceRos::onCancel(GoalHandle handle) {
+  const std::string id = handle.getGoalID().id;
+  std::optional<Ending> ending;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (active_) endGoalLocked();
+    if (id == goals_.id())
+      if (const auto o = goals_.cancel()) ending = endingLocked(*o, handle_);
   }
+  if (!ending) return;  // it had ended already
   ROS_INFO("%s: goal cancelled: stopping", name_.c_str());
-  server_->setPreempted(move_base_msgs::MoveBaseResult(), "cancelled");
+  report(*ending);
 }
 
-void AvoidanceRos::endGoalLocked() {
-  supervisor_->cancel();
-  goalEndedLocked();
+AvoidanceRos::Ending AvoidanceRos::endingLocked(const GoalOutcome& outcome, const GoalHandle& handle) {
+  if (outcome.phase != GoalPhase::kSucceeded) supervisor_->cancel();  // reached: it brakes the turn's end itself
+  actionlib_msgs::GoalID id;
+  id.id = outcome.goal_id;
+  id.stamp = ros::Time::now();
+  goal_ended_pub_.publish(id);
+  return Ending{outcome, handle};
 }
 
-void AvoidanceRos::goalEndedLocked() {
-  active_ = false;
-  goal_ended_pub_.publish(goal_);
+void AvoidanceRos::report(Ending& e) {
+  const move_base_msgs::MoveBaseResult result;
+  switch (e.outcome.phase) {
+    case GoalPhase::kSucceeded:
+      ROS_INFO("%s: goal reached", name_.c_str());
+      e.handle.setSucceeded(result, e.outcome.reason);
+      break;
+    case GoalPhase::kAborted:
+      ROS_WARN("%s: goal aborted: %s", name_.c_str(), e.outcome.reason.c_str());
+      e.handle.setAborted(result, e.outcome.reason);
+      break;
+    default:
+      e.handle.setCanceled(result, e.outcome.reason);  // PREEMPTED for an active goal
+      break;
+  }
 }
 
 std::optional<PlanarPose> AvoidanceRos::goalInFixedFrame(std::string& why) const {
@@ -261,14 +288,7 @@ void AvoidanceRos::onPath(const LineArcPath::ConstPtr& msg) {
     return;
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  if (action_mode_) {
-    if (!active_ || path.empty()) return;  // a failed plan is reported on plan_status
-    std::string why;
-    const auto goal = goalInFixedFrame(why);
-    if (!goal || (path.end() - goal->position).norm() > kGoalMatch) return;  // a plan to an earlier goal
-    have_goal_path_ = true;
-    plan_failures_ = 0;
-  }
+  if (!goals_.admitPath(msg->goal_id, path.empty())) return;  // another goal's, or a failed plan (plan_status)
   if (path.empty() && supervisor_->follower().hasPath())
     ROS_DEBUG("%s: the planner found no path; keeping the previous one", name_.c_str());
   const double radius = supervisor_->params().robot_radius;
@@ -278,12 +298,9 @@ void AvoidanceRos::onPath(const LineArcPath::ConstPtr& msg) {
   supervisor_->setPath(path, msg->clearance);
 }
 
-void AvoidanceRos::onPlanStatus(const diagnostic_msgs::KeyValue::ConstPtr& msg) {
+void AvoidanceRos::onPlanStatus(const PlanStatusStamped::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  // Once a path is driven, the supervisor handles failed replans (keep the path, replan_timeout).
-  if (!active_ || have_goal_path_ || msg->key == "ok") return;
-  ++plan_failures_;
-  last_plan_failure_ = msg->key + (msg->value.empty() ? "" : ": " + msg->value);
+  goals_.onPlanStatus(msg->goal_id, msg->status, msg->message);
 }
 
 void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
@@ -301,17 +318,18 @@ void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   // ~100k points a frame; the check and the tracker need one per obstacle_cell. Outside the lock: thinning_ is
   // used by this callback only, which roscpp never runs twice at once.
   points = thinning_.thin(points);
+  const double stamp = msg->header.stamp.toSec();
   bool react;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    // A frame that puts something on the path is decided on at once, not at the next control tick (one older
-    // than the frame held is not stored, so not decided on either).
-    react = state_ == AvoidanceState::kFollowing && msg->header.stamp >= newest_[kDepth] &&
-            supervisor_->pathBlockedBy(points);
+    // A frame that puts something on the path is decided on at once, not at the next control tick (one out of
+    // order is not stored, so not decided on either).
+    react =
+        state_ == AvoidanceState::kFollowing && sources_.inOrder(kDepth, stamp) && supervisor_->pathBlockedBy(points);
     if (react)
       ROS_DEBUG("%s: depth frame %.3f (%zu points thinned) blocks the path within %.3f m: deciding at once",
-                name_.c_str(), msg->header.stamp.toSec(), points.size(), supervisor_->checkRadius());
-    storeObstacles(kDepth, std::move(points), msg->header.stamp);
+                name_.c_str(), stamp, points.size(), supervisor_->checkRadius());
+    sources_.store(kDepth, std::move(points), stamp, time_jumps_.steady(msg->header.stamp));
   }
   if (react) controlStep();
 }
@@ -343,37 +361,36 @@ void AvoidanceRos::sendBlockersLocked(const Points2& blockers, const ros::Time& 
 
 std::string AvoidanceRos::blockersLocked() const {
   if (!supervisor_->pathBlocked()) return "none";
-  static const char* const kNames[kSources] = {"obstacle_points", "scan", "virtual_scan"};
   std::string out;
-  for (int s = 0; s < kSources; ++s)
-    if (const auto b = supervisor_->blockerOnPath(obstacles_[s].points)) {
+  for (size_t s = 0; s < sources_.size(); ++s)
+    if (const auto b = supervisor_->blockerOnPath(sources_.points(s))) {
       char text[96];
-      std::snprintf(text, sizeof(text), "%s(%.2f, %.2f) of %s", out.empty() ? "" : ", ", b->x(), b->y(), kNames[s]);
+      std::snprintf(text, sizeof(text), "%s(%.2f, %.2f) of %s", out.empty() ? "" : ", ", b->x(), b->y(),
+                    sources_.name(s).c_str());
       out += text;
     }
   return out;
 }
 
-void AvoidanceRos::storeObstacles(Source source, Points2 points, const ros::Time& stamp) {
-  // A frame older than the one stored (out of order) would replace newer points and restart the tracks.
-  if (stamp < newest_[source]) return;
-  newest_[source] = stamp;
-  Points2 velocities = trackers_[source].update(points, time_jumps_.steady(stamp));
-  for (const MovingPoint& m : trackers_[source].coasting()) {  // walkers this sensor has just lost sight of
-    points.push_back(m.position);
-    velocities.push_back(m.velocity);
-  }
-  obstacles_[source] = Obstacles{std::move(points), std::move(velocities), stamp};
-}
-
 void AvoidanceRos::onScan(Source source, const sensor_msgs::LaserScan::ConstPtr& msg) {
   if (!time_jumps_.admit(msg->header.stamp, source == kScan ? "scan" : "virtual_scan")) return;
-  if (msg->header.frame_id.empty() || !(msg->angle_increment != 0.0) || !std::isfinite(msg->angle_min)) {
-    diagnostics_.droppedBadInput("a scan without a frame or with bad angles");
+  try {
+    if (msg->header.frame_id.empty()) throw InputError("no frame");
+    checkedScan(*msg);
+  } catch (const std::exception& e) {
+    diagnostics_.droppedBadInput(std::string(source == kScan ? "scan: " : "virtual_scan: ") + e.what());
+    ROS_WARN_THROTTLE(5.0, "%s: ignoring a scan: %s", name_.c_str(), e.what());
     return;
   }
   std::lock_guard<std::mutex> lock(mutex_);
   scan_queues_[source - kScan]->push(msg, msg->header.frame_id, msg->header.stamp);
+}
+
+void AvoidanceRos::storeScan(Source source, const sensor_msgs::LaserScan& scan,
+                             const geometry_msgs::TransformStamped& t) {
+  // Called under the lock by the scan queue; the scan was checked when it came.
+  const Points2 hits = scanHits(checkedScan(scan), ros_conv::toScanPose(ros_conv::toEigen(t.transform)));
+  sources_.store(source, hits, scan.header.stamp.toSec(), time_jumps_.steady(scan.header.stamp));
 }
 
 std::optional<PlanarPose> AvoidanceRos::robotPose() {
@@ -405,102 +422,75 @@ void AvoidanceRos::controlStep() {
   std::lock_guard<std::mutex> step_lock(step_mutex_);  // the timer's and a frame's step, one after the other
   const auto t0 = std::chrono::steady_clock::now();
   const std::optional<PlanarPose> pose = robotPose();
-  const ros::Time now = ros::Time::now();
-  geometry_msgs::Twist twist;
-  bool publish = false;
-  Outcome outcome;
-  std::optional<move_base_msgs::MoveBaseFeedback> feedback;
+  Step step;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    for (auto& q : scan_queues_) q->process();  // transforms that came after the scan
-    Points2 points, velocities;
-    for (const Obstacles& o : obstacles_)
-      if ((now - o.stamp).toSec() <= obstacle_timeout_) {
-        points.insert(points.end(), o.points.begin(), o.points.end());
-        velocities.insert(velocities.end(), o.velocities.begin(), o.velocities.end());
-      }
-    supervisor_->setObstacles(points, velocities);
+    step = stepLocked(pose, ros::Time::now());
+  }
+  publishStep(step);
+  if (!pose) return;
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  diagnostics_.processed(ms);
+  ROS_DEBUG_THROTTLE(1.0, "%s: control step %.1f ms at (%.2f, %.2f, %.2f rad): %s, cmd (%.2f m/s, %.2f rad/s)",
+                     name_.c_str(), ms, pose->position.x(), pose->position.y(), pose->yaw, toString(state()).c_str(),
+                     step.command.linear, step.command.angular);
+}
 
-    if (active_) {
-      std::string why;
-      const auto goal = goalInFixedFrame(why);
-      // Until tf places the goal no yaw is set; the Planner cannot place it either and reports that.
-      if (goal) supervisor_->setGoalYaw(goal->yaw);
-    }
-    if (pose) {
-      const SupervisorOutput out = supervisor_->update(*pose, time_jumps_.steady(now));
-      twist.linear.x = out.command.linear;
-      twist.angular.z = out.command.angular;
-      if (out.request_replan) {
-        ROS_INFO("%s: path blocked at (%.2f, %.2f): stopped, waiting for the planner's next plan", name_.c_str(),
-                 pose->position.x(), pose->position.y());
-        publishBlockersLocked(pose->position, now);
-      }
-      // The path it stopped on is clear again: so is the planner's world.
-      if (out.blocker_gone && blockers_sent_) sendBlockersLocked({}, now);
-      if (out.state != state_) {
-        publishState(out.state);
-        const PlanOutcome brake = supervisor_->walkerOutcome(0.0),
-                          drive = supervisor_->walkerOutcome(supervisor_->driveOnTime());
-        ROS_DEBUG("%s: at (%.2f, %.2f): static obstacle on the path: %s; walker conflict in %.2f s braking (slack "
-                  "%.2f m), %.2f s driving on (slack %.2f m)",
-                  name_.c_str(), pose->position.x(), pose->position.y(), blockersLocked().c_str(), brake.conflict,
-                  brake.slack, drive.conflict, drive.slack);
-      }
-    }
-    if (active_) {
-      outcome.goal = goal_seq_;
-      if (state_ == AvoidanceState::kDone && have_goal_path_) {
-        outcome.kind = Outcome::kSucceeded;
-        goalEndedLocked();  // the supervisor brakes the last of the turn to a stop in done
-      } else if (state_ == AvoidanceState::kFailed) {
-        outcome = Outcome{Outcome::kAborted, "timeout: blocked without a new plan for replan_timeout", goal_seq_};
-        endGoalLocked();
-      } else if (!have_goal_path_ && plan_failures_ >= max_plan_failures_) {
-        const bool in_collision = last_plan_failure_.rfind("start_in_collision", 0) == 0;
-        outcome = Outcome{Outcome::kAborted,
-                          std::string(in_collision ? "start in collision" : "no path") + " after " +
-                              std::to_string(plan_failures_) + " plans (" + last_plan_failure_ + ")",
-                          goal_seq_};
-        endGoalLocked();
-      } else if (pose) {
-        feedback.emplace();
-        feedback->base_position.header.frame_id = fixed_frame_;
-        feedback->base_position.header.stamp = now;
-        feedback->base_position.pose.position.x = pose->position.x();
-        feedback->base_position.pose.position.y = pose->position.y();
-        tf2::Quaternion q;
-        q.setRPY(0.0, 0.0, pose->yaw);
-        feedback->base_position.pose.orientation = tf2::toMsg(q);
-      }
-    }
-    // Silent unless driving: a stop is announced by one zero, then teleop or a twist mux may take over.
-    const bool moving = !isZero(twist);
-    publish = moving || moving_;
-    moving_ = moving;
+AvoidanceRos::Step AvoidanceRos::stepLocked(const std::optional<PlanarPose>& pose, const ros::Time& now) {
+  Step step;
+  for (auto& q : scan_queues_) q->process();  // transforms that came after the scan
+  const ObstacleSources::Merged obstacles = sources_.merge(now.toSec());
+  supervisor_->setObstacles(obstacles.points, obstacles.velocities);
+  if (goals_.active()) {
+    std::string why;
+    // Until tf places the goal no yaw is set; the Planner cannot place it either and reports that.
+    if (const auto goal = goalInFixedFrame(why)) supervisor_->setGoalYaw(goal->yaw);
   }
-  if (publish) cmd_pub_.publish(twist);
-  if (feedback) server_->publishFeedback(*feedback);
-  if (outcome.kind != Outcome::kNone) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (outcome.goal != goal_seq_) outcome.kind = Outcome::kNone;  // a new goal came in between
-    }
-    if (outcome.kind == Outcome::kSucceeded) {
-      ROS_INFO("%s: goal reached", name_.c_str());
-      server_->setSucceeded(move_base_msgs::MoveBaseResult(), "goal reached");
-    } else if (outcome.kind == Outcome::kAborted) {
-      ROS_WARN("%s: goal aborted: %s", name_.c_str(), outcome.text.c_str());
-      server_->setAborted(move_base_msgs::MoveBaseResult(), outcome.text);
-    }
+  if (pose) step.command = superviseLocked(*pose, now);
+  if (const auto outcome = goals_.update(state_)) {
+    step.endings.push_back(endingLocked(*outcome, handle_));
+  } else if (goals_.active() && pose) {
+    step.feedback = feedbackAt(*pose, fixed_frame_, now);
+    step.handle = handle_;
   }
-  if (pose) {
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    diagnostics_.processed(ms);
-    ROS_DEBUG_THROTTLE(1.0, "%s: control step %.1f ms at (%.2f, %.2f, %.2f rad): %s, cmd (%.2f m/s, %.2f rad/s)",
-                       name_.c_str(), ms, pose->position.x(), pose->position.y(), pose->yaw, toString(state_).c_str(),
-                       twist.linear.x, twist.angular.z);
+  // Silent unless driving: a stop is announced by one zero, then teleop or a twist mux may take over.
+  const bool moving = !isZero(step.command);
+  step.publish = moving || moving_;
+  moving_ = moving;
+  return step;
+}
+
+VelocityCommand AvoidanceRos::superviseLocked(const PlanarPose& pose, const ros::Time& now) {
+  const SupervisorOutput out = supervisor_->update(pose, time_jumps_.steady(now));
+  if (out.request_replan) {
+    ROS_INFO("%s: path blocked at (%.2f, %.2f): stopped, waiting for the planner's next plan", name_.c_str(),
+             pose.position.x(), pose.position.y());
+    publishBlockersLocked(pose.position, now);
   }
+  // The path it stopped on is clear again: so is the planner's world.
+  if (out.blocker_gone && blockers_sent_) sendBlockersLocked({}, now);
+  if (out.state != state_) {
+    publishState(out.state);
+    const PlanOutcome brake = supervisor_->walkerOutcome(0.0),
+                      drive = supervisor_->walkerOutcome(supervisor_->driveOnTime());
+    ROS_DEBUG(
+        "%s: at (%.2f, %.2f): static obstacle on the path: %s; walker conflict in %.2f s braking (slack "
+        "%.2f m), %.2f s driving on (slack %.2f m)",
+        name_.c_str(), pose.position.x(), pose.position.y(), blockersLocked().c_str(), brake.conflict, brake.slack,
+        drive.conflict, drive.slack);
+  }
+  return out.command;
+}
+
+void AvoidanceRos::publishStep(Step& step) {
+  if (step.publish) {
+    geometry_msgs::Twist twist;
+    twist.linear.x = step.command.linear;
+    twist.angular.z = step.command.angular;
+    cmd_pub_.publish(twist);
+  }
+  if (step.feedback) step.handle.publishFeedback(*step.feedback);
+  for (Ending& e : step.endings) report(e);
 }
 
 void AvoidanceRos::publishState(AvoidanceState s) {

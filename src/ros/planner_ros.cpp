@@ -1,6 +1,6 @@
 #include "depth_polygon_nav/ros/planner_ros.hpp"
 
-#include <diagnostic_msgs/KeyValue.h>
+#include "depth_polygon_nav/PlanStatusStamped.h"
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
 #include <cmath>
@@ -55,6 +55,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::strin
     status.add("planner", default_planner_);
     status.add("polygons", polygons_.size());
     status.add("goal set", goal_.has_value());
+    status.add("goal id", goal_ ? goal_->id : std::string("none"));
     status.add("waiting for tf", waiting_since_ ? waiting_for_ : std::string("no"));
     status.add("last plan status", last_.status);
     status.add("last plan length (m)", last_.length);
@@ -68,6 +69,7 @@ PlannerRos::~PlannerRos() {
   tf_listener_.reset();
   polygons_sub_.shutdown();
   goal_sub_.shutdown();
+  action_goal_sub_.shutdown();
   clear_goal_sub_.shutdown();
   blockers_sub_.shutdown();
   service_.shutdown();
@@ -114,10 +116,11 @@ void PlannerRos::start() {
   path_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, true);
   segments_pub_ = nh_.advertise<LineArcPath>("plan_segments", 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("planner_markers", 1, true);
-  status_pub_ = nh_.advertise<diagnostic_msgs::KeyValue>("plan_status", 1, true);
+  status_pub_ = nh_.advertise<PlanStatusStamped>("plan_status", 1, true);
   thread_ = std::thread(&PlannerRos::planningLoop, this);
   polygons_sub_ = nh_.subscribe("polygons", 1, &PlannerRos::onPolygons, this);
   goal_sub_ = nh_.subscribe("goal", 1, &PlannerRos::onGoal, this);
+  action_goal_sub_ = nh_.subscribe("action_goal", 1, &PlannerRos::onActionGoal, this);
   clear_goal_sub_ = nh_.subscribe("clear_goal", 1, &PlannerRos::onClearGoal, this);
   blockers_sub_ = nh_.subscribe("path_blockers", 1, &PlannerRos::onBlockers, this);
   service_ = pnh_.advertiseService("plan", &PlannerRos::onPlan, this);
@@ -171,16 +174,22 @@ void PlannerRos::onBlockers(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   if (goal_ && have_polygons_) wakeLocked();
 }
 
-void PlannerRos::onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+void PlannerRos::onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) { storeGoal(*msg, ""); }
+
+void PlannerRos::onActionGoal(const move_base_msgs::MoveBaseActionGoal::ConstPtr& msg) {
+  storeGoal(msg->goal.target_pose, msg->goal_id.id);
+}
+
+void PlannerRos::storeGoal(const geometry_msgs::PoseStamped& pose, const std::string& id) {
   diagnostics_.received();
-  const auto& p = msg->pose.position;
-  if (msg->header.frame_id.empty() || !std::isfinite(p.x) || !std::isfinite(p.y)) {
+  const auto& p = pose.pose.position;
+  if (pose.header.frame_id.empty() || !std::isfinite(p.x) || !std::isfinite(p.y)) {
     diagnostics_.droppedBadInput("goal without a frame or with a non-finite position");
     ROS_ERROR_THROTTLE(5.0, "%s: goal ignored: no frame or a non-finite position", name_.c_str());
     return;
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  goal_ = *msg;
+  goal_ = Goal{pose, id.empty() ? name_ + "/goal-" + std::to_string(++plain_goals_) : id};
   ++goal_seq_;
   blockers_.clear();  // they stopped the robot on its way to the previous goal
   waiting_since_.reset();  // a new goal starts its own wait for tf
@@ -191,16 +200,14 @@ void PlannerRos::onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
     ROS_INFO("%s: goal stored; planning starts when polygons arrive", name_.c_str());
 }
 
-void PlannerRos::onClearGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+void PlannerRos::onClearGoal(const actionlib_msgs::GoalID::ConstPtr& msg) {
   std_msgs::Header header;
+  std::string id;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    // Only the goal that ended: the next one may have come in first on its own topic.
-    const auto same = [&](const geometry_msgs::PoseStamped& g) {
-      return g.header.frame_id == msg->header.frame_id && g.header.stamp == msg->header.stamp &&
-             g.pose.position.x == msg->pose.position.x && g.pose.position.y == msg->pose.position.y;
-    };
-    if (!goal_ || (!msg->header.frame_id.empty() && !same(*goal_))) return;
+    // Only the goal that ended: the next one may have come in first on its own topic. No id: any goal.
+    if (!goal_ || (!msg->id.empty() && msg->id != goal_->id)) return;
+    id = goal_->id;
     goal_.reset();
     ++goal_seq_;
     blockers_.clear();
@@ -211,8 +218,10 @@ void PlannerRos::onClearGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
   std::lock_guard<std::mutex> publish_lock(publish_mutex_);
   const std_msgs::Header h = outHeader(header);
   path_pub_.publish(ros_conv::toNavPath(Path{}, h, 1.0));
-  segments_pub_.publish(ros_conv::toMsg(Path{}, h, 0.0, 0.0));
-  ROS_INFO("%s: goal cleared: no more plans until the next goal", name_.c_str());
+  LineArcPath empty = ros_conv::toMsg(Path{}, h, 0.0, 0.0);
+  empty.goal_id = id;
+  segments_pub_.publish(empty);
+  ROS_INFO("%s: goal '%s' cleared: no more plans until the next goal", name_.c_str(), id.c_str());
 }
 
 void PlannerRos::planningLoop() {
@@ -231,7 +240,7 @@ void PlannerRos::planningLoop() {
 
 bool PlannerRos::planStoredGoal() {
   Inputs in;
-  geometry_msgs::PoseStamped goal;
+  Goal goal;
   uint64_t seq;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -244,7 +253,7 @@ bool PlannerRos::planStoredGoal() {
   const auto t0 = std::chrono::steady_clock::now();
   bool tf_missing = false;
   const PlanResult r =
-      planOnce(in, std::nullopt, goal, default_planner_, markers_pub_.getNumSubscribers() > 0, tf_missing);
+      planOnce(in, std::nullopt, goal.pose, default_planner_, markers_pub_.getNumSubscribers() > 0, tf_missing);
   if (tf_missing) {
     // Once past the timeout the goal counts as dropped and followers get an empty path; it is still retried.
     if (!waitForTf(r.message)) return false;
@@ -260,7 +269,7 @@ bool PlannerRos::planStoredGoal() {
       std::lock_guard<std::mutex> lock(mutex_);
       if (seq != goal_seq_) return false;  // cleared or replaced meanwhile; a new goal woke the loop again
     }
-    publish(r, in.header, in.settings.path_spacing);
+    publish(r, in.header, in.settings.path_spacing, goal.id);
   }
   if (!tf_missing) diagnostics_.processed(ms);
   {
@@ -363,15 +372,20 @@ std_msgs::Header PlannerRos::outHeader(const std_msgs::Header& frame) {
   return h;
 }
 
-void PlannerRos::publish(const PlanResult& r, const std_msgs::Header& frame, double spacing) {
+void PlannerRos::publish(const PlanResult& r, const std_msgs::Header& frame, double spacing,
+                         const std::string& goal_id) {
   const std_msgs::Header h = outHeader(frame);
   // A failed plan publishes an empty path: followers must not keep driving an outdated one.
   path_pub_.publish(ros_conv::toNavPath(r.path, h, spacing));
-  segments_pub_.publish(ros_conv::toMsg(r.path, h, r.length, r.clearance));
+  LineArcPath segments = ros_conv::toMsg(r.path, h, r.length, r.clearance);
+  segments.goal_id = goal_id;
+  segments_pub_.publish(segments);
   if (markers_pub_.getNumSubscribers() > 0) markers_pub_.publish(ros_conv::plannerMarkers(r, h, spacing));
-  diagnostic_msgs::KeyValue status;
-  status.key = toString(r.status);
-  status.value = r.message;
+  PlanStatusStamped status;
+  status.header = h;
+  status.goal_id = goal_id;
+  status.status = toString(r.status);
+  status.message = r.message;
   status_pub_.publish(status);
 }
 

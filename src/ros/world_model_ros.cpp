@@ -7,6 +7,7 @@
 #include "depth_polygon_nav/io/json_io.hpp"
 #include "depth_polygon_nav/io/world_file.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
+#include "depth_polygon_nav/ros/grid_conversions.hpp"
 
 namespace depth_polygon_nav {
 
@@ -222,14 +223,11 @@ void WorldModelRos::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
 
 void WorldModelRos::clearAlongScan(const sensor_msgs::LaserScan& scan, const geometry_msgs::TransformStamped& pose) {
   const auto t0 = std::chrono::steady_clock::now();
-  const auto& q = pose.transform.rotation;
-  // The scan plane is horizontal (REP-103 laser frames): its yaw in the world is all that counts.
-  const double yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-  const Point2 origin(pose.transform.translation.x, pose.transform.translation.y);
   ViewFootprint free;
   try {
-    free = laserFreeSpace(origin, yaw, scan.angle_min, scan.angle_increment, scan.ranges, scan.range_min,
-                          scan.range_max, laser_clear_margin_);
+    // The scan plane is horizontal (REP-103 laser frames): its origin and bearing in the world are all that count.
+    free = laserFreeSpace(ros_conv::fromMsg(scan), ros_conv::toScanPose(ros_conv::toEigen(pose.transform)),
+                          laser_clear_margin_);
   } catch (const std::invalid_argument& e) {
     diagnostics_.droppedBadInput(std::string("scan: ") + e.what());
     ROS_ERROR_THROTTLE(5.0, "%s: scan: %s; dropped", name_.c_str(), e.what());

@@ -74,6 +74,12 @@ ViewFootprint laserFreeSpace(const Point2& origin, double yaw, double angle_min,
   return f;
 }
 
+ViewFootprint laserFreeSpace(const PlanarScan& scan, const ScanPose& pose, double margin) {
+  const double sign = pose.upside_down ? -1.0 : 1.0;
+  return laserFreeSpace(pose.origin, pose.yaw, sign * scan.angle_min, sign * scan.angle_increment, scan.ranges,
+                        scan.range_min, scan.range_max, margin);
+}
+
 WorldModelParams WorldModelParams::from(const ParameterSource& source) {
   WorldModelParams p;
   p.mode = worldUpdateModeFromString(source.get("mode", toString(p.mode)));

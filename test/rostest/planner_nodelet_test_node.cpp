@@ -1,10 +1,12 @@
 // rostest client of the Planner nodelet: publishes tf (world -> base_footprint, world -> map), polygons in
 // "odom" and a goal in "map"; checks the published path with the PathChecker and exercises ~plan, live
 // parameters (dynamic_reconfigure), a planner whose robot frame tf never has, and one with a bad parameter.
+#include <actionlib_msgs/GoalID.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <dynamic_reconfigure/Reconfigure.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <gtest/gtest.h>
+#include <move_base_msgs/MoveBaseActionGoal.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 
@@ -16,6 +18,7 @@
 
 #include "depth_polygon_nav/ObstaclePolygonArray.h"
 #include "depth_polygon_nav/PlanPath.h"
+#include "depth_polygon_nav/PlanStatusStamped.h"
 #include "depth_polygon_nav/planning/blocker_polygons.hpp"
 #include "depth_polygon_nav/planning/path_checker.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
@@ -349,19 +352,33 @@ TEST_F(PlannerNodeletTest, ABadParameterAtLoadIsAnErrorOnDiagnosticsAndTheManage
 
 }  // namespace
 
-TEST_F(PlannerNodeletTest, AClearedGoalIsNoLongerReplanned) {
-  ros::Publisher clear = nh_.advertise<geometry_msgs::PoseStamped>("clear_goal", 1);
+TEST_F(PlannerNodeletTest, PlansNameTheirGoalAndAClearedGoalIsNoLongerReplanned) {
+  ros::Publisher clear = nh_.advertise<actionlib_msgs::GoalID>("clear_goal", 1);
+  ros::Publisher action_goal = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("action_goal", 1, true);
+  std::optional<PlanStatusStamped> status;
+  ros::Subscriber status_sub =
+      nh_.subscribe<PlanStatusStamped>("plan_status", 5, [&](const PlanStatusStamped::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        status = *m;
+      });
   publishWorld();
   ros::WallDuration(0.5).sleep();
-  geometry_msgs::PoseStamped goal = pose("odom", 5.0, 0.3);
-  goal.header.stamp = ros::Time::now();
-  goal_pub_.publish(goal);
-  ASSERT_TRUE(waitFor([&] { return !segments_.pieces.empty(); }, 20.0));
+  move_base_msgs::MoveBaseActionGoal goal;
+  goal.goal_id.id = "goal-a";
+  goal.goal.target_pose = pose("odom", 5.0, 0.3);
+  action_goal.publish(goal);
+  ASSERT_TRUE(waitFor([&] { return !segments_.pieces.empty() && segments_.goal_id == "goal-a"; }, 20.0));
+  ASSERT_TRUE(waitFor([&] { return status && status->goal_id == "goal-a"; }, 10.0));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    EXPECT_EQ(status->status, "ok");
+    EXPECT_EQ(status->header.frame_id, "odom");
+  }
   ASSERT_TRUE(waitFor([&] { return clear.getNumSubscribers() > 0; }, 10.0));
 
   // Another goal's end (it came first on its own topic) leaves this one planned on new polygons.
-  geometry_msgs::PoseStamped other = goal;
-  other.header.stamp += ros::Duration(1.0);
+  actionlib_msgs::GoalID other;
+  other.id = "goal-b";
   clear.publish(other);
   ros::WallDuration(0.3).sleep();
   int before;
@@ -372,19 +389,37 @@ TEST_F(PlannerNodeletTest, AClearedGoalIsNoLongerReplanned) {
   publishWorld();
   ASSERT_TRUE(waitFor([&] { return segments_count_ > before && !segments_.pieces.empty(); }, 10.0));
 
-  // Its own end: one empty path, then nothing more on new polygons.
-  clear.publish(goal);
+  // Its own end: one empty path naming it, then nothing more on new polygons.
+  actionlib_msgs::GoalID own;
+  own.id = "goal-a";
+  clear.publish(own);
   ASSERT_TRUE(waitFor([&] { return segments_.pieces.empty() && path_.poses.empty(); }, 10.0));
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    EXPECT_EQ(segments_.goal_id, "goal-a");
     before = segments_count_;
   }
   publishWorld();
   EXPECT_FALSE(waitFor([&] { return segments_count_ > before; }, 1.5));
 
-  // The next goal plans again.
+  // The next goal, a plain one, plans again under an id the Planner gives it.
   goal_pub_.publish(pose("odom", 5.0, 0.3));
   EXPECT_TRUE(waitFor([&] { return segments_count_ > before && !segments_.pieces.empty(); }, 10.0));
+  std::string plain;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    plain = segments_.goal_id;
+  }
+  EXPECT_FALSE(plain.empty());
+  EXPECT_NE(plain, "goal-a");
+  // A clear without an id ends whatever goal is stored.
+  clear.publish(actionlib_msgs::GoalID());
+  ASSERT_TRUE(waitFor([&] { return segments_.pieces.empty(); }, 10.0));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    EXPECT_EQ(segments_.goal_id, plain);
+  }
+  status_sub.shutdown();
 }
 
 TEST_F(PlannerNodeletTest, PathBlockersArePlannedAroundUntilTheNextGoal) {

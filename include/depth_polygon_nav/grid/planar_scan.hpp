@@ -34,4 +34,8 @@ struct ScanPose {
   double bearing(double a) const { return upside_down ? yaw - a : yaw + a; }
 };
 
+/// The scan's returns in the world: beams with a range in [range_min, range_max), placed along their bearing
+/// from the sensor's origin. No return, too close and erroneous readings give no point.
+Points2 scanHits(const PlanarScan& scan, const ScanPose& pose);
+
 }  // namespace depth_polygon_nav

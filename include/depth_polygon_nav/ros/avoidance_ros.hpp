@@ -6,17 +6,19 @@
 // Goals: a move_base_msgs/MoveBaseAction server `move_base` (the standard interface; rviz and scripts send
 // goals in `map` or any frame tf knows). `move_base_simple/goal` is republished as an action goal on
 // `move_base/goal`, as move_base does, so both go through the same server. An accepted goal is handed to the
-// Planner as a topic, `move_base/current_goal` (PoseStamped, latched; the Planner's `goal` is remapped to it):
-// the Planner keeps its own thread and replans on every new polygons message, and this class calls nothing.
-// When a goal ends (in any way) it is sent again on `move_base/goal_ended` (the Planner's `clear_goal`), so the
-// Planner stops replanning it.
+// Planner with its id (the action's goal_id) on `move_base/accepted_goal` (MoveBaseActionGoal, latched; the
+// Planner's `action_goal` is remapped to it): the Planner keeps its own thread and replans on every new polygons
+// message, and this class calls nothing. `move_base/current_goal` (PoseStamped, latched) shows it in rviz. When a
+// goal ends (in any way) its id is sent on `move_base/goal_ended` (actionlib_msgs/GoalID; the Planner's
+// `clear_goal`), so the Planner stops replanning it. The goal's life is GoalLifecycle's (avoidance/).
 // A goal ends
 //   SUCCEEDED  within xy_goal_tolerance of the goal and turned on the spot to its yaw (yaw_goal_tolerance),
 //   ABORTED    no path (or start in collision) in ~max_plan_failures plans in a row before a first path; no new
 //              plan within replan_timeout while blocked (timeout); a goal tf cannot place; bad goal,
 //   PREEMPTED  cancelled (the robot brakes within its deceleration limits) or replaced by a new goal.
-// While a goal is active only paths ending at it are driven (a plan of a previous goal still on its way is
-// not); paths that arrive without any action goal ever sent (a Planner driven directly) are followed as before.
+// While a goal is active only paths that name its id are driven (a plan of a previous goal still on its way is
+// not, and its failed plans do not count); paths that arrive without any action goal ever sent (a Planner driven
+// directly) are followed as before.
 //
 // Replanning: after a stop this class waits for the Planner's next plan_segments message. An empty plan (the
 // Planner found none, e.g. a person stands in the way) is not a new plan: the old path is kept and driven again
@@ -24,20 +26,22 @@
 // past clears the old path first.
 //
 // Blocking check: the obstacle points of the current depth frame, the laser `scan` and the `virtual_scan`
-// (each placed in the fixed frame at its stamp through the tf wait queue) together; a source older than
-// ~obstacle_timeout no longer counts. A depth frame is thinned to one point per 2 cm cell first.
+// (each placed in the fixed frame at its stamp through the tf wait queue) together (ObstacleSources); a source
+// whose newest frame is older than its timeout (~obstacle_points_timeout, ~scan_timeout, ~virtual_scan_timeout;
+// each defaults to ~obstacle_timeout) no longer counts. A depth frame is thinned to one point per 2 cm cell first.
 //
-//   subscribes  plan_segments (LineArcPath), plan_status (KeyValue), obstacle_points (PointCloud2, fixed frame),
-//               scan, virtual_scan (LaserScan), move_base_simple/goal (PoseStamped), tf
+//   subscribes  plan_segments (LineArcPath), plan_status (PlanStatusStamped), obstacle_points (PointCloud2,
+//               fixed frame), scan, virtual_scan (LaserScan), move_base_simple/goal (PoseStamped), tf
 //   publishes   cmd_vel (Twist) at ~rate only while driving, plus one zero Twist when the robot has stopped
 //               (done, cancelled, failed, blocked); silent otherwise so teleop or a twist mux can take over.
-//               ~state (std_msgs/String, latched, on change), move_base/current_goal, path_blockers
+//               ~state (std_msgs/String, latched, on change), move_base/accepted_goal, move_base/current_goal,
+//               move_base/goal_ended, path_blockers
 //               (PointCloud2, fixed frame: on each stop for a static blocker, the static points within
 //               check_distance + 1 m, one per 0.1 m, the nearest 500, for the Planner to plan around; an
 //               empty cloud when the robot drives on along the path it stopped on, the blockage gone)
 //   action      move_base (move_base_msgs/MoveBaseAction; feedback: the robot's pose in the fixed frame)
 //   parameters  ~rate (Hz), ~fixed_frame, ~robot_frame, ~expected_rate (Hz of obstacle_points, diagnostics),
-//               ~max_plan_failures, ~obstacle_timeout (s), and SupervisorParams::from's
+//               ~max_plan_failures, ~obstacle_timeout (s) and the per-source ones, and SupervisorParams::from's
 //               (avoidance/avoidance_supervisor.hpp); live (cfg/Avoidance.cfg): the speeds and accelerations,
 //               ~lookahead, ~check_distance, ~margin, ~clear_time, ~replan_timeout, ~wait_time,
 //               ~xy_goal_tolerance, ~yaw_goal_tolerance
@@ -48,8 +52,7 @@
 // (ros/time_jump_watch.hpp).
 #pragma once
 
-#include <actionlib/server/simple_action_server.h>
-#include <diagnostic_msgs/KeyValue.h>
+#include <actionlib/server/action_server.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <ros/ros.h>
@@ -62,11 +65,14 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "depth_polygon_nav/AvoidanceConfig.h"
 #include "depth_polygon_nav/LineArcPath.h"
+#include "depth_polygon_nav/PlanStatusStamped.h"
 #include "depth_polygon_nav/avoidance/avoidance_supervisor.hpp"
-#include "depth_polygon_nav/avoidance/obstacle_tracker.hpp"
+#include "depth_polygon_nav/avoidance/goal_lifecycle.hpp"
+#include "depth_polygon_nav/avoidance/obstacle_sources.hpp"
 #include "depth_polygon_nav/avoidance/point_thinning.hpp"
 #include "depth_polygon_nav/ros/live_parameters.hpp"
 #include "depth_polygon_nav/ros/stage_diagnostics.hpp"
@@ -88,46 +94,53 @@ class AvoidanceRos {
   const StageDiagnostics& diagnostics() const { return diagnostics_; }
 
  private:
-  using Server = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>;
-  /// One sensor's obstacle points in the fixed frame, their velocities (its ObstacleTracker) and when they
-  /// were seen.
-  struct Obstacles {
-    Points2 points;
-    Points2 velocities;
-    ros::Time stamp;
-  };
-  enum Source { kDepth, kScan, kVirtualScan, kSources };
-  /// Stores a sensor's points with their velocities; called under the lock.
-  void storeObstacles(Source source, Points2 points, const ros::Time& stamp);
+  using Server = actionlib::ActionServer<move_base_msgs::MoveBaseAction>;
+  using GoalHandle = Server::GoalHandle;
+  enum Source { kDepth, kScan, kVirtualScan };  ///< ObstacleSources' indices
   using ScanQueue = ros_conv::TfWaitQueue<sensor_msgs::LaserScan::ConstPtr>;
-  /// How the current goal ends, decided under the lock and reported to the action server after it.
-  struct Outcome {
-    enum Kind { kNone, kSucceeded, kAborted } kind = kNone;
-    std::string text;
-    unsigned goal = 0;
+  /// A goal that ended, decided under the lock and reported to the action server after it.
+  struct Ending {
+    GoalOutcome outcome;
+    GoalHandle handle;
+  };
+  /// What a control step decided under the lock, published after it.
+  struct Step {
+    VelocityCommand command;
+    bool publish = false;
+    std::optional<move_base_msgs::MoveBaseFeedback> feedback;
+    GoalHandle handle;  ///< the feedback's goal
+    std::vector<Ending> endings;
   };
 
   void applyParameters(const ParameterSource& source);
   void start();  ///< subscribes and advertises, once, after the first accepted parameters
+  void makeScanQueues();
   bool inFixedFrame(const std_msgs::Header& h, const char* what);
   void onPath(const LineArcPath::ConstPtr& msg);
-  void onPlanStatus(const diagnostic_msgs::KeyValue::ConstPtr& msg);
+  void onPlanStatus(const PlanStatusStamped::ConstPtr& msg);
   void onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg);
   void onScan(Source source, const sensor_msgs::LaserScan::ConstPtr& msg);
+  /// A scan whose transform came: its returns are the source's points.
+  void storeScan(Source source, const sensor_msgs::LaserScan& scan, const geometry_msgs::TransformStamped& t);
   void onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
-  void onGoal();
-  void onPreempt();
+  void onGoal(GoalHandle handle);
+  void onCancel(GoalHandle handle);
   void onTimer(const ros::TimerEvent&);
   /// One control step: obstacles, supervisor, cmd_vel, the goal's outcome. On the timer, and at once for a
   /// depth frame that puts something on the path.
   void controlStep();
+  /// The control step's decisions, under the lock.
+  Step stepLocked(const std::optional<PlanarPose>& pose, const ros::Time& now);
+  /// The supervisor's step at `pose`: its command; asks the Planner to plan around what blocks.
+  VelocityCommand superviseLocked(const PlanarPose& pose, const ros::Time& now);
+  void publishStep(Step& step);
   std::optional<PlanarPose> robotPose();
   /// The active goal in the fixed frame at the newest transform; nullopt (and why) when tf cannot place it.
   std::optional<PlanarPose> goalInFixedFrame(std::string& why) const;
-  /// Ends the active goal's driving under the lock: the supervisor forgets the path and brakes.
-  void endGoalLocked();
-  /// Marks the goal inactive and tells the Planner (move_base/goal_ended).
-  void goalEndedLocked();
+  /// A goal ended: the supervisor brakes (unless it reached it), the Planner is told (move_base/goal_ended).
+  Ending endingLocked(const GoalOutcome& outcome, const GoalHandle& handle);
+  /// Sets the ended goal's state on the action server (outside the lock).
+  void report(Ending& ending);
   void publishState(AvoidanceState s);
   /// Sends the static points around the robot to the Planner (path_blockers), which plans around them.
   void publishBlockersLocked(const Point2& robot, const ros::Time& now);
@@ -139,8 +152,7 @@ class AvoidanceRos {
   ros::NodeHandle nh_, pnh_;
   std::string name_, fixed_frame_, robot_frame_;
   static constexpr double kObstacleCell = 0.02;  ///< m; the blocking check errs by at most one cell
-  double rate_ = 10.0, obstacle_timeout_ = 1.0;
-  int max_plan_failures_ = 5;
+  double rate_ = 10.0;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<ros_conv::TfWakeListener> tf_listener_;
 
@@ -148,26 +160,20 @@ class AvoidanceRos {
   mutable std::mutex mutex_;  // guards everything below up to the publishers
   std::unique_ptr<AvoidanceSupervisor> supervisor_;
   AvoidanceState state_ = AvoidanceState::kIdle;
-  std::array<Obstacles, kSources> obstacles_;
-  std::array<ObstacleTracker, kSources> trackers_;         ///< one per sensor: each sees people differently
-  std::array<ros::Time, kSources> newest_;                 ///< stamp of each source's stored points
+  ObstacleSources sources_{{"obstacle_points", "scan", "virtual_scan"}};
   PointThinning thinning_{kObstacleCell};  ///< onPoints' only (outside the lock)
   static constexpr double kBlockerMargin = 1.0;  ///< m beyond check_distance whose points go to the planner
   PointThinning blocker_thinning_{0.1};          ///< one point per 0.1 m cell, the Planner's squares' size
   bool blockers_sent_ = false;                   ///< path_blockers holds points the Planner plans around
   std::array<std::unique_ptr<ScanQueue>, 2> scan_queues_;  ///< scan, virtual_scan
-  bool action_mode_ = false;  ///< an action goal was sent once: only paths to the active goal count
-  bool active_ = false;       ///< a goal is being driven to
-  unsigned goal_seq_ = 0;     ///< counts accepted goals, so an outcome is reported for its own goal
-  geometry_msgs::PoseStamped goal_;
-  bool have_goal_path_ = false;  ///< a path to the active goal arrived
-  int plan_failures_ = 0;
-  std::string last_plan_failure_;
+  GoalLifecycle goals_;
+  GoalHandle handle_;                ///< the action server's handle of the goal goals_ holds
+  geometry_msgs::PoseStamped goal_;  ///< its target pose
   bool moving_ = false;  ///< the last published command was not zero: one zero follows when it is
 
   StageDiagnostics diagnostics_;
   TimeJumpWatch time_jumps_{nh_, diagnostics_, name_};
-  ros::Publisher cmd_pub_, state_pub_, goal_pub_, goal_ended_pub_, action_goal_pub_, blockers_pub_;
+  ros::Publisher cmd_pub_, state_pub_, goal_pub_, planner_goal_pub_, goal_ended_pub_, action_goal_pub_, blockers_pub_;
   ros::Subscriber path_sub_, status_sub_, points_sub_, scan_sub_, virtual_scan_sub_, simple_goal_sub_;
   ros::Timer timer_;
   std::unique_ptr<Server> server_;

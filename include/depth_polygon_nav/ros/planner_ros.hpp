@@ -1,16 +1,18 @@
 // The ROS side of the planner (nodelet depth_polygon_nav/Planner), as a class gtest can construct: keeps the
 // newest polygons and goal and plans from the robot's tf pose to the goal on a thread of its own.
-//   subscribes  polygons (ObstaclePolygonArray), goal (geometry_msgs/PoseStamped, e.g. rviz 2D Nav Goal),
-//               clear_goal (geometry_msgs/PoseStamped: the goal that ended; when it is the stored one, or has
-//               no frame, the goal is forgotten, replanning stops and an empty path is published; the
-//               Avoidance nodelet sends each move_base goal here when it ends), path_blockers (PointCloud2 in
+//   subscribes  polygons (ObstaclePolygonArray), goal (geometry_msgs/PoseStamped, e.g. rviz 2D Nav Goal; the
+//               Planner gives it an id of its own), action_goal (move_base_msgs/MoveBaseActionGoal: a goal with
+//               its id, goal_id.id; the Avoidance nodelet sends each accepted move_base goal here), clear_goal
+//               (actionlib_msgs/GoalID: the goal that ended; when its id is the stored goal's, or empty, the goal
+//               is forgotten, replanning stops and an empty path is published; the Avoidance nodelet sends each
+//               move_base goal's id here when it ends), path_blockers (PointCloud2 in
 //               the polygons' frame, at most 500 points: what stopped the robot, planned around as 0.14 m
 //               squares until the goal ends, a new goal comes or an empty cloud clears them; the Avoidance
 //               nodelet sends them), tf
-//   publishes   plan (nav_msgs/Path), plan_segments (LineArcPath), planner_markers (MarkerArray; computed only
-//               while someone subscribes), plan_status (diagnostic_msgs/KeyValue, latched: key the PlanStatus name
-//               of the last plan of the stored goal, value its message; the Avoidance nodelet's move_base action
-//               aborts on it)
+//   publishes   plan (nav_msgs/Path), plan_segments (LineArcPath with the goal's id), planner_markers
+//               (MarkerArray; computed only while someone subscribes), plan_status (PlanStatusStamped, latched: the
+//               goal's id, the PlanStatus name of its last plan and its message; the Avoidance nodelet's move_base
+//               action aborts on it)
 //   service     ~plan (PlanPath): one request, optionally with another planner, on the caller's thread
 //   parameters  ~planner (plugin name), ~robot_frame, ~tf_timeout (s), ~show_graph, ~expected_rate (Hz, of the
 //               polygons, for diagnostics); live (cfg/Planner.cfg, a change replans the current goal):
@@ -23,7 +25,9 @@
 // back (a looped bag) the tf buffer is reset and the stored goal planned again (ros/time_jump_watch.hpp).
 #pragma once
 
+#include <actionlib_msgs/GoalID.h>
 #include <geometry_msgs/PoseStamped.h>
+#include <move_base_msgs/MoveBaseActionGoal.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <tf2_ros/buffer.h>
@@ -77,7 +81,10 @@ class PlannerRos {
   void start();  ///< subscribes, advertises and starts the planning thread, once
   void onPolygons(const ObstaclePolygonArray::ConstPtr& msg);
   void onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
-  void onClearGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
+  void onActionGoal(const move_base_msgs::MoveBaseActionGoal::ConstPtr& msg);
+  /// Stores a goal with its id (empty: the Planner makes one) after checking it; both goal topics end here.
+  void storeGoal(const geometry_msgs::PoseStamped& pose, const std::string& id);
+  void onClearGoal(const actionlib_msgs::GoalID::ConstPtr& msg);
   void onBlockers(const sensor_msgs::PointCloud2::ConstPtr& msg);
   bool onPlan(PlanPath::Request& req, PlanPath::Response& res);
   void wakeLocked();
@@ -94,7 +101,7 @@ class PlannerRos {
   /// Plans under plan_mutex_; `tf_missing` says whether an invalid_input result is only waiting for tf.
   PlanResult planOnce(const Inputs& in, const std::optional<geometry_msgs::PoseStamped>& start,
                       const geometry_msgs::PoseStamped& goal, const std::string& type, bool debug, bool& tf_missing);
-  void publish(const PlanResult& r, const std_msgs::Header& frame, double spacing);
+  void publish(const PlanResult& r, const std_msgs::Header& frame, double spacing, const std::string& goal_id);
   static std_msgs::Header outHeader(const std_msgs::Header& frame);
 
   ros::NodeHandle nh_, pnh_;
@@ -104,7 +111,7 @@ class PlannerRos {
   tf2_ros::Buffer tf_buffer_{ros::Duration(30.0)};
   std::unique_ptr<ros_conv::TfWakeListener> tf_listener_;
   ros::Publisher path_pub_, segments_pub_, markers_pub_, status_pub_;
-  ros::Subscriber polygons_sub_, goal_sub_, clear_goal_sub_, blockers_sub_;
+  ros::Subscriber polygons_sub_, goal_sub_, action_goal_sub_, clear_goal_sub_, blockers_sub_;
   ros::ServiceServer service_;
 
   std::mutex plan_mutex_;     // guards loader_ and planners_; held while a plan runs
@@ -123,8 +130,13 @@ class PlannerRos {
   static constexpr int kBlockerFirstId = 1 << 24;   ///< above every polygon id the Polygonizer gives
   std_msgs::Header header_;
   bool have_polygons_ = false;
-  std::optional<geometry_msgs::PoseStamped> goal_;
+  struct Goal {
+    geometry_msgs::PoseStamped pose;
+    std::string id;  ///< named by every plan and status of it
+  };
+  std::optional<Goal> goal_;
   uint64_t goal_seq_ = 0;  ///< counts goals set and cleared: a plan of an older one is not published
+  uint64_t plain_goals_ = 0;  ///< goals that came without an id
   bool dirty_ = false, stop_ = false, started_ = false;
   std::optional<std::chrono::steady_clock::time_point> waiting_since_;  ///< the stored goal waits for tf
   bool wait_counted_ = false;

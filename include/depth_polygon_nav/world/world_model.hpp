@@ -19,6 +19,7 @@
 #include "depth_polygon_nav/perception/depth_projection.hpp"
 #include "depth_polygon_nav/common/geometry.hpp"
 #include "depth_polygon_nav/common/parameters.hpp"
+#include "depth_polygon_nav/grid/planar_scan.hpp"
 
 namespace depth_polygon_nav {
 
@@ -34,6 +35,9 @@ const char* toString(WorldUpdateMode mode);
 /// in sensor_msgs/LaserScan. Throws InputError on a zero increment or non-finite pose.
 ViewFootprint laserFreeSpace(const Point2& origin, double yaw, double angle_min, double angle_increment,
                              const std::vector<float>& ranges, double range_min, double range_max, double margin);
+/// The same for a scan as the grids read it, from a sensor frame placed by `pose` (upside down: its angles
+/// turn clockwise in the world).
+ViewFootprint laserFreeSpace(const PlanarScan& scan, const ScanPose& pose, double margin);
 
 /// Throws InputError naming the problem when the footprint's arrays differ in length, a value is not finite
 /// or the bearings do not increase; footprints from messages and files pass through this.
