@@ -1,18 +1,26 @@
 // gtest node constructing AvoidanceRos and GridFusionRos in-process against the rostest master: the ROS-side
 // logic of the two wrappers (pose lookup, frame checks, drop counting, parameter reading, the bad-parameter
-// policy), without a nodelet manager in between.
+// policy, goals and plans matched by id), without a nodelet manager in between.
+#include <actionlib_msgs/GoalID.h>
 #include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
+#include <move_base_msgs/MoveBaseActionGoal.h>
+#include <move_base_msgs/MoveBaseActionResult.h>
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <mutex>
+#include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
+#include "depth_polygon_nav/PlanStatusStamped.h"
 #include "depth_polygon_nav/ros/avoidance_ros.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
 #include "depth_polygon_nav/ros/grid_conversions.hpp"
@@ -151,6 +159,117 @@ TEST(AvoidanceRos, FollowsAPathAtTheLoadedSpeedAndStopsForPointsOnIt) {
       },
       5.0));
   path_pub.shutdown();
+}
+
+/// What the stage says about goals: the ids it hands to the Planner, ends, and the action's results.
+class GoalTopics {
+ public:
+  explicit GoalTopics(ros::NodeHandle& nh)
+      : accepted_(nh.subscribe<move_base_msgs::MoveBaseActionGoal>(
+            "move_base/accepted_goal", 5,
+            [this](const move_base_msgs::MoveBaseActionGoal::ConstPtr& m) { add(accepted_ids_, m->goal_id.id); })),
+        ended_(nh.subscribe<actionlib_msgs::GoalID>(
+            "move_base/goal_ended", 5, [this](const actionlib_msgs::GoalID::ConstPtr& m) { add(ended_ids_, m->id); })),
+        results_(nh.subscribe<move_base_msgs::MoveBaseActionResult>(
+            "move_base/result", 5, [this](const move_base_msgs::MoveBaseActionResult::ConstPtr& m) {
+              std::lock_guard<std::mutex> lock(mutex_);
+              results_by_id_[m->status.goal_id.id] = {m->status.status, m->status.text};
+            })) {}
+  bool accepted(const std::string& id) const { return has(accepted_ids_, id); }
+  bool ended(const std::string& id) const { return has(ended_ids_, id); }
+  std::optional<std::pair<int, std::string>> result(const std::string& id) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = results_by_id_.find(id);
+    if (it == results_by_id_.end()) return std::nullopt;
+    return it->second;
+  }
+
+ private:
+  void add(std::vector<std::string>& to, const std::string& id) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    to.push_back(id);
+  }
+  bool has(const std::vector<std::string>& in, const std::string& id) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return std::find(in.begin(), in.end(), id) != in.end();
+  }
+  mutable std::mutex mutex_;
+  std::vector<std::string> accepted_ids_, ended_ids_;
+  std::map<std::string, std::pair<int, std::string>> results_by_id_;
+  ros::Subscriber accepted_, ended_, results_;
+};
+
+TEST(AvoidanceRos, GoalsGoToThePlannerWithTheirIdAndOnlyTheirOwnPlansCount) {
+  publishStaticTf();
+  ros::NodeHandle nh("ids"), pnh("~ids");
+  pnh.setParam("rate", 20.0);
+  pnh.setParam("max_plan_failures", 2);
+  AvoidanceRos stage(nh, pnh, "ids");
+  GoalTopics topics(nh);
+  ros::Publisher goal_pub = nh.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 5);
+  ros::Publisher path_pub = nh.advertise<LineArcPath>("plan_segments", 5);
+  ros::Publisher status_pub = nh.advertise<PlanStatusStamped>("plan_status", 5);
+  ASSERT_TRUE(waitFor(
+      [&] {
+        return goal_pub.getNumSubscribers() > 0 && path_pub.getNumSubscribers() > 0 &&
+               status_pub.getNumSubscribers() > 0;
+      },
+      10.0));
+  const auto sendGoal = [&](const std::string& id) {
+    move_base_msgs::MoveBaseActionGoal g;
+    g.header.stamp = g.goal_id.stamp = ros::Time::now();
+    g.goal_id.id = id;
+    g.goal.target_pose.header.frame_id = "odom";
+    g.goal.target_pose.pose.position.x = 5.0;
+    g.goal.target_pose.pose.orientation.w = 1.0;
+    goal_pub.publish(g);
+  };
+  const auto sendPath = [&](const std::string& id) {
+    Path path;
+    path.addSegment(Point2(0, 0), Point2(5, 0));
+    std_msgs::Header header;
+    header.frame_id = "odom";
+    header.stamp = ros::Time::now();
+    LineArcPath msg = ros_conv::toMsg(path, header, path.length(), 1.0);
+    msg.goal_id = id;
+    path_pub.publish(msg);
+  };
+  const auto sendFailure = [&](const std::string& id) {
+    PlanStatusStamped st;
+    st.goal_id = id;
+    st.status = "no_path";
+    st.message = "walled in";
+    status_pub.publish(st);
+  };
+
+  sendGoal("first");
+  ASSERT_TRUE(waitFor([&] { return topics.accepted("first"); }, 10.0));
+  // Plans of another goal (one before it, still on their way): not driven, and their failures do not count.
+  sendPath("earlier");
+  for (int i = 0; i < 3; ++i) sendFailure("earlier");
+  ros::WallDuration(0.5).sleep();
+  EXPECT_EQ(stage.state(), AvoidanceState::kIdle);
+  EXPECT_FALSE(topics.result("first"));
+  sendPath("first");
+  ASSERT_TRUE(waitFor([&] { return stage.state() == AvoidanceState::kFollowing; }, 10.0));
+
+  // A new goal preempts it; the Planner is told that the first one ended.
+  sendGoal("second");
+  ASSERT_TRUE(waitFor([&] { return topics.result("first").has_value(); }, 10.0));
+  EXPECT_EQ(topics.result("first")->first, actionlib_msgs::GoalStatus::PREEMPTED);
+  EXPECT_TRUE(waitFor([&] { return topics.ended("first"); }, 5.0));
+  ASSERT_TRUE(waitFor([&] { return topics.accepted("second"); }, 10.0));
+  // The first goal's failed plan, late, does not count against the second; two of the second's own abort it.
+  sendFailure("first");
+  sendFailure("second");
+  ros::WallDuration(0.5).sleep();
+  EXPECT_FALSE(topics.result("second"));
+  sendFailure("second");
+  ASSERT_TRUE(waitFor([&] { return topics.result("second").has_value(); }, 10.0));
+  EXPECT_EQ(topics.result("second")->first, actionlib_msgs::GoalStatus::ABORTED);
+  EXPECT_NE(topics.result("second")->second.find("no path after 2 plans"), std::string::npos)
+      << topics.result("second")->second;
+  EXPECT_TRUE(waitFor([&] { return topics.ended("second"); }, 5.0));
 }
 
 TEST(AvoidanceRos, ABadParameterAtLoadAdvertisesNothing) {
