@@ -4,14 +4,13 @@
 #include <geometry_msgs/Twist.h>
 #include <std_msgs/String.h>
 #include <tf2/utils.h>
-#include <tf2_eigen/tf2_eigen.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 
+#include "depth_polygon_nav/avoidance/path_blockers.hpp"
 #include "depth_polygon_nav/grid/planar_scan.hpp"
 #include "depth_polygon_nav/planning/blocker_polygons.hpp"
 #include "depth_polygon_nav/ros/conversions.hpp"
@@ -335,20 +334,10 @@ void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
 }
 
 void AvoidanceRos::publishBlockersLocked(const Point2& robot, const ros::Time& now) {
-  // What stands around the robot, as the sensors see it now: the planner may not know it (a laser-only
-  // obstacle, or one the world model has not stored yet) and would plan the same blocked path again.
   const SupervisorParams& p = supervisor_->params();
-  const double reach = p.check_distance + kBlockerMargin, keep_out = p.robot_radius + p.margin;
-  Points2 near;
-  for (const Point2& q : supervisor_->staticObstacles()) {
-    const double d = (q - robot).norm();
-    if (d <= reach && d > keep_out) near.push_back(q);  // inside the robot's own disc: cannot be planned around
-  }
-  std::sort(near.begin(), near.end(),
-            [&](const Point2& a, const Point2& b) { return (a - robot).squaredNorm() < (b - robot).squaredNorm(); });
-  Points2 blockers = blocker_thinning_.thin(near);
-  if (blockers.size() > kMaxBlockerPoints) blockers.resize(kMaxBlockerPoints);  // the nearest
-  sendBlockersLocked(blockers, now);
+  sendBlockersLocked(pathBlockers(supervisor_->staticObstacles(), robot, p.robot_radius + p.margin,
+                                  p.check_distance + kBlockerMargin, blocker_thinning_, kMaxBlockerPoints),
+                     now);
 }
 
 void AvoidanceRos::sendBlockersLocked(const Points2& blockers, const ros::Time& now) {
