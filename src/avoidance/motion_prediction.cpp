@@ -71,8 +71,7 @@ PlanOutcome predictPlan(const SampledPath& track, double s0, double v0, double d
       for (const MovingPoint& m : moving) {
         const double speed = m.velocity.norm();
         if (!(speed > 0.0)) continue;
-        const Point2 p = predictedPosition(m, t),
-                     w = m.velocity * (std::max(speed, kWalkingSpeed) / speed * stand_time);
+        const Point2 p = predictedPosition(m, t), w = m.velocity * (std::max(speed, kWalkingSpeed) / speed * stand_time);
         note(pointSegmentDistance(robot, p - w, p + w) - lane_reach, t);
       }
       for (const Point2& q : walked) note((q - robot).norm() - lane_reach, t);

@@ -14,7 +14,7 @@ namespace depth_polygon_nav {
 namespace {
 // Cells beyond this many from the origin do not fit the packed key; such points are left static.
 constexpr int64_t kMaxCell = 1 << 30;
-constexpr size_t kMaxCoasting = 32;         // tracks coasting at once
+constexpr size_t kMaxCoasting = 32;  // tracks coasting at once
 constexpr double kSettleAfterMoving = 4.0;  // histories an object that moved must stand still to be settled
 
 int64_t key(int64_t i, int64_t j) { return (i + kMaxCell) << 32 | (j + kMaxCell); }
@@ -200,8 +200,7 @@ Points2 ObstacleTracker::update(const Points2& points, double time) {
     if (track_taken[t] || old_track.velocity.isZero() || coasting >= kMaxCoasting) continue;
     const double unseen = time - old_track.centroids.back().first;
     if (unseen > params_.coast_time) continue;
-    for (const Point2& p : old_track.outline)
-      coasting_.push_back({p + unseen * old_track.velocity, old_track.velocity});
+    for (const Point2& p : old_track.outline) coasting_.push_back({p + unseen * old_track.velocity, old_track.velocity});
     next.push_back(std::move(old_track));
     ++coasting;
   }

@@ -143,11 +143,11 @@ class AvoidanceSupervisor {
     Path path;
     double clearance;  ///< as setPath() was given it
   };
-  std::optional<PlannedPath> held_path_;                             ///< a path that came within wait_time of the stop
+  std::optional<PlannedPath> held_path_;  ///< a path that came within wait_time of the stop
   double path_clearance_ = std::numeric_limits<double>::infinity();  ///< the driven path's
   std::optional<double> goal_yaw_;
   double state_since_ = 0.0;
-  double clear_since_ = -1.0;         ///< time the path was first seen clear again; < 0 while blocked
+  double clear_since_ = -1.0;  ///< time the path was first seen clear again; < 0 while blocked
   double static_block_since_ = -1.0;  ///< since when static points block the path while stopped; < 0: they do not
   double last_time_ = -1.0;
 };

@@ -53,7 +53,7 @@ class ObstacleTracker {
     std::deque<std::pair<double, Point2>> centroids;  ///< (time, centroid), oldest first
     Point2 velocity = Point2::Zero();
     double first_seen = 0.0;
-    Points2 outline;                                               ///< one point per cell, as last seen
+    Points2 outline;  ///< one point per cell, as last seen
     double last_moved = -std::numeric_limits<double>::infinity();  ///< time of the last frame it moved in
   };
   Point2 fitVelocity(const Track& t) const;
