@@ -40,6 +40,7 @@ crossing_memory: 6.0        # s a place someone crossed the path stays out of bo
 crossing_cell: 0.1          # m, the grid those places are kept in
 crossing_along_path_cosine: 0.8  # |cos| of the angle to the path above which someone walks along it, not across
 obstacle_timeout: 1.0       # s after which a sensor's points (depth, scan, virtual_scan) no longer block
+# Per sensor (default obstacle_timeout): obstacle_points_timeout, scan_timeout, virtual_scan_timeout (s)
 # Obstacle tracker, one per sensor: who walks and how fast (live: cell size, min speed, max object size)
 tracker_cell_size: 0.1        # m; points in touching cells are one object: a person's outline holds together
 tracker_max_object_size: 1.0  # m, bounding-box diagonal; bigger objects (walls, rows of chairs) are static
