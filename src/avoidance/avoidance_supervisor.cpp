@@ -250,7 +250,7 @@ VelocityCommand AvoidanceSupervisor::follow(const PlanarPose& pose, double now, 
   // way is known to be clear (a stop brakes from the speed it drives at, not from one raised this step).
   follower_.locate(pose);
   if (follower_.goalReached()) {
-    enter(goal_yaw_ ? AvoidanceState::kTurning : AvoidanceState::kDone, now);
+    enter(AvoidanceState::kTurning, now);  // to the goal's heading, if it has one, and to rest
     return follower_.brake(dt);
   }
   if (pathBlocked()) return stop(now, dt, false);
@@ -273,11 +273,14 @@ VelocityCommand AvoidanceSupervisor::stop(double now, double dt, bool for_walker
 }
 
 VelocityCommand AvoidanceSupervisor::turn(const PlanarPose& pose, double now, double dt) {
-  // Arrived: brake the forward speed first, then turn on the spot to the goal's heading.
+  // Arrived: brake the forward speed first, then turn on the spot to the goal's heading. Done only at rest
+  // on it: a turn braked on entering the tolerance carries on past it, so the heading is judged once stopped.
   const double error = goal_yaw_ ? std::remainder(*goal_yaw_ - pose.yaw, 2.0 * M_PI) : 0.0;
   if (std::abs(error) <= params_.yaw_goal_tolerance) {
-    enter(AvoidanceState::kDone, now);
-    return follower_.brake(dt);
+    const VelocityCommand command = follower_.brake(dt);
+    if (std::abs(command.linear) <= params_.stopped_speed && std::abs(command.angular) <= params_.stopped_speed)
+      enter(AvoidanceState::kDone, now);
+    return command;
   }
   return std::abs(follower_.lastCommand().linear) > params_.stopped_speed ? follower_.brake(dt)
                                                                           : follower_.turnBy(error, dt);

@@ -369,6 +369,31 @@ TEST(AvoidanceSupervisor, TurnsToTheGoalYawAfterArriving) {
   EXPECT_EQ(loop.out.command.linear, 0.0);
 }
 
+TEST(AvoidanceSupervisor, DoneOnlyAtRestOnTheHeadingEvenWhenTheRobotLagsACommand) {
+  // A real base (and the simulator) acts on a command one control step after it is sent: a turn braked on
+  // entering the tolerance carries on past it. Done must mean standing still on the heading.
+  Loop loop = toTurnAtTheEnd();
+  const SupervisorParams& params = loop.sup.params();
+  VelocityCommand applied;
+  const auto lagged_step = [&] {
+    loop.out = loop.sup.update(loop.pose, loop.t);
+    drive(loop.pose, applied, kDt);
+    applied = loop.out.command;
+    loop.t += kDt;
+  };
+  bool done = false;
+  for (int i = 0; i < 800 && !done; ++i) {
+    lagged_step();
+    done = loop.out.state == AvoidanceState::kDone;
+  }
+  ASSERT_TRUE(done) << "stuck at yaw " << loop.pose.yaw;
+  EXPECT_LE(std::abs(loop.out.command.angular), params.stopped_speed);
+  EXPECT_LE(std::abs(loop.out.command.linear), params.stopped_speed);
+  for (int i = 0; i < 20; ++i) lagged_step();
+  EXPECT_EQ(loop.out.state, AvoidanceState::kDone);
+  EXPECT_LE(std::abs(std::remainder(loop.pose.yaw - M_PI / 2, 2 * M_PI)), params.yaw_goal_tolerance);
+}
+
 TEST(AvoidanceSupervisor, ReplansOfTheReachedGoalDoNotInterruptTheTurn) {
   // The planner replans on every frame, from wherever the robot stands, to the same goal.
   Loop loop = toTurnAtTheEnd();
