@@ -8,6 +8,8 @@
 //   HullKinect24k__pcl_concave_hull    pcl::ConcaveHull (qhull Delaunay, alpha = max_edge / 2) on the same clusters
 //   HullKinect24k__cgal_alpha_shape    CGAL's alpha shape with the same radius (our AlphaShape plugin)
 //   SmoothKinect24k__ours              the smoothing stage alone (default settings) on those concave hulls
+//   PolygonizeKinectUnchanged__ours    the nodelet's run (tiled at 1.5 m, through PolygonizerMemo) on the same world
+//                                      as its last message; next to it __fresh, the same pipeline polygonizing it
 // Input "long wall": one straight wall N / 300 m long as the world model holds it after driving along it (range
 // noise of the Kinect at 2-3.5 m, one point per 1 cm cell): a single outline of thousands of vertices.
 //   PolygonizeLongWall__ours/N         the pipeline; its slope shows how the hull and smoothing grow with outline
@@ -184,6 +186,33 @@ void HullKinect24k__pcl_concave_hull(benchmark::State& s) {
   });
 }
 
+// An unchanged world costs the comparison of its points with the last message's; fresh is what every message cost.
+void PolygonizeKinectUnchanged__ours(benchmark::State& s) {
+  const auto polygonizer = std::make_shared<const Polygonizer>(concavePipeline(1.5));
+  const Points2& pts = kinectPoints(1);
+  PolygonizerMemo memo;
+  memo.run(polygonizer, pts);
+  size_t polygons = 0;
+  for (auto _ : s) {
+    const Points2 message = pts;  // a new message with the same content, as the wrapper converts one
+    polygons = memo.run(polygonizer, message).polygons.size();
+  }
+  if (memo.reuses() != static_cast<uint64_t>(s.iterations())) s.SkipWithError("the unchanged world was polygonized");
+  s.counters["points"] = static_cast<double>(pts.size());
+  s.counters["polygons"] = static_cast<double>(polygons);
+}
+void PolygonizeKinectUnchanged__fresh(benchmark::State& s) {
+  const Polygonizer polygonizer = concavePipeline(1.5);
+  const Points2& pts = kinectPoints(1);
+  size_t polygons = 0;
+  for (auto _ : s) {
+    const Points2 message = pts;
+    polygons = polygonizer.run(message).polygons.size();
+  }
+  s.counters["points"] = static_cast<double>(pts.size());
+  s.counters["polygons"] = static_cast<double>(polygons);
+}
+
 template <class Hull>
 void polygonizeSynthetic(benchmark::State& state) {
   runPipeline(state, syntheticPoints(), Polygonizer(make<DbscanClustering>(), make<Hull>()));
@@ -202,6 +231,8 @@ BENCHMARK(HullKinect24k__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(HullKinect24k__pcl_concave_hull)->Unit(benchmark::kMillisecond);
 BENCHMARK(HullKinect24k__cgal_alpha_shape)->Unit(benchmark::kMillisecond);
 BENCHMARK(SmoothKinect24k__ours)->Unit(benchmark::kMillisecond);
+BENCHMARK(PolygonizeKinectUnchanged__ours)->Unit(benchmark::kMillisecond);
+BENCHMARK(PolygonizeKinectUnchanged__fresh)->Unit(benchmark::kMillisecond);
 BENCHMARK(Polygonize24kConvex__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(Polygonize24kConcave__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(Polygonize24kAlpha__ours)->Unit(benchmark::kMillisecond);

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <chrono>
 #include <stdexcept>
@@ -149,6 +150,23 @@ PolygonizerResult Polygonizer::run(const Points2& points) const {
   for (auto& poly : result.polygons) poly.vertices = smoothPolygon(poly.vertices, smoothing_);
   result.time_ms.smooth_ms = msSince(t0);
   return result;
+}
+
+const PolygonizerResult& PolygonizerMemo::run(const std::shared_ptr<const Polygonizer>& polygonizer,
+                                              const Points2& points) {
+  if (!polygonizer) throw std::invalid_argument("PolygonizerMemo::run: no polygonizer");
+  // Bytes, not values: a NaN equals itself here, and a run on the same bytes gives the same result.
+  reused_ = polygonizer == polygonizer_ && points.size() == points_.size() &&
+            (points.empty() || std::memcmp(points.data(), points_.data(), points.size() * sizeof(Point2)) == 0);
+  if (reused_) {
+    ++reuses_;
+    return result_;
+  }
+  polygonizer_.reset();  // a throw below leaves nothing to reuse
+  result_ = polygonizer->run(points);
+  points_ = points;
+  polygonizer_ = polygonizer;
+  return result_;
 }
 
 }  // namespace depth_polygon_nav

@@ -116,6 +116,7 @@ void DepthToPointsRos::dropFrame(const Frame& f, const std::string& why, bool fu
 
 void DepthToPointsRos::projectFrame(const sensor_msgs::Image& image, const sensor_msgs::CameraInfo& info,
                                     const geometry_msgs::TransformStamped& pose) {
+  const auto cpu = diagnostics_.cpuScope();
   const auto t0 = std::chrono::steady_clock::now();
   try {
     // The image is checked against its camera info before the projector allocates anything from the info.

@@ -151,6 +151,7 @@ VirtualScanParams GridFusionRos::virtualScanParams() const {
 
 void GridFusionRos::onKinect(const sensor_msgs::PointCloud2ConstPtr& cloud,
                              const ViewFootprintStamped::ConstPtr& footprint) {
+  const auto cpu = diagnostics_.cpuScope();
   if (!time_jumps_.admit(cloud->header.stamp, "obstacle_points")) return;  // sent before ROS time jumped back
   std::lock_guard<std::mutex> lock(mutex_);
   ++frames_;
@@ -196,6 +197,7 @@ void GridFusionRos::dropScan(const sensor_msgs::LaserScanConstPtr& msg, const st
 }
 
 void GridFusionRos::fuseScan(const sensor_msgs::LaserScan& msg, const geometry_msgs::TransformStamped& pose) {
+  const auto cpu = diagnostics_.cpuScope();
   const auto t0 = std::chrono::steady_clock::now();
   try {
     const PlanarScan scan = ros_conv::fromMsg(msg);

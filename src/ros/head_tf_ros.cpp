@@ -46,6 +46,7 @@ HeadTfRos::HeadTfRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
 }
 
 void HeadTfRos::onJoints(const sensor_msgs::JointState::ConstPtr& msg) {
+  const auto cpu = diagnostics_.cpuScope();
   const auto t0 = std::chrono::steady_clock::now();
   diagnostics_.received();
   if (!time_jumps_.admit(msg->header.stamp, "joint_states")) return;  // sent before ROS time jumped back

@@ -88,7 +88,8 @@ PolygonizerRos::PolygonizerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const st
     status.add("polygons", last_.polygons.size());
     status.add("cluster time (ms)", last_.time_ms.cluster_ms);
     status.add("hull time (ms)", last_.time_ms.hull_ms);
-    status.add("smooth time (ms)", last_.time_ms.smooth_ms);
+    status.add("smooth time (ms)", last_.time_ms.smooth_ms);  // of the run that made the polygons
+    status.add("unchanged worlds (polygons reused)", unchanged_worlds_);
   });
   live_ = std::make_unique<Live>(pnh_, diagnostics_, [this](const ParameterSource& s) { applyParameters(s); });
 }
@@ -157,6 +158,7 @@ void PolygonizerRos::onTimer(const ros::TimerEvent&) {
 }
 
 void PolygonizerRos::run() {
+  const auto cpu = diagnostics_.cpuScope();
   std::lock_guard<std::mutex> running(run_mutex_);  // one run at a time, so polygons go out in order
   sensor_msgs::PointCloud2::ConstPtr cloud;
   std::shared_ptr<const Polygonizer> polygonizer;
@@ -175,14 +177,15 @@ void PolygonizerRos::run() {
     ROS_ERROR_THROTTLE(5.0, "%s: world_points: %s; skipped", name_.c_str(), e.what());
     return;
   }
-  PolygonizerResult result;
+  const PolygonizerResult* ran = nullptr;
   try {
-    result = polygonizer->run(points);
+    ran = &memo_.run(polygonizer, points);  // an unchanged world gives the last polygons back at once
   } catch (const std::exception& e) {  // e.g. a strategy refusing too many points
     diagnostics_.droppedBadInput(e.what());
     ROS_ERROR_THROTTLE(5.0, "%s: polygonizing %zu points failed: %s", name_.c_str(), points.size(), e.what());
     return;
   }
+  const PolygonizerResult& result = *ran;
   polygons_pub_.publish(ros_conv::toMsg(result.polygons, cloud->header));
   if (markers_pub_.getNumSubscribers() > 0)
     markers_pub_.publish(ros_conv::polygonMarkers(points, result, cloud->header));
@@ -192,7 +195,8 @@ void PolygonizerRos::run() {
   diagnostics_.processed(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   std::lock_guard<std::mutex> lock(mutex_);
   last_points_ = points.size();
-  last_ = std::move(result);
+  last_ = result;
+  unchanged_worlds_ = memo_.reuses();
 }
 
 }  // namespace depth_polygon_nav

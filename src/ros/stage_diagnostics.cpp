@@ -43,6 +43,7 @@ void StageDiagnostics::processed(double ms) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++counts_.processed;
   last_ms_ = ms;
+  cpu_.frameDone();
 }
 
 void StageDiagnostics::droppedTf(const std::string& why) {
@@ -128,6 +129,9 @@ void StageDiagnostics::report(diagnostic_updater::DiagnosticStatusWrapper& statu
   status.add("time jumps back", counts_.time_jumps);
   if (!last_drop_.empty()) status.add("last drop", last_drop_);
   if (last_ms_ >= 0.0) status.add("last processing time (ms)", last_ms_);
+  status.add("CPU load (% of one core)", 100.0 * cpu_.load(kRateWindow));
+  status.add("CPU time (s)", cpu_.totalSeconds());
+  if (cpu_.lastFrameMs() >= 0.0) status.add("last CPU time (ms)", cpu_.lastFrameMs());
   if (!config_error_.empty()) status.add("parameter error", config_error_);
   reported_ = counts_;
   const StateFunction state = state_;

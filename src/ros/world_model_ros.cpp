@@ -184,6 +184,7 @@ void WorldModelRos::onCloudWithFootprint(const Cloud::ConstPtr& cloud, const Foo
 }
 
 void WorldModelRos::queue(const Cloud& cloud, const ViewFootprint& footprint) {
+  const auto cpu = diagnostics_.cpuScope();
   if (!inWorldFrame(cloud.header, "obstacle_points")) return;
   Frame frame;
   try {
@@ -199,6 +200,7 @@ void WorldModelRos::queue(const Cloud& cloud, const ViewFootprint& footprint) {
 }
 
 void WorldModelRos::integrate(const Frame& frame) {
+  const auto cpu = diagnostics_.cpuScope();
   const auto t0 = std::chrono::steady_clock::now();
   const Point2 robot = robot_->at(frame.stamp);  // tf knows it now, or the last known position
   Points2 points;
@@ -227,6 +229,7 @@ void WorldModelRos::onScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
 }
 
 void WorldModelRos::clearAlongScan(const sensor_msgs::LaserScan& scan, const geometry_msgs::TransformStamped& pose) {
+  const auto cpu = diagnostics_.cpuScope();
   const auto t0 = std::chrono::steady_clock::now();
   const auto& q = pose.transform.rotation;
   // The scan plane is horizontal (REP-103 laser frames): its yaw in the world is all that counts.

@@ -2,6 +2,7 @@
 """Replays a simulated sweep through pipeline.launch avoidance:=true and checks what an integrator watches:
 a /diagnostics status from every nodelet (none in ERROR), the aggregated view, the dynamic_reconfigure
 servers `dynparam list` shows, and a live parameter change that takes effect (or is refused)."""
+import math
 import os
 import shutil
 import subprocess
@@ -25,6 +26,7 @@ from live_parameter_checks import wait_for  # noqa: E402
 NODELETS = ["head_tf", "depth_to_points", "world_model", "polygonizer", "planner", "avoidance", "grid_fusion"]
 TUNABLE = ["depth_to_points", "polygonizer", "planner", "avoidance"]
 DYNPARAM = "/usr/lib/dynamic_reconfigure/dynparam"
+CPU_MEASURED = ["head_tf", "depth_to_points", "world_model", "polygonizer", "grid_fusion"]  # around their callbacks
 
 
 class PipelineDiagnostics(unittest.TestCase):
@@ -65,6 +67,25 @@ class PipelineDiagnostics(unittest.TestCase):
 
     def value(self, status, key):
         return next((kv.value for kv in status.values if kv.key == key), None)
+
+    def number(self, status, key):
+        text = self.value(status, key)
+        self.assertIsNotNone(text, f"{status.name}: no '{key}' in {[kv.key for kv in status.values]}")
+        x = float(text)
+        self.assertTrue(math.isfinite(x) and x >= 0.0, f"{status.name}: {key} = {text}")
+        return x
+
+    def check_cpu(self, statuses):
+        # Every nodelet reports its CPU load and total; a measured one that processed input, its last frame's CPU.
+        for n in NODELETS:
+            self.assertLessEqual(self.number(statuses[n], "CPU load (% of one core)"), 100.0 * (os.cpu_count() or 1))
+            self.number(statuses[n], "CPU time (s)")
+        for n in CPU_MEASURED:
+            if int(self.value(statuses[n], "processed")) > 0:
+                self.assertLess(self.number(statuses[n], "last CPU time (ms)"), 10000.0, n)
+        d2p = statuses["depth_to_points"]
+        self.assertGreater(self.number(d2p, "CPU time (s)"), 0.0)
+        self.assertGreater(self.number(d2p, "last CPU time (ms)"), 0.0)
 
     def test_pipeline(self):
         # dynparam lists a server for every tunable nodelet.
@@ -112,6 +133,7 @@ class PipelineDiagnostics(unittest.TestCase):
         self.assertIsNotNone(self.value(d2p, "last processing time (ms)"))
         for n in NODELETS:
             self.assertLess(statuses[n].level, DiagnosticStatus.ERROR, f"{n}: {statuses[n].message}")
+        self.check_cpu(statuses)
         # The aggregator groups them by stage.
         names = {s.name for m in self.aggregated[-3:] for s in m.status}
         self.assertIn("/Depth polygon nav", names)

@@ -228,3 +228,75 @@ TEST(Polygonizer, TilesAreSquaresOfMaxExtentInColumnThenRowOrder) {
     for (const auto& [key, tile] : by_tile) EXPECT_EQ(r.polygons[i++].vertices, convexHull(tile));
   }
 }
+
+namespace {
+// DBSCAN that counts how often it clusters.
+class CountingDbscan : public DbscanClustering {
+ public:
+  ClusteringResult cluster(const Points2& points) const override {
+    ++calls;
+    return DbscanClustering::cluster(points);
+  }
+  mutable int calls = 0;
+};
+
+void expectSamePolygons(const Polygons& a, const Polygons& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].id, b[i].id);
+    EXPECT_EQ(a[i].vertices, b[i].vertices);
+  }
+}
+}  // namespace
+
+TEST(PolygonizerMemo, UnchangedWorldGivesTheSamePolygonsWithoutClustering) {
+  auto clustering = make<CountingDbscan>();
+  const auto polygonizer = std::make_shared<const Polygonizer>(clustering, make<ConcaveHull>());
+  const Points2 points = furnitureOnly().points;
+  const PolygonizerResult fresh = polygonizer->run(points);
+  ASSERT_GT(fresh.polygons.size(), 2u);
+  ASSERT_EQ(clustering->calls, 1);
+
+  PolygonizerMemo memo;
+  expectSamePolygons(memo.run(polygonizer, points).polygons, fresh.polygons);
+  EXPECT_FALSE(memo.reused());
+  EXPECT_EQ(clustering->calls, 2);
+  const Points2 copy = points;  // the same content in another message
+  const PolygonizerResult& again = memo.run(polygonizer, copy);
+  EXPECT_TRUE(memo.reused());
+  EXPECT_EQ(clustering->calls, 2);
+  expectSamePolygons(again.polygons, fresh.polygons);
+  EXPECT_EQ(again.clustering.labels, fresh.clustering.labels);
+  EXPECT_EQ(memo.reuses(), 1u);
+}
+
+TEST(PolygonizerMemo, AChangedPointOrPolygonizerRunsAgain) {
+  auto clustering = make<CountingDbscan>();
+  const auto polygonizer = std::make_shared<const Polygonizer>(clustering, make<ConvexHull>());
+  Points2 points = furnitureOnly().points;
+  PolygonizerMemo memo;
+  const Polygons before = memo.run(polygonizer, points).polygons;
+  ASSERT_FALSE(before.empty());
+
+  // One corner of the first polygon moved 5 cm outwards: same count, one point different.
+  const Point2 corner = before[0].vertices[0];
+  Point2 centre = Point2::Zero();
+  for (const auto& v : before[0].vertices) centre += v / static_cast<double>(before[0].vertices.size());
+  size_t k = 0;
+  while (k < points.size() && points[k] != corner) ++k;
+  ASSERT_LT(k, points.size());
+  points[k] += 0.05 * (corner - centre).normalized();
+  const PolygonizerResult& changed = memo.run(polygonizer, points);
+  EXPECT_FALSE(memo.reused());
+  EXPECT_EQ(clustering->calls, 2);
+  expectSamePolygons(changed.polygons, polygonizer->run(points).polygons);
+  EXPECT_NE(changed.polygons[0].vertices, before[0].vertices);
+
+  // New settings are a new Polygonizer: the same points run again through it.
+  const auto other = std::make_shared<const Polygonizer>(clustering, make<ConcaveHull>());
+  memo.run(other, points);
+  EXPECT_FALSE(memo.reused());
+  EXPECT_EQ(clustering->calls, 4);
+  EXPECT_EQ(memo.reuses(), 0u);
+  EXPECT_THROW(memo.run(nullptr, points), std::invalid_argument);
+}

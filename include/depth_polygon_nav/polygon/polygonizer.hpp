@@ -3,6 +3,7 @@
 // run this class, so the offline numbers are the online ones.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 
 #include "depth_polygon_nav/common/geometry.hpp"
@@ -67,6 +68,28 @@ class Polygonizer {
   SmoothingParams smoothing_;
   size_t min_cluster_size_;
   double max_extent_;
+};
+
+/// Polygonizer runs that remember the last input and its result. While nothing changes the world model sends the
+/// same points again; those get the last result back without clustering or hulling, and a run is deterministic,
+/// so it is the result a fresh run would give. Same input means the same Polygonizer and the same points (count
+/// and bytes). Thread-compatible: one caller at a time.
+class PolygonizerMemo {
+ public:
+  /// polygonizer->run(points), or the remembered result when both are those of the last call. A run that throws
+  /// forgets the last one. The reference is valid until the next call.
+  const PolygonizerResult& run(const std::shared_ptr<const Polygonizer>& polygonizer, const Points2& points);
+  /// Whether the last run() gave the remembered result.
+  bool reused() const { return reused_; }
+  /// How many run() calls gave the remembered result.
+  uint64_t reuses() const { return reuses_; }
+
+ private:
+  std::shared_ptr<const Polygonizer> polygonizer_;  // held: a new one at the old address is still a new one
+  Points2 points_;
+  PolygonizerResult result_;
+  bool reused_ = false;
+  uint64_t reuses_ = 0;
 };
 
 }  // namespace depth_polygon_nav

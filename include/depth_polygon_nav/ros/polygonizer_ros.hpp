@@ -59,6 +59,7 @@ class PolygonizerRos {
   StrategyLoader<HullStrategy> hull_loader_{"depth_polygon_nav::HullStrategy"};
 
   std::mutex run_mutex_;
+  PolygonizerMemo memo_;                            ///< under run_mutex_
   mutable std::mutex mutex_;                        // guards everything below that callbacks touch
   std::shared_ptr<const Polygonizer> polygonizer_;  ///< a run keeps its copy while a change swaps this one
   PolygonizerParams params_;
@@ -66,6 +67,7 @@ class PolygonizerRos {
   RateBudget budget_{kDefaultMaxRate};  ///< runs per second, at most max_rate_ on average
   sensor_msgs::PointCloud2::ConstPtr pending_, last_cloud_;  ///< the next to run; the newest seen
   size_t last_points_ = 0;
+  uint64_t unchanged_worlds_ = 0;  ///< runs that reused the last polygons
   PolygonizerResult last_;
 
   StageDiagnostics diagnostics_;

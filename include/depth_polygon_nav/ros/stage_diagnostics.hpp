@@ -1,7 +1,9 @@
 // What every nodelet reports on /diagnostics (diagnostic_updater), one status per nodelet named after it:
 // the input rate against the expected one, frames dropped for tf and for bad input (counts and the last
-// reason), the processing time of the last frame, a parameter error that keeps the stage from running, and
-// the stage's own values (points stored, polygons, plan status, ...) through a callback.
+// reason), the processing time of the last frame, the CPU time of the stage's callbacks (share of one core
+// over the rate window, total, and for the last frame: where a callback opens cpuScope()), a parameter error
+// that keeps the stage from running, and the stage's own values (points stored, polygons, plan status, ...)
+// through a callback.
 //
 // Level: ERROR while a parameter error stands; WARN when frames were dropped since the last report, when no
 // input came for `stale_after` seconds, or when the rate is outside [expected / 2, 2 * expected];
@@ -16,6 +18,8 @@
 #include <functional>
 #include <mutex>
 #include <string>
+
+#include "depth_polygon_nav/common/cpu_time.hpp"
 
 namespace depth_polygon_nav {
 
@@ -33,7 +37,10 @@ class StageDiagnostics {
   void setState(StateFunction state);
 
   void received();            ///< one input message arrived
-  void processed(double ms);  ///< one input finished in `ms` milliseconds
+  void processed(double ms);  ///< one input finished in `ms` milliseconds (wall clock)
+  /// Counts the calling thread's CPU time until the scope ends: `const auto cpu = diagnostics_.cpuScope();` first
+  /// in every callback that works. processed() inside it makes the scope's CPU the last frame's.
+  CpuAccount::Scope cpuScope() { return CpuAccount::Scope(cpu_); }
   void droppedTf(const std::string& why);
   void droppedBadInput(const std::string& why);
   /// ROS time jumped back (TimeJumpWatch): counted, the rate window restarts and a report goes out at once
@@ -69,6 +76,7 @@ class StageDiagnostics {
   double last_ms_ = -1.0;
   std::string last_drop_, config_error_;
   StateFunction state_;
+  CpuAccount cpu_;
 };
 
 }  // namespace depth_polygon_nav
