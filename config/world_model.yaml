@@ -29,6 +29,12 @@ polygonizer:
   max_rate: 30.0         # Hz, at most this many runs per second (the Kinect's rate), only on new points or settings
   min_cluster_size: 3    # smaller clusters get no polygon
   max_polygon_extent: 1.5  # m; a larger cluster (walls around the robot) is hulled per tile of this size
+  # Noise to DBSCAN is not nothing: a chair leg or a post leaves fewer stored points than N_min. Noise points
+  # within noise_radius of each other are grouped; a group of noise_min_points or more gets a small polygon
+  # (its points widened by noise_padding), so the path keeps robot_radius from it. A lone point gets none.
+  noise_radius: 0.05     # m; 0 = noise points get no polygons
+  noise_min_points: 2
+  noise_padding: 0.005   # m, half a world model cell: a stored point stands for its cell
   # Strategy settings under ~<class_name_in_snake_case>/; eps, min_points and max_edge are live as ~eps, ...
   dbscan_clustering:
     eps: 0.0             # m; 0 estimates it per run by eq. 3.16

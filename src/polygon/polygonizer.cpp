@@ -1,5 +1,6 @@
 #include "depth_polygon_nav/polygon/polygonizer.hpp"
 #include "depth_polygon_nav/common/errors.hpp"
+#include "depth_polygon_nav/polygon/noise_groups.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -15,12 +16,21 @@ using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 }  // namespace
 
+void NoisePolygonParams::validate() const {
+  if (!(std::isfinite(radius) && radius >= 0.0))
+    throw ParameterError("noise_radius: must be >= 0 m (0 = noise gets no polygons), got " + std::to_string(radius));
+  if (min_points < 1) throw ParameterError("noise_min_points: must be >= 1, got 0");
+  if (!(std::isfinite(padding) && padding >= 0.0))
+    throw ParameterError("noise_padding: must be >= 0 m, got " + std::to_string(padding));
+}
+
 void PolygonizerParams::validate() const {
   if (min_cluster_size < 1) throw ParameterError("min_cluster_size: must be >= 1, got 0");
   if (!(std::isfinite(max_polygon_extent) && max_polygon_extent >= 0.0))
     throw ParameterError("max_polygon_extent: must be >= 0 m (0 = no tiling), got " +
                          std::to_string(max_polygon_extent));
   smoothing.validate();
+  noise.validate();
 }
 
 PolygonizerParams PolygonizerParams::from(const ParameterSource& source) {
@@ -31,6 +41,12 @@ PolygonizerParams PolygonizerParams::from(const ParameterSource& source) {
   p.min_cluster_size = static_cast<size_t>(min_cluster_size);
   p.max_polygon_extent = source.get("max_polygon_extent", p.max_polygon_extent);
   p.smoothing = SmoothingParams::from(source);
+  p.noise.radius = source.get("noise_radius", p.noise.radius);
+  const int noise_min_points = source.get("noise_min_points", static_cast<int>(p.noise.min_points));
+  if (noise_min_points < 1)
+    throw ParameterError("noise_min_points: must be >= 1, got " + std::to_string(noise_min_points));
+  p.noise.min_points = static_cast<size_t>(noise_min_points);
+  p.noise.padding = source.get("noise_padding", p.noise.padding);
   p.validate();
   return p;
 }
@@ -38,21 +54,24 @@ PolygonizerParams PolygonizerParams::from(const ParameterSource& source) {
 Polygonizer::Polygonizer(std::shared_ptr<const ClusteringStrategy> clustering, std::shared_ptr<const HullStrategy> hull,
                          const PolygonizerParams& params)
     : Polygonizer(std::move(clustering), std::move(hull), params.smoothing, params.min_cluster_size,
-                  params.max_polygon_extent) {
+                  params.max_polygon_extent, params.noise) {
   params.validate();
 }
 
 Polygonizer::Polygonizer(std::shared_ptr<const ClusteringStrategy> clustering, std::shared_ptr<const HullStrategy> hull,
-                         SmoothingParams smoothing, size_t min_cluster_size, double max_extent)
+                         SmoothingParams smoothing, size_t min_cluster_size, double max_extent,
+                         NoisePolygonParams noise)
     : clustering_(std::move(clustering)),
       hull_(std::move(hull)),
       smoothing_(smoothing),
       min_cluster_size_(min_cluster_size),
-      max_extent_(max_extent) {
+      max_extent_(max_extent),
+      noise_(noise) {
   if (!clustering_ || !hull_) throw ParameterError("Polygonizer needs a clustering and a hull strategy");
   if (!(std::isfinite(max_extent_) && max_extent_ >= 0.0))
     throw ParameterError("max_extent must be >= 0 (0 = no tiling), got " + std::to_string(max_extent_));
   smoothing_.validate();
+  noise_.validate();
 }
 
 std::vector<Points2> Polygonizer::tiles(Points2 cluster) const {
@@ -127,6 +146,9 @@ PolygonizerResult Polygonizer::run(const Points2& points) const {
   for (size_t c = 0; c < count; ++c) members[c].reserve(sizes[c]);
   for (size_t k = 0; k < clustered.size(); ++k)
     if (clusters.labels[k] >= 0) members[static_cast<size_t>(clusters.labels[k])].push_back(clustered[k]);
+  Points2 noise;
+  for (size_t k = 0; k < clustered.size(); ++k)
+    if (clusters.labels[k] < 0) noise.push_back(clustered[k]);
   if (all_finite) {
     result.clustering.labels = std::move(clusters.labels);
   } else {
@@ -143,12 +165,28 @@ PolygonizerResult Polygonizer::run(const Points2& points) const {
       result.polygons.push_back(std::move(poly));
     }
   }
-  result.time_ms.hull_ms = msSince(t0);
+  double hull_ms = msSince(t0);
 
   t0 = Clock::now();
   for (auto& poly : result.polygons) poly.vertices = smoothPolygon(poly.vertices, smoothing_);
   result.time_ms.smooth_ms = msSince(t0);
+
+  t0 = Clock::now();
+  addNoisePolygons(noise, result);
+  result.time_ms.hull_ms = hull_ms + msSince(t0);
   return result;
+}
+
+void Polygonizer::addNoisePolygons(const Points2& noise, PolygonizerResult& result) const {
+  if (!(noise_.radius > 0.0)) return;
+  for (Points2& group : groupNearbyPoints(noise, noise_.radius, noise_.min_points)) {
+    for (const Points2& part : tiles(std::move(group))) {
+      Polygon poly = hull_->hull(paddedCorners(part, noise_.padding));
+      poly.id = static_cast<int>(result.polygons.size());
+      result.polygons.push_back(std::move(poly));
+      ++result.noise_polygons;
+    }
+  }
 }
 
 }  // namespace depth_polygon_nav

@@ -12,15 +12,30 @@
 
 namespace depth_polygon_nav {
 
+/// What becomes of the points clustering labels noise (clusters below min_cluster_size stay dropped). A thin
+/// obstacle (chair leg, post, door edge) leaves fewer stored points than a core point needs, so points within
+/// `radius` of each other are grouped and a group of at least `min_points` gets a polygon: the hull of its
+/// points, each widened to a square of half side `padding`. A lone point (sensor noise) gets none; a real
+/// point the view later sees free is forgotten by the world model, and its polygon with it.
+struct NoisePolygonParams {
+  double radius = 0.05;    ///< m; noise points this close are one group; 0 = noise gets no polygons
+  size_t min_points = 2;   ///< points a group needs for a polygon (>= 1; 1 makes every noise point one)
+  double padding = 0.005;  ///< m; each point stands for a square this far around it (half a world cell)
+  /// Throws ParameterError naming the bad field.
+  void validate() const;
+};
+
 /// The settings of the pipeline around its two strategies; the nodelet and `dpn polygonize` read them alike.
 struct PolygonizerParams {
   size_t min_cluster_size = 3;      ///< clusters with fewer points get no polygon
   double max_polygon_extent = 0.0;  ///< m; a larger cluster is hulled per square tile of this size; 0 = never
   SmoothingParams smoothing;
+  NoisePolygonParams noise;
   /// Throws ParameterError naming the bad field.
   void validate() const;
-  /// Keys "min_cluster_size", "max_polygon_extent" and the smoothing keys ("min_vertex_distance",
-  /// "collinear_tolerance", "douglas_peucker_tolerance") of one source; missing ones keep the defaults. Validated.
+  /// Keys "min_cluster_size", "max_polygon_extent", "noise_radius", "noise_min_points", "noise_padding" and the
+  /// smoothing keys ("min_vertex_distance", "collinear_tolerance", "douglas_peucker_tolerance") of one source;
+  /// missing ones keep the defaults. Validated.
   static PolygonizerParams from(const ParameterSource& source);
 };
 
@@ -34,9 +49,11 @@ struct PolygonizerResult {
   /// Labels for every input point in input order; non-finite input points are labelled -1 (noise).
   ClusteringResult clustering;
   /// One polygon per cluster that has at least min_cluster_size points (or per tile of a cluster larger than
-  /// max_extent); Polygon::id numbers them from 0. Counter-clockwise; 1 or 2 vertices when the points are
+  /// max_extent), then one per group of noise points (NoisePolygonParams; not smoothed: they are small
+  /// already); Polygon::id numbers them from 0. Counter-clockwise; 1 or 2 vertices when the points are
   /// all equal or collinear.
   Polygons polygons;
+  size_t noise_polygons = 0;  ///< of the polygons, the last ones made from noise points
   PolygonizerTiming time_ms;
 };
 
@@ -46,7 +63,8 @@ class Polygonizer {
   /// max_extent (m, 0 = off): a cluster whose bounding box is larger is hulled per square tile of that size.
   /// The walls around the robot often form one cluster, and one hull of it would cover the free room inside.
   Polygonizer(std::shared_ptr<const ClusteringStrategy> clustering, std::shared_ptr<const HullStrategy> hull,
-              SmoothingParams smoothing = {}, size_t min_cluster_size = 3, double max_extent = 0.0);
+              SmoothingParams smoothing = {}, size_t min_cluster_size = 3, double max_extent = 0.0,
+              NoisePolygonParams noise = {});
   /// Validates `params` (ParameterError).
   Polygonizer(std::shared_ptr<const ClusteringStrategy> clustering, std::shared_ptr<const HullStrategy> hull,
               const PolygonizerParams& params);
@@ -57,16 +75,20 @@ class Polygonizer {
   const SmoothingParams& smoothing() const { return smoothing_; }
   size_t minClusterSize() const { return min_cluster_size_; }
   double maxExtent() const { return max_extent_; }
+  const NoisePolygonParams& noise() const { return noise_; }
 
  private:
   /// The cluster itself, or its points per tile when it is larger than max_extent.
   std::vector<Points2> tiles(Points2 cluster) const;
+  /// Appends the polygons of the groups of `noise` points.
+  void addNoisePolygons(const Points2& noise, PolygonizerResult& result) const;
 
   std::shared_ptr<const ClusteringStrategy> clustering_;
   std::shared_ptr<const HullStrategy> hull_;
   SmoothingParams smoothing_;
   size_t min_cluster_size_;
   double max_extent_;
+  NoisePolygonParams noise_;
 };
 
 }  // namespace depth_polygon_nav
