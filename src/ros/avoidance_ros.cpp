@@ -312,6 +312,7 @@ void AvoidanceRos::onPlanStatus(const PlanStatusStamped::ConstPtr& msg) {
 }
 
 void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+  const auto cpu = diagnostics_.cpuScope();  // thinning ~100k points a frame is the bulk of this nodelet's work
   diagnostics_.received();
   if (!time_jumps_.admit(msg->header.stamp, "obstacle_points")) return;  // sent before ROS time jumped back
   if (!inFixedFrame(msg->header, "obstacle points")) return;
@@ -418,6 +419,7 @@ void AvoidanceRos::onTimer(const ros::TimerEvent&) { controlStep(); }
 
 void AvoidanceRos::controlStep() {
   std::lock_guard<std::mutex> step_lock(step_mutex_);  // the timer's and a frame's step, one after the other
+  const auto cpu = diagnostics_.cpuScope();
   const auto t0 = std::chrono::steady_clock::now();
   const std::optional<PlanarPose> pose = robotPose();
   Step step;

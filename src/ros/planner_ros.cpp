@@ -239,6 +239,7 @@ void PlannerRos::planningLoop() {
 }
 
 bool PlannerRos::planStoredGoal() {
+  const auto cpu = diagnostics_.cpuScope();
   Inputs in;
   Goal goal;
   uint64_t seq;

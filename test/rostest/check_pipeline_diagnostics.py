@@ -26,7 +26,7 @@ from live_parameter_checks import wait_for  # noqa: E402
 NODELETS = ["head_tf", "depth_to_points", "world_model", "polygonizer", "planner", "avoidance", "grid_fusion"]
 TUNABLE = ["depth_to_points", "polygonizer", "planner", "avoidance"]
 DYNPARAM = "/usr/lib/dynamic_reconfigure/dynparam"
-CPU_MEASURED = ["head_tf", "depth_to_points", "world_model", "polygonizer", "grid_fusion"]  # around their callbacks
+CPU_MEASURED = NODELETS  # around their callbacks
 
 
 class PipelineDiagnostics(unittest.TestCase):
