@@ -301,8 +301,10 @@ void AvoidanceRos::onPath(const LineArcPath::ConstPtr& msg) {
     ROS_DEBUG("%s: the planner found no path; keeping the previous one", name_.c_str());
   const double radius = supervisor_->params().robot_radius;
   if (!path.empty() && msg->clearance < radius - 1e-3)
-    ROS_WARN_THROTTLE(10.0, "%s: the path passes obstacles at %.3f m, closer than robot_radius %.3f: is the "
-                      "planner's robot_radius smaller?", name_.c_str(), msg->clearance, radius);
+    ROS_WARN_THROTTLE(10.0,
+                      "%s: the path passes obstacles at %.3f m, closer than robot_radius %.3f: is the "
+                      "planner's robot_radius smaller?",
+                      name_.c_str(), msg->clearance, radius);
   supervisor_->setPath(path, msg->clearance);
 }
 

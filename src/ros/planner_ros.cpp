@@ -164,7 +164,8 @@ void PlannerRos::onBlockers(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   }
   std::lock_guard<std::mutex> lock(mutex_);
   if (!points.empty() && have_polygons_ && msg->header.frame_id != header_.frame_id) {
-    const std::string why = "path_blockers in '" + msg->header.frame_id + "', the polygons in '" + header_.frame_id + "'";
+    const std::string why =
+        "path_blockers in '" + msg->header.frame_id + "', the polygons in '" + header_.frame_id + "'";
     diagnostics_.droppedBadInput(why);
     ROS_ERROR_THROTTLE(5.0, "%s: %s: dropped", name_.c_str(), why.c_str());
     return;
@@ -191,7 +192,7 @@ void PlannerRos::storeGoal(const geometry_msgs::PoseStamped& pose, const std::st
   std::lock_guard<std::mutex> lock(mutex_);
   goal_ = Goal{pose, id.empty() ? name_ + "/goal-" + std::to_string(++plain_goals_) : id};
   ++goal_seq_;
-  blockers_.clear();  // they stopped the robot on its way to the previous goal
+  blockers_.clear();       // they stopped the robot on its way to the previous goal
   waiting_since_.reset();  // a new goal starts its own wait for tf
   wait_counted_ = false;
   if (have_polygons_)

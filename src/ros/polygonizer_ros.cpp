@@ -180,7 +180,7 @@ void PolygonizerRos::run() {
   const PolygonizerResult* ran = nullptr;
   try {
     ran = &memo_.run(polygonizer, points);  // an unchanged world gives the last polygons back at once
-  } catch (const std::exception& e) {  // e.g. a strategy refusing too many points
+  } catch (const std::exception& e) {       // e.g. a strategy refusing too many points
     diagnostics_.droppedBadInput(e.what());
     ROS_ERROR_THROTTLE(5.0, "%s: polygonizing %zu points failed: %s", name_.c_str(), points.size(), e.what());
     return;

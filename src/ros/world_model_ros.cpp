@@ -211,8 +211,8 @@ void WorldModelRos::integrate(const Frame& frame) {
     for (size_t i = 0; i < frame.points.size(); ++i)
       if (tracker_.settled()[i]) points.push_back(frame.points[i]);
   }
-  const WorldUpdateStats s = model_->update(ignore_moving_ ? points : frame.points, frame.footprint, robot,
-                                            time_jumps_.steady(frame.stamp));
+  const WorldUpdateStats s =
+      model_->update(ignore_moving_ ? points : frame.points, frame.footprint, robot, time_jumps_.steady(frame.stamp));
   last_stamp_ = frame.stamp;
   last_update_ = ros::WallTime::now();
   ROS_DEBUG("%s: frame %.3f: %zu in, %zu added, %zu dedup, %zu removed in view, %zu left window, total %zu",

@@ -342,4 +342,3 @@ TEST(AvoidanceSupervisor, WaitingForSomeoneWhoKeepsWalkingPastDoesNotTimeOut) {
   for (double t = 0; t < 5.0; t += 0.1) last = blocked.update(PlanarPose{}, t).state;
   EXPECT_EQ(last, AvoidanceState::kFailed);
 }
-

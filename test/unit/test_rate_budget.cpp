@@ -30,13 +30,13 @@ TEST(RateBudget, AFasterStreamIsHeldToTheRateOnAverage) {
 
 TEST(RateBudget, ABurstIsBoundedAndTimeGoingBackGivesNothing) {
   RateBudget budget(10.0, 2.0);
-  EXPECT_TRUE(budget.take(100.0));   // starts with the burst
+  EXPECT_TRUE(budget.take(100.0));  // starts with the burst
   EXPECT_TRUE(budget.take(100.0));
   EXPECT_FALSE(budget.take(100.0));  // nothing accrued yet
   EXPECT_TRUE(budget.take(200.0));   // a long quiet spell gives at most the burst
   EXPECT_TRUE(budget.take(200.0));
   EXPECT_FALSE(budget.take(200.0));
-  EXPECT_FALSE(budget.take(50.0));   // a clock that runs back adds nothing
+  EXPECT_FALSE(budget.take(50.0));  // a clock that runs back adds nothing
   EXPECT_FALSE(budget.take(200.05));
   EXPECT_TRUE(budget.take(200.11));
 }

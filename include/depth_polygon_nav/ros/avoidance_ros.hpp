@@ -161,15 +161,15 @@ class AvoidanceRos {
   std::unique_ptr<AvoidanceSupervisor> supervisor_;
   AvoidanceState state_ = AvoidanceState::kIdle;
   ObstacleSources sources_{{"obstacle_points", "scan", "virtual_scan"}};
-  PointThinning thinning_{kObstacleCell};  ///< onPoints' only (outside the lock)
-  static constexpr double kBlockerMargin = 1.0;  ///< m beyond check_distance whose points go to the planner
-  PointThinning blocker_thinning_{0.1};          ///< one point per 0.1 m cell, the Planner's squares' size
-  bool blockers_sent_ = false;                   ///< path_blockers holds points the Planner plans around
+  PointThinning thinning_{kObstacleCell};                  ///< onPoints' only (outside the lock)
+  static constexpr double kBlockerMargin = 1.0;            ///< m beyond check_distance whose points go to the planner
+  PointThinning blocker_thinning_{0.1};                    ///< one point per 0.1 m cell, the Planner's squares' size
+  bool blockers_sent_ = false;                             ///< path_blockers holds points the Planner plans around
   std::array<std::unique_ptr<ScanQueue>, 2> scan_queues_;  ///< scan, virtual_scan
   GoalLifecycle goals_;
   GoalHandle handle_;                ///< the action server's handle of the goal goals_ holds
   geometry_msgs::PoseStamped goal_;  ///< its target pose
-  bool moving_ = false;  ///< the last published command was not zero: one zero follows when it is
+  bool moving_ = false;              ///< the last published command was not zero: one zero follows when it is
 
   StageDiagnostics diagnostics_;
   TimeJumpWatch time_jumps_{nh_, diagnostics_, name_};

@@ -127,7 +127,7 @@ class PlannerRos {
   /// m: the Avoidance sends one point per 0.1 m cell, and checks robot_radius + margin (0.05) around the path:
   /// a path planned past a square keeps that from its point with 2 cm to spare.
   static constexpr double kBlockerHalfSize = 0.07;
-  static constexpr int kBlockerFirstId = 1 << 24;   ///< above every polygon id the Polygonizer gives
+  static constexpr int kBlockerFirstId = 1 << 24;  ///< above every polygon id the Polygonizer gives
   std_msgs::Header header_;
   bool have_polygons_ = false;
   struct Goal {
@@ -135,7 +135,7 @@ class PlannerRos {
     std::string id;  ///< named by every plan and status of it
   };
   std::optional<Goal> goal_;
-  uint64_t goal_seq_ = 0;  ///< counts goals set and cleared: a plan of an older one is not published
+  uint64_t goal_seq_ = 0;     ///< counts goals set and cleared: a plan of an older one is not published
   uint64_t plain_goals_ = 0;  ///< goals that came without an id
   bool dirty_ = false, stop_ = false, started_ = false;
   std::optional<std::chrono::steady_clock::time_point> waiting_since_;  ///< the stored goal waits for tf

@@ -64,7 +64,7 @@ class PolygonizerRos {
   std::shared_ptr<const Polygonizer> polygonizer_;  ///< a run keeps its copy while a change swaps this one
   PolygonizerParams params_;
   double max_rate_ = kDefaultMaxRate;
-  RateBudget budget_{kDefaultMaxRate};  ///< runs per second, at most max_rate_ on average
+  RateBudget budget_{kDefaultMaxRate};                       ///< runs per second, at most max_rate_ on average
   sensor_msgs::PointCloud2::ConstPtr pending_, last_cloud_;  ///< the next to run; the newest seen
   size_t last_points_ = 0;
   uint64_t unchanged_worlds_ = 0;  ///< runs that reused the last polygons
