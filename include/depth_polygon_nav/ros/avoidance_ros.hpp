@@ -12,7 +12,7 @@
 // goal ends (in any way) its id is sent on `move_base/goal_ended` (actionlib_msgs/GoalID; the Planner's
 // `clear_goal`), so the Planner stops replanning it. The goal's life is GoalLifecycle's (avoidance/).
 // A goal ends
-//   SUCCEEDED  within xy_goal_tolerance of the goal and turned on the spot to its yaw (yaw_goal_tolerance),
+//   SUCCEEDED  within xy_goal_tolerance of the goal, turned on the spot to its yaw (yaw_goal_tolerance), at rest,
 //   ABORTED    no path (or start in collision) in ~max_plan_failures plans in a row before a first path; no new
 //              plan within replan_timeout while blocked (timeout); a goal tf cannot place; bad goal,
 //   PREEMPTED  cancelled (the robot brakes within its deceleration limits) or replaced by a new goal.
