@@ -463,13 +463,18 @@ TEST_F(Pipeline, LiveParametersChangeThePolygonsAndAnInvalidChangeIsRefused) {
   EXPECT_DOUBLE_EQ(reconfigure("/polygonizer", "max_polygon_extent", 0.1), 0.1);
   EXPECT_TRUE(waitFor([&] { return polygons_.polygons.size() >= 3 * 4; }))
       << "max_polygon_extent 0.1 gave " << polygons_.polygons.size() << " polygons";
-  // eps smaller than the 2 cm point spacing: every point is noise, so no polygon at all.
-  EXPECT_DOUBLE_EQ(reconfigure("/polygonizer", "eps", 0.01), 0.01);
-  EXPECT_TRUE(waitFor([&] { return polygons_.polygons.empty(); }))
-      << "eps 0.01 left " << polygons_.polygons.size() << " polygons";
-
-  EXPECT_DOUBLE_EQ(reconfigure("/polygonizer", "eps", 0.05), 0.05);
   EXPECT_DOUBLE_EQ(reconfigure("/polygonizer", "max_polygon_extent", 1.5), 1.5);
+  // eps smaller than the 2 cm point spacing: every point is noise to DBSCAN. The noise's own small polygons
+  // (noise_radius) still cover each box, so a mistuned eps opens no way through them; without them nothing is left.
+  EXPECT_DOUBLE_EQ(reconfigure("/polygonizer", "eps", 0.01), 0.01);
+  EXPECT_TRUE(waitFor([&] { return polygonsMatch(t, {kA, kB, kC}, {kD}); }))
+      << "eps 0.01: " << polygons_.polygons.size() << " noise polygons, not one around each box";
+  EXPECT_DOUBLE_EQ(reconfigure("/polygonizer", "noise_radius", 0.0), 0.0);
+  EXPECT_TRUE(waitFor([&] { return polygons_.polygons.empty(); }))
+      << "eps 0.01 without noise polygons left " << polygons_.polygons.size() << " polygons";
+
+  EXPECT_DOUBLE_EQ(reconfigure("/polygonizer", "noise_radius", 0.05), 0.05);
+  EXPECT_DOUBLE_EQ(reconfigure("/polygonizer", "eps", 0.05), 0.05);
   EXPECT_TRUE(waitFor([&] { return polygonsMatch(t, {kA, kB, kC}, {kD}); })) << "the old settings did not come back";
 }
 
