@@ -467,8 +467,10 @@ TEST_F(Pipeline, LiveParametersChangeThePolygonsAndAnInvalidChangeIsRefused) {
   // eps smaller than the 2 cm point spacing: every point is noise to DBSCAN. The noise's own small polygons
   // (noise_radius) still cover each box, so a mistuned eps opens no way through them; without them nothing is left.
   EXPECT_DOUBLE_EQ(reconfigure("/polygonizer", "eps", 0.01), 0.01);
-  EXPECT_TRUE(waitFor([&] { return polygonsMatch(t, {kA, kB, kC}, {kD}); }))
-      << "eps 0.01: " << polygons_.polygons.size() << " noise polygons, not one around each box";
+  EXPECT_TRUE(waitFor([&] {
+    return polygonsMatch(t, {kA, kB, kC}, {kD});
+  })) << "eps 0.01: "
+      << polygons_.polygons.size() << " noise polygons, not one around each box";
   EXPECT_DOUBLE_EQ(reconfigure("/polygonizer", "noise_radius", 0.0), 0.0);
   EXPECT_TRUE(waitFor([&] { return polygons_.polygons.empty(); }))
       << "eps 0.01 without noise polygons left " << polygons_.polygons.size() << " polygons";
