@@ -96,6 +96,27 @@ TEST(TfWaitQueue, AnItemPushedLateStillWaitsTheTimeoutForItsTransform) {
   EXPECT_TRUE(log.overflow.empty());
 }
 
+TEST(TfWaitQueue, AnItemOfTheNewTimePushedBeforeTheClockJumpedBackWaitsFromItsStamp) {
+  // A looped bag: the first frame of the new time (stamp 10 s) reaches the node while its clock still reads the
+  // old 64 s. Its transform never comes (the buffer was cleared at the jump): it must be dropped after the
+  // timeout of the new time, not block the frames behind it until the clock is back at 64 s.
+  tf2_ros::Buffer tf;
+  Log log;
+  TfWaitQueue<int> q(tf, "world", 10, 0.5, log.onReady(), log.onDropped());
+  const ros::Time t(10.0);
+  ros::Time::setNow(ros::Time(64.0));
+  q.push(1, "camera", t);
+  ros::Time::setNow(t + ros::Duration(0.3));  // the jump back has reached the node
+  q.push(2, "camera", t + ros::Duration(0.2));
+  q.process();
+  EXPECT_TRUE(log.dropped.empty());  // 0.3 s after its stamp
+  ros::Time::setNow(t + ros::Duration(0.6));
+  tf.setTransform(transform("world", "camera", t + ros::Duration(0.2)), "test");
+  q.process();
+  EXPECT_EQ(log.dropped, std::vector<int>({1}));
+  EXPECT_EQ(log.ready, std::vector<int>({2}));
+}
+
 TEST(TfWaitQueue, DropsTheOldestWhenFull) {
   tf2_ros::Buffer tf;
   Log log;

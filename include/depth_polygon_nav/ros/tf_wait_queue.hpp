@@ -67,7 +67,11 @@ class TfWaitQueue {
         }
         continue;
       }
-      if ((ros::Time::now() - e.waits_since).toSec() <= timeout_) return;  // tf may still come
+      // Time ran back since the push (a looped bag; the item came before its node saw the new clock): its push
+      // time is of the old time and says nothing; the wait counts from its stamp, as before.
+      const ros::Time now = ros::Time::now();
+      const ros::Time since = now < e.waits_since ? e.stamp : e.waits_since;
+      if ((now - since).toSec() <= timeout_) return;  // tf may still come
       pending_.pop_front();
       dropped_(e.item, error, false);
     }
