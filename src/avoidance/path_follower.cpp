@@ -5,6 +5,7 @@
 #include <string>
 
 #include "depth_polygon_nav/common/errors.hpp"
+#include "depth_polygon_nav/polygon/polygon_ops.hpp"
 
 namespace depth_polygon_nav {
 
@@ -25,6 +26,7 @@ double clampAbs(double v, double limit) { return std::clamp(v, -limit, limit); }
 FollowerParams FollowerParams::from(const ParameterSource& source) {
   FollowerParams f;
   for (auto [field, name] : {std::pair{&f.lookahead, "lookahead"},
+                             {&f.corner_cut, "corner_cut"},
                              {&f.max_linear, "max_linear"},
                              {&f.max_angular, "max_angular"},
                              {&f.max_linear_accel, "max_linear_accel"},
@@ -41,6 +43,7 @@ FollowerParams FollowerParams::from(const ParameterSource& source) {
 
 void FollowerParams::validate() const {
   requirePositive(lookahead, "lookahead");
+  requirePositive(corner_cut, "corner_cut");
   requirePositive(max_linear, "max_linear");
   requirePositive(max_angular, "max_angular");
   requirePositive(max_linear_accel, "max_linear_accel");
@@ -160,7 +163,7 @@ VelocityCommand PathFollower::update(const PlanarPose& pose, double dt) {
   if (!locate(pose) || goal_reached_) return brake(dt);
   const double to_end = (track_.at(track_.length()) - pose.position).norm();
 
-  const Point2 target = track_.at(progress_ + params_.lookahead);
+  const Point2 target = track_.at(progress_ + steeringDistance());
   const Point2 d = target - pose.position;
   const double distance = d.norm();
   const double alpha = wrapPi(std::atan2(d.y(), d.x()) - pose.yaw);
@@ -185,6 +188,22 @@ VelocityCommand PathFollower::update(const PlanarPose& pose, double dt) {
     wanted.angular = curvature * v;
   }
   return limited(wanted, dt);
+}
+
+double PathFollower::steeringDistance() const {
+  // Pure pursuit drives roughly the chord to its target; round an obstacle's corner on an arc of robot_radius
+  // a 0.4 m chord passes 10 cm inside the arc.
+  const double step = params_.sample_spacing;
+  for (double l = params_.lookahead; l > step; l -= step)
+    if (followsChord(progress_, l)) return l;
+  return std::min(step, params_.lookahead);
+}
+
+bool PathFollower::followsChord(double s, double l) const {
+  const Points2 stretch = track_.slice(s, s + l);
+  for (const Point2& p : stretch)
+    if (pointSegmentDistance(p, stretch.front(), stretch.back()) > params_.corner_cut) return false;
+  return true;
 }
 
 VelocityCommand PathFollower::turnBy(double yaw_error, double dt) {

@@ -184,6 +184,7 @@ TEST(ParameterDefaults, AvoidanceStructsKeepTheYamlsValues) {
       {"wait_time", s.wait_time},
       {"prediction_time", s.prediction_time},
       {"lookahead", f.lookahead},
+      {"corner_cut", f.corner_cut},
       {"max_linear", f.max_linear},
       {"max_angular", f.max_angular},
       {"max_linear_accel", f.max_linear_accel},

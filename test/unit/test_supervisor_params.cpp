@@ -38,6 +38,7 @@ using Field = std::function<double(const SupervisorParams&)>;
 const std::map<std::string, Field>& fields() {
   static const std::map<std::string, Field> table = {
       {"lookahead", [](const SupervisorParams& p) { return p.follower.lookahead; }},
+      {"corner_cut", [](const SupervisorParams& p) { return p.follower.corner_cut; }},
       {"max_linear", [](const SupervisorParams& p) { return p.follower.max_linear; }},
       {"max_angular", [](const SupervisorParams& p) { return p.follower.max_angular; }},
       {"max_linear_accel", [](const SupervisorParams& p) { return p.follower.max_linear_accel; }},

@@ -1,7 +1,7 @@
 // Pure-pursuit follower of line/arc paths for a differential-drive robot (thesis 4.4.5: the robot drives the
 // precomputed path while the Kinect keeps looking). The path is tracked by arc length: the robot's progress
 // is the nearest path point, searched a little ahead of the previous one so a path that passes near itself
-// is not cut short; the steering target lies `lookahead` metres of path further on.
+// is not cut short; the steering target lies `lookahead` metres of path further on, nearer on a tight arc.
 #pragma once
 
 #include <vector>
@@ -25,7 +25,11 @@ struct VelocityCommand {
 };
 
 struct FollowerParams {
-  double lookahead = 0.4;              ///< m of path ahead of the progress point to steer at
+  double lookahead = 0.4;  ///< m of path ahead of the progress point to steer at (at most)
+  /// m the path between the progress point and the steering target may bend away from the straight line
+  /// between them: on a tighter arc the target comes nearer, so the robot does not cut inside the arc, towards
+  /// what the path bends round
+  double corner_cut = 0.02;
   double max_linear = 0.4;             ///< m/s
   double max_angular = 1.2;            ///< rad/s
   double max_linear_accel = 1.0;       ///< m/s^2, also the braking deceleration towards the goal
@@ -97,6 +101,10 @@ class PathFollower {
 
  private:
   VelocityCommand limited(const VelocityCommand& wanted, double dt);
+  /// Path length from the progress point to the steering target: lookahead, or less where the path bends.
+  double steeringDistance() const;
+  /// Whether the path between arc lengths s and s + l stays within corner_cut of its chord.
+  bool followsChord(double s, double l) const;
 
   FollowerParams params_;
   Path path_;
