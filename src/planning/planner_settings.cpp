@@ -1,6 +1,10 @@
 #include "depth_polygon_nav/planning/planner_settings.hpp"
 
+#include "depth_polygon_nav/planning/distance.hpp"
+
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace depth_polygon_nav {
@@ -13,6 +17,7 @@ void require(bool ok, const char* name, const char* rule, double value) {
 
 void PlannerSettings::validate() const {
   require(std::isfinite(robot_radius) && robot_radius >= 0.0, "robot_radius", ">= 0", robot_radius);
+  require(std::isfinite(padding) && padding >= 0.0, "padding", ">= 0", padding);
   require(std::isfinite(safety_radius) && safety_radius >= 0.0, "safety_radius", ">= 0", safety_radius);
   require(std::isfinite(time_budget) && time_budget > 0.0, "time_budget", "> 0", time_budget);
   require(std::isfinite(path_spacing) && path_spacing > 0.0, "path_spacing", "> 0", path_spacing);
@@ -25,6 +30,7 @@ void PlannerSettings::validate() const {
 PlannerSettings PlannerSettings::from(const ParameterSource& source) {
   PlannerSettings s;
   s.robot_radius = source.get("robot_radius", s.robot_radius);
+  s.padding = source.get("padding", s.padding);
   s.safety_radius = source.get("safety_radius", s.safety_radius);
   s.time_budget = source.get("time_budget", s.time_budget);
   s.path_spacing = source.get("path_spacing", s.path_spacing);
@@ -34,7 +40,13 @@ PlannerSettings PlannerSettings::from(const ParameterSource& source) {
 }
 
 void PlannerSettings::applyTo(PlanRequest& request) const {
-  request.radius = robot_radius;
+  double start_clearance = std::numeric_limits<double>::infinity();
+  for (const Polygon& poly : request.polygons)
+    start_clearance = std::min(start_clearance, pointInPolygon(request.start, poly.vertices)
+                                                    ? 0.0
+                                                    : pointPolygonBoundaryDistance(request.start, poly.vertices));
+  // Just inside the start's clearance, so the start is free of the disc planned.
+  request.radius = std::clamp(start_clearance - 1e-6, robot_radius, robot_radius + padding);
   request.safety_radius = safety_radius;
   request.time_budget = time_budget;
   request.max_path_length = max_path_length;

@@ -46,6 +46,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::strin
   const PlannerSettings defaults;
   using Live = LiveParameters<PlannerConfig>;
   Live::seed(pnh_, "robot_radius", defaults.robot_radius);
+  Live::seed(pnh_, "padding", defaults.padding);
   Live::seed(pnh_, "safety_radius", defaults.safety_radius);
   Live::seed(pnh_, "time_budget", defaults.time_budget);
   Live::seed(pnh_, "path_spacing", defaults.path_spacing);

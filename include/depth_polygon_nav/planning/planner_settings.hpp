@@ -9,7 +9,8 @@
 namespace depth_polygon_nav {
 
 struct PlannerSettings {
-  double robot_radius = 0.2;        ///< m, the disc the robot is planned as
+  double robot_radius = 0.2;        ///< m, the robot's disc
+  double padding = 0.0;             ///< m added to robot_radius: the disc planned is robot_radius + padding
   double safety_radius = 0.0;       ///< m, safeguard r' (thesis 4.4.4); <= robot_radius turns it off
   double time_budget = 1.0;         ///< s per request
   double path_spacing = 0.05;       ///< m between poses of a sampled path
@@ -19,7 +20,9 @@ struct PlannerSettings {
   void validate() const;
   /// Keys as the fields; missing keys keep the defaults above. Validated.
   static PlannerSettings from(const ParameterSource& source);
-  /// Copies radius, safety radius, time budget and max path length into a request.
+  /// Copies radius (robot_radius + padding, the padding shrunk to the start's clearance: a robot that stopped
+  /// nearer than that to a table still plans away from it; never below robot_radius), safety radius, time budget and
+  /// max path length into a request.
   void applyTo(PlanRequest& request) const;
 };
 
