@@ -1,5 +1,5 @@
 # Avoidance nodelet (depth_polygon_nav/Avoidance) defaults; load into the nodelet's private namespace.
-# Live (dynamic_reconfigure, cfg/Avoidance.cfg): the speeds, accelerations, lookahead, check_distance, margin,
+# Live (dynamic_reconfigure, cfg/Avoidance.cfg): the speeds, accelerations, lookahead, corner_cut, check_distance, margin,
 # clear_time, replan_timeout, wait_time, prediction_time, xy_goal_tolerance, yaw_goal_tolerance; e.g. /usr/lib/dynamic_reconfigure/dynparam set /avoidance max_linear 0.2.
 # A bad value here is refused: /diagnostics says ERROR naming it and no cmd_vel is published.
 rate: 10.0                  # Hz of cmd_vel
@@ -7,7 +7,8 @@ expected_rate: 0.0          # Hz of obstacle_points for /diagnostics (0: reporte
 # fixed_frame: the launch files\' fixed_frame arg (default odom, REP-105)
 robot_frame: base_footprint
 # Path follower (pure pursuit on the path's arc length)
-lookahead: 0.4              # m
+lookahead: 0.4              # m, at most: nearer where the path bends more than corner_cut within it
+corner_cut: 0.02            # m the path may bend away from the line to the steering target (no cutting round corners)
 max_linear: 0.4             # m/s
 max_angular: 1.2            # rad/s
 max_linear_accel: 1.0       # m/s^2 (braking too)
@@ -40,6 +41,10 @@ crossing_memory: 6.0        # s a place someone crossed the path stays out of bo
 crossing_cell: 0.1          # m, the grid those places are kept in
 crossing_along_path_cosine: 0.8  # |cos| of the angle to the path above which someone walks along it, not across
 obstacle_timeout: 1.0       # s after which a sensor's points (depth, scan, virtual_scan) no longer block
+# The world model's stored points (world_points) near the robot block as well, and do not time out: a table top
+# beside or below the Kinect's view is still there. People seen walking are not stored (world model: ignore_moving).
+check_virtual_scan: false   # true: the grid fusion's virtual scan blocks too (its 5 cm cells read a path planned
+                            # robot_radius from a table's edge as blocked; world_points hold the same memory at 1 cm)
 # Per sensor (default obstacle_timeout): obstacle_points_timeout, scan_timeout, virtual_scan_timeout (s)
 # Obstacle tracker, one per sensor: who walks and how fast (live: cell size, min speed, max object size)
 tracker_cell_size: 0.1        # m; points in touching cells are one object: a person's outline holds together

@@ -1,6 +1,7 @@
 #include "depth_polygon_nav/avoidance/obstacle_sources.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "depth_polygon_nav/common/errors.hpp"
@@ -25,7 +26,9 @@ ObstacleSources::ObstacleSources(std::vector<std::string> names, const TrackerPa
 std::vector<double> ObstacleSources::timeoutsFrom(const ParameterSource& source) const {
   const double all = positiveSeconds(source, "obstacle_timeout", kDefaultTimeout);
   std::vector<double> out;
-  for (const Source& s : sources_) out.push_back(positiveSeconds(source, s.name + "_timeout", all));
+  for (const Source& s : sources_)
+    out.push_back(s.memory ? std::numeric_limits<double>::infinity()
+                           : positiveSeconds(source, s.name + "_timeout", all));
   return out;
 }
 
@@ -44,10 +47,15 @@ bool ObstacleSources::store(size_t source, Points2 points, double stamp, double 
   Source& s = sources_.at(source);
   if (!inOrder(source, stamp)) return false;
   s.newest = stamp;
-  Points2 velocities = s.tracker.update(points, steady);
-  for (const MovingPoint& m : s.tracker.coasting()) {  // walkers this sensor has just lost sight of
-    points.push_back(m.position);
-    velocities.push_back(m.velocity);
+  Points2 velocities;
+  if (s.memory) {
+    velocities.assign(points.size(), Point2::Zero());
+  } else {
+    velocities = s.tracker.update(points, steady);
+    for (const MovingPoint& m : s.tracker.coasting()) {  // walkers this sensor has just lost sight of
+      points.push_back(m.position);
+      velocities.push_back(m.velocity);
+    }
   }
   s.points = std::move(points);
   s.velocities = std::move(velocities);
@@ -59,7 +67,7 @@ bool ObstacleSources::store(size_t source, Points2 points, double stamp, double 
 ObstacleSources::Merged ObstacleSources::merge(double now) const {
   Merged out;
   for (const Source& s : sources_) {
-    if (!s.stored || now - s.stamp > s.timeout) continue;
+    if (!s.stored || (!s.memory && now - s.stamp > s.timeout)) continue;
     out.points.insert(out.points.end(), s.points.begin(), s.points.end());
     out.velocities.insert(out.velocities.end(), s.velocities.begin(), s.velocities.end());
   }

@@ -64,6 +64,8 @@ AvoidanceRos::AvoidanceRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
   });
   pnh_.param<std::string>("fixed_frame", fixed_frame_, "odom");
   pnh_.param<std::string>("robot_frame", robot_frame_, "base_footprint");
+  pnh_.param("check_virtual_scan", check_virtual_scan_, false);
+  sources_.setMemory(kMemory);
 
   // The cfg's names start from what the parameter server says, then every change goes through from().
   const SupervisorParams defaults;
@@ -73,6 +75,7 @@ AvoidanceRos::AvoidanceRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
   Live::seed(pnh_, "max_linear_accel", defaults.follower.max_linear_accel);
   Live::seed(pnh_, "max_angular_accel", defaults.follower.max_angular_accel);
   Live::seed(pnh_, "lookahead", defaults.follower.lookahead);
+  Live::seed(pnh_, "corner_cut", defaults.follower.corner_cut);
   Live::seed(pnh_, "check_distance", defaults.check_distance);
   Live::seed(pnh_, "margin", defaults.margin);
   Live::seed(pnh_, "clear_time", defaults.clear_time);
@@ -98,6 +101,7 @@ AvoidanceRos::AvoidanceRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
     status.add("kinect points", sources_.points(kDepth).size());
     status.add("scan points", sources_.points(kScan).size());
     status.add("virtual scan points", sources_.points(kVirtualScan).size());
+    status.add("stored points near the robot", sources_.points(kMemory).size());
     if (!supervisor_) return;
     const PathFollower& follower = supervisor_->follower();
     status.add("path length left (m)", follower.hasPath() ? follower.track().length() - follower.progress() : 0.0);
@@ -153,11 +157,14 @@ void AvoidanceRos::start() {
   path_sub_ = nh_.subscribe("plan_segments", 1, &AvoidanceRos::onPath, this);
   status_sub_ = nh_.subscribe("plan_status", 10, &AvoidanceRos::onPlanStatus, this);
   points_sub_ = nh_.subscribe("obstacle_points", 2, &AvoidanceRos::onPoints, this);
+  world_points_sub_ = nh_.subscribe("world_points", 1, &AvoidanceRos::onWorldPoints, this);
   using ScanCallback = boost::function<void(const sensor_msgs::LaserScan::ConstPtr&)>;
   scan_sub_ = nh_.subscribe<sensor_msgs::LaserScan>(
       "scan", 1, ScanCallback([this](const sensor_msgs::LaserScan::ConstPtr& m) { onScan(kScan, m); }));
-  virtual_scan_sub_ = nh_.subscribe<sensor_msgs::LaserScan>(
-      "virtual_scan", 1, ScanCallback([this](const sensor_msgs::LaserScan::ConstPtr& m) { onScan(kVirtualScan, m); }));
+  if (check_virtual_scan_)
+    virtual_scan_sub_ = nh_.subscribe<sensor_msgs::LaserScan>(
+        "virtual_scan", 1,
+        ScanCallback([this](const sensor_msgs::LaserScan::ConstPtr& m) { onScan(kVirtualScan, m); }));
   simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &AvoidanceRos::onSimpleGoal, this);
   timer_ = nh_.createTimer(ros::Duration(1.0 / rate_), &AvoidanceRos::onTimer, this);
 }
@@ -317,18 +324,11 @@ void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   const auto cpu = diagnostics_.cpuScope();  // thinning ~100k points a frame is the bulk of this nodelet's work
   diagnostics_.received();
   if (!time_jumps_.admit(msg->header.stamp, "obstacle_points")) return;  // sent before ROS time jumped back
-  if (!inFixedFrame(msg->header, "obstacle points")) return;
-  Points2 points;
-  try {
-    points = ros_conv::fromCloud(*msg);
-  } catch (const std::exception& e) {
-    diagnostics_.droppedBadInput(e.what());
-    ROS_WARN_THROTTLE(5.0, "%s: ignoring obstacle points: %s", name_.c_str(), e.what());
-    return;
-  }
+  std::optional<Points2> read = readCloud(*msg, "obstacle points");
+  if (!read) return;
   // ~100k points a frame; the check and the tracker need one per obstacle_cell. Outside the lock: thinning_ is
   // used by this callback only, which roscpp never runs twice at once.
-  points = thinning_.thin(points);
+  Points2 points = thinning_.thin(*read);
   const double stamp = msg->header.stamp.toSec();
   bool react;
   {
@@ -343,6 +343,39 @@ void AvoidanceRos::onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
     sources_.store(kDepth, std::move(points), stamp, time_jumps_.steady(msg->header.stamp));
   }
   if (react) controlStep();
+}
+
+std::optional<Points2> AvoidanceRos::readCloud(const sensor_msgs::PointCloud2& msg, const char* what) {
+  if (!inFixedFrame(msg.header, what)) return std::nullopt;
+  try {
+    return ros_conv::fromCloud(msg);
+  } catch (const std::exception& e) {
+    diagnostics_.droppedBadInput(std::string(what) + ": " + e.what());
+    ROS_WARN_THROTTLE(5.0, "%s: ignoring %s: %s", name_.c_str(), what, e.what());
+    return std::nullopt;
+  }
+}
+
+void AvoidanceRos::onWorldPoints(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+  const auto cpu = diagnostics_.cpuScope();
+  if (!time_jumps_.admit(msg->header.stamp, "world_points")) return;
+  const std::optional<PlanarPose> pose = robotPose();
+  if (!pose) return;
+  std::optional<Points2> read = readCloud(*msg, "world points");
+  if (!read) return;
+  double reach;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const SupervisorParams& p = supervisor_->params();
+    reach = p.check_distance + p.robot_radius + p.margin + kMemorySlack;
+  }
+  // The map holds up to 200k points; the check needs the few around the robot, one per obstacle cell.
+  Points2 near;
+  for (const Point2& q : *read)
+    if ((q - pose->position).squaredNorm() <= reach * reach) near.push_back(q);
+  near = memory_thinning_.thin(near);
+  std::lock_guard<std::mutex> lock(mutex_);
+  sources_.store(kMemory, std::move(near), msg->header.stamp.toSec(), time_jumps_.steady(msg->header.stamp));
 }
 
 void AvoidanceRos::publishBlockersLocked(const Point2& robot, const ros::Time& now) {

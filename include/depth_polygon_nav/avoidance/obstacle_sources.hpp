@@ -1,7 +1,9 @@
 // What the sensors see, one source each (the depth camera's obstacle points, the laser scan, the virtual scan),
 // without ROS: each source keeps the points of its newest frame in the fixed frame, their stamp, how long they
 // count (its own timeout), and its own ObstacleTracker with the walkers it has just lost sight of (each sensor
-// sees people differently). One merge gives the points that still count, with their velocities.
+// sees people differently). A memory source (the world model's stored points) is a map, not a sensor's frame:
+// untracked, static, and it counts until the next one replaces it. One merge gives the points that still count,
+// with their velocities.
 #pragma once
 
 #include <string>
@@ -18,8 +20,12 @@ class ObstacleSources {
   /// Sources by name, in the order merge() lists them; every tracker built from `tracker`.
   explicit ObstacleSources(std::vector<std::string> names, const TrackerParams& tracker = {});
 
+  /// Makes `source` a memory source (see above).
+  void setMemory(size_t source) { sources_.at(source).memory = true; }
+  bool memory(size_t source) const { return sources_.at(source).memory; }
   /// The timeouts read from `source`: `obstacle_timeout` (s, default 1.0) for every source, `<name>_timeout`
-  /// for one. Throws ParameterError naming the key for a value that is not > 0 and finite.
+  /// for one; infinite for a memory source, which reads none. Throws ParameterError naming the key for a value
+  /// that is not > 0 and finite.
   std::vector<double> timeoutsFrom(const ParameterSource& source) const;
   /// One per source, as timeoutsFrom gives them (throws std::invalid_argument for a wrong count).
   void setTimeouts(const std::vector<double>& timeouts);
@@ -59,6 +65,7 @@ class ObstacleSources {
     bool stored = false;     ///< points were stored since the start or the last time jump
     double newest = -1e300;  ///< the newest stamp stored: frames before it are out of order
     double timeout = 1.0;    ///< s
+    bool memory = false;
   };
   std::vector<Source> sources_;
 };

@@ -96,7 +96,7 @@ class AvoidanceRos {
  private:
   using Server = actionlib::ActionServer<move_base_msgs::MoveBaseAction>;
   using GoalHandle = Server::GoalHandle;
-  enum Source { kDepth, kScan, kVirtualScan };  ///< ObstacleSources' indices
+  enum Source { kDepth, kScan, kVirtualScan, kMemory };  ///< ObstacleSources' indices
   using ScanQueue = ros_conv::TfWaitQueue<sensor_msgs::LaserScan::ConstPtr>;
   /// A goal that ended, decided under the lock and reported to the action server after it.
   struct Ending {
@@ -119,6 +119,11 @@ class AvoidanceRos {
   void onPath(const LineArcPath::ConstPtr& msg);
   void onPlanStatus(const PlanStatusStamped::ConstPtr& msg);
   void onPoints(const sensor_msgs::PointCloud2::ConstPtr& msg);
+  /// The world model's stored points near the robot: what the sensors saw and no longer see (a table top
+  /// beside or below the view) still blocks.
+  void onWorldPoints(const sensor_msgs::PointCloud2::ConstPtr& msg);
+  /// The cloud's points in the fixed frame, or nothing (counted as bad input) when it cannot be read.
+  std::optional<Points2> readCloud(const sensor_msgs::PointCloud2& msg, const char* what);
   void onScan(Source source, const sensor_msgs::LaserScan::ConstPtr& msg);
   /// A scan whose transform came: its returns are the source's points.
   void storeScan(Source source, const sensor_msgs::LaserScan& scan, const geometry_msgs::TransformStamped& t);
@@ -160,11 +165,14 @@ class AvoidanceRos {
   mutable std::mutex mutex_;  // guards everything below up to the publishers
   std::unique_ptr<AvoidanceSupervisor> supervisor_;
   AvoidanceState state_ = AvoidanceState::kIdle;
-  ObstacleSources sources_{{"obstacle_points", "scan", "virtual_scan"}};
-  PointThinning thinning_{kObstacleCell};                  ///< onPoints' only (outside the lock)
-  static constexpr double kBlockerMargin = 1.0;            ///< m beyond check_distance whose points go to the planner
-  PointThinning blocker_thinning_{0.1};                    ///< one point per 0.1 m cell, the Planner's squares' size
-  bool blockers_sent_ = false;                             ///< path_blockers holds points the Planner plans around
+  ObstacleSources sources_{{"obstacle_points", "scan", "virtual_scan", "world_points"}};
+  bool check_virtual_scan_ = false;               ///< the virtual scan is a source too (its 5 cm grid errs by a cell)
+  static constexpr double kMemorySlack = 0.5;     ///< m beyond the checked reach of the stored points kept
+  PointThinning thinning_{kObstacleCell};         ///< onPoints' only (outside the lock)
+  PointThinning memory_thinning_{kObstacleCell};  ///< onWorldPoints' only
+  static constexpr double kBlockerMargin = 1.0;   ///< m beyond check_distance whose points go to the planner
+  PointThinning blocker_thinning_{0.1};           ///< one point per 0.1 m cell, the Planner's squares' size
+  bool blockers_sent_ = false;                    ///< path_blockers holds points the Planner plans around
   std::array<std::unique_ptr<ScanQueue>, 2> scan_queues_;  ///< scan, virtual_scan
   GoalLifecycle goals_;
   GoalHandle handle_;                ///< the action server's handle of the goal goals_ holds
@@ -174,7 +182,8 @@ class AvoidanceRos {
   StageDiagnostics diagnostics_;
   TimeJumpWatch time_jumps_{nh_, diagnostics_, name_};
   ros::Publisher cmd_pub_, state_pub_, goal_pub_, planner_goal_pub_, goal_ended_pub_, action_goal_pub_, blockers_pub_;
-  ros::Subscriber path_sub_, status_sub_, points_sub_, scan_sub_, virtual_scan_sub_, simple_goal_sub_;
+  ros::Subscriber path_sub_, status_sub_, points_sub_, world_points_sub_, scan_sub_, virtual_scan_sub_,
+      simple_goal_sub_;
   ros::Timer timer_;
   std::unique_ptr<Server> server_;
   std::unique_ptr<LiveParameters<AvoidanceConfig>> live_;  // last: its callback uses everything above
