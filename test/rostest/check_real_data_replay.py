@@ -334,6 +334,10 @@ class RealDataReplay(unittest.TestCase):
             self.assertEqual(int(s[key]), 0, key)
         missing = [st for st, _ in self.frames if st not in self.clouds]
         self.assertEqual(missing, [])
+        # Informational: the world model places a frame whose robot pose tf has not delivered in time at the last
+        # known one (harmless here: it only centres the 10 m window).
+        late = self.diagnostics.values("/world_model").get("frames placed at the last known robot position")
+        print("world model: frames placed at the last known robot position: %s" % late)
 
     def final_world(self):
         with self.lock:
@@ -369,18 +373,35 @@ class RealDataReplay(unittest.TestCase):
         self.assertLess(len(loose), 0.01 * len(world))
 
     def test_5_nothing_real_dropped(self):
-        """Cells the independent projection fills in most frames are static and real (desk top, its edge, the
-        objects on it, the wall); FRA forgets only what a later frame sees as free, so each must be stored."""
+        """Cells the independent projection fills in 10 frames or more (1/3 s, longer than the world model's
+        decay_time) hold something static and real: the desk top and its edge, the objects on it, the walls.
+        FRA forgets only what a later frame sees as free, so a world point must stand in each at the end. The
+        desk top is the most populated height; its edge is within 3 cm of cells no frame filled (the floor
+        beyond lies below the band); the objects stand more than 5 cm above it."""
         _, world, _ = self.final_world()
-        grid = CellGrid([e.xy for _, e in self.frames])
-        counts = sum(grid.mark(e.xy[~e.either]).astype(np.int32) for _, e in self.frames)
-        centres = grid.centres(counts >= len(self.frames) // 2)
-        stored = near_any(centres, world, 2 * CELL)
-        print("cells filled in half the frames or more: %d, of them with a world point within 2 cells: %.4f"
-              % (len(centres), stored.mean()))
-        self.assertGreater(len(centres), 2000)
-        missing = centres[~stored]
-        self.assertGreater(stored.mean(), 0.99, "missing e.g. %s" % missing[:5].round(3).tolist())
+        grid = CellGrid([e.xy for _, e in self.frames] + [world])
+        stored = dilate(grid.mark(world), 2)
+        z = np.concatenate([e.xyz[::10, 2] for _, e in self.frames])
+        counts, edges = np.histogram(z, bins=np.arange(self.band["h_min"], self.band["h_max"], 0.01))
+        desk = edges[np.argmax(counts)] + 0.005
+        seen, top, above = (np.zeros(grid.shape, np.int32) for _ in range(3))
+        for _, e in self.frames:
+            xyz = e.xyz[~e.either]
+            seen += grid.mark(xyz[:, :2])
+            top += grid.mark(xyz[np.abs(xyz[:, 2] - desk) < 0.03, :2])
+            above += grid.mark(xyz[xyz[:, 2] > desk + 0.05, :2])
+        settled = 10
+        parts = [("filled in %d frames or more" % settled, seen >= settled, 5000),
+                 ("the desk's edge", (top >= settled) & dilate(seen == 0, 3), 300),
+                 ("objects above the desk", above >= settled, 500)]
+        print("desk top at %.3f m; cells filled once or more: %d, with a world point within 2 cells %.4f"
+              % (desk, (seen > 0).sum(), stored[seen > 0].mean()))
+        for name, cells, least in parts:
+            share = stored[cells].mean()
+            print("%s: %d cells, with a world point within 2 cells %.4f" % (name, cells.sum(), share))
+            self.assertGreater(cells.sum(), least, name)
+            missing = grid.centres(cells & ~stored)[:5].round(3).tolist()
+            self.assertGreater(share, 0.995, "%s: missing e.g. %s" % (name, missing))
 
 
 if __name__ == "__main__":
