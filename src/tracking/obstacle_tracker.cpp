@@ -111,44 +111,24 @@ void ObstacleTracker::setParams(const TrackerParams& params) {
   params_ = params;
 }
 
-namespace {
-// Least-squares slope of values over times (both oldest first, the same length >= 2, times not all equal).
-template <class Times, class Value>
-Point2 slope(const Times& times, const std::vector<Value>& values) {
-  double mt = 0.0;
-  Point2 mp = Point2::Zero();
-  for (size_t i = 0; i < values.size(); ++i) {
-    mt += times[i].first;
-    mp += values[i];
-  }
-  mt /= static_cast<double>(values.size());
-  mp /= static_cast<double>(values.size());
-  double stt = 0.0;
-  Point2 stp = Point2::Zero();
-  for (size_t i = 0; i < values.size(); ++i) {
-    stt += (times[i].first - mt) * (times[i].first - mt);
-    stp += (times[i].first - mt) * (values[i] - mp);
-  }
-  return stp / stt;
-}
-
-// The motion both sides of a box share, per axis: zero where they move apart or one of them stands.
-double shared(double lo, double hi) { return lo * hi <= 0.0 ? 0.0 : (std::abs(lo) < std::abs(hi) ? lo : hi); }
-}  // namespace
-
 Point2 ObstacleTracker::fitVelocity(const Track& t) const {
   const auto& c = t.centroids;
   if (c.size() < 3 || c.back().first - c.front().first < 0.5 * params_.history) return Point2::Zero();
-  // Someone who walks moves as a whole: both sides of their outline move. An object that only grows or shrinks
-  // on one side (a table coming into the view, a wall seen further as the robot turns) has a centroid that
-  // moves while it stands still; its box's far side does not move.
-  std::vector<Point2> lo, hi;
-  for (const auto& [l, h] : t.boxes) {
-    lo.push_back(l);
-    hi.push_back(h);
+  double mt = 0.0;
+  Point2 mp = Point2::Zero();
+  for (const auto& [time, p] : c) {
+    mt += time;
+    mp += p;
   }
-  const Point2 v_lo = slope(c, lo), v_hi = slope(c, hi);
-  const Point2 v(shared(v_lo.x(), v_hi.x()), shared(v_lo.y(), v_hi.y()));
+  mt /= static_cast<double>(c.size());
+  mp /= static_cast<double>(c.size());
+  double stt = 0.0;
+  Point2 stp = Point2::Zero();
+  for (const auto& [time, p] : c) {
+    stt += (time - mt) * (time - mt);
+    stp += (time - mt) * (p - mp);
+  }
+  const Point2 v = stp / stt;
   return v.norm() >= params_.min_speed ? v : Point2::Zero();
 }
 
@@ -259,7 +239,7 @@ std::vector<ObstacleTracker::Track> ObstacleTracker::updateTracks(Frame& f, doub
       t.first_seen = time;
       t.last_moved = f.inherited_moved[o];
     }
-    advance(t, f.objects[o], time);
+    advance(t, f.objects[o].centroid(), time);
     f.object_velocity[o] = t.velocity;
     // Standing still for `history` since it was first seen, and for kSettleAfterMoving since it last moved: a
     // walker turning around is slow for a moment, and the sliver of one who walks out of the sensor's view
@@ -272,14 +252,10 @@ std::vector<ObstacleTracker::Track> ObstacleTracker::updateTracks(Frame& f, doub
   return next;
 }
 
-void ObstacleTracker::advance(Track& t, const Object& object, double time) const {
-  t.centroids.emplace_back(time, object.centroid());
-  t.boxes.emplace_back(object.lo, object.hi);
+void ObstacleTracker::advance(Track& t, const Point2& centroid, double time) const {
+  t.centroids.emplace_back(time, centroid);
   t.outline.clear();
-  while (t.centroids.size() > 1 && time - t.centroids.front().first > params_.history) {
-    t.centroids.pop_front();
-    t.boxes.pop_front();
-  }
+  while (t.centroids.size() > 1 && time - t.centroids.front().first > params_.history) t.centroids.pop_front();
   const Point2 fitted = fitVelocity(t);
   if (!fitted.isZero()) {
     t.velocity = fitted;

@@ -59,7 +59,6 @@ class ObstacleTracker {
  private:
   struct Track {
     std::deque<std::pair<double, Point2>> centroids;  ///< (time, centroid), oldest first
-    std::deque<std::pair<Point2, Point2>> boxes;      ///< bounding box (lo, hi) of each of those frames
     Point2 velocity = Point2::Zero();
     double first_seen = 0.0;
     Points2 outline;                                               ///< one point per cell, as last seen
@@ -78,8 +77,8 @@ class ObstacleTracker {
   bool personSized(const Object& o) const;
   /// Where t is now (at `time`), had it gone on at its velocity since it was last seen.
   static Point2 predicted(const Track& t, double time);
-  /// Adds the frame's centroid and box of the object to t and brings its velocity up to date.
-  void advance(Track& t, const Object& object, double time) const;
+  /// Adds the frame's centroid of the object to t and brings its velocity up to date.
+  void advance(Track& t, const Point2& centroid, double time) const;
   Point2 fitVelocity(const Track& t) const;
 
   TrackerParams params_;
