@@ -6,6 +6,12 @@
 //                     (every tangent of every expanded circle, visibility_pruning false)
 //   Replan/N:         the same worlds, one frame after another, each moving or adding 1-3 polygons near the
 //                     path: "ours" keeps field and graph between the frames, "fresh" plans every frame anew
+//   TangentThesis/N:  a fresh plan on a random world of about N vertices at the thesis' density (30 polygons
+//                     per 10 m x 10 m, as ThesisMap), corner to corner
+//   TangentRooms/N:   a fresh plan on rooms and furniture (sim/rooms_world) of about N vertices, from the first
+//                     room to the last
+//   ReplanThesis/N, ReplanRooms/N: as Replan on those worlds, one polygon moved or added near the path per
+//                     frame; "fresh" (every frame planned anew) is the anchor of "ours"
 // Counters: length (m) and clearance (m) of the path, vertices of the world, the search's counters. Every
 // "ours" outside Replan plans afresh each iteration (a repeated request would otherwise be all cache). OMPL
 // runs with a 1 s budget, so its time is the budget and its length is what it reaches in that second.
@@ -20,6 +26,7 @@
 #include "depth_polygon_nav/planning/ompl_planner.hpp"
 #include "depth_polygon_nav/planning/tangent_visibility_planner.hpp"
 #include "depth_polygon_nav/sim/random_world.hpp"
+#include "depth_polygon_nav/sim/rooms_world.hpp"
 
 using namespace depth_polygon_nav;
 
@@ -71,6 +78,27 @@ PlanRequest thesisMap() {
   req.start = Point2(-0.5, -0.5);
   req.goal = Point2(10.5, 10.5);
   return req;
+}
+
+/// A random world of about n vertices at the density of ThesisMap, corner to corner.
+PlanRequest thesisDensityWorld(size_t n) {
+  std::mt19937 rng(static_cast<unsigned>(n));
+  RandomWorldOptions o;
+  o.max_vertices = 8;
+  o.min_size = 0.2;
+  o.max_size = 0.9;
+  o.radius = 0.2;
+  o.polygons = std::max<int>(30, static_cast<int>(n / 6.5));  // about 6.5 vertices per polygon
+  o.extent = 10.0 * std::sqrt(o.polygons / 30.0);
+  PlanRequest req = randomWorld(o, rng);
+  req.start = Point2(-0.5, -0.5);
+  req.goal = Point2(o.extent + 0.5, o.extent + 0.5);
+  return req;
+}
+
+PlanRequest roomsWorldOf(size_t n) {
+  std::mt19937 rng(static_cast<unsigned>(n));
+  return roomsWorld(roomsWorldOptionsFor(n), rng);
 }
 
 template <class Planner>
@@ -146,15 +174,14 @@ void BM_TangentFresh__full(benchmark::State& s) {
 /// Frames of a changing world: from the density world, each frame moves (0.2-0.8 m) or adds one to three
 /// polygons within 2 m of the first frame's path, keeping start and goal free. Played forth and back, so that
 /// every step between two consecutive frames is one frame's change.
-std::vector<PlanRequest> makeFrames(size_t n) {
-  const PlanRequest base = densityWorld(n);
+std::vector<PlanRequest> makeFrames(const PlanRequest& base, int max_changes) {
   PlanRequest unhurried = base;
   unhurried.time_budget = 600.0;
   const PlanResult first = freshTangent()->plan(unhurried);
   Path line;
   line.addSegment(base.start, base.goal);
   const Points2 path = (first.path.empty() ? line : first.path).sample(0.5);
-  std::mt19937 rng(n);
+  std::mt19937 rng(static_cast<unsigned>(base.polygons.size()));
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto nearPath = [&](const Box2& box) {
     for (const Point2& p : path)
@@ -164,7 +191,7 @@ std::vector<PlanRequest> makeFrames(size_t n) {
   std::vector<PlanRequest> frames{base};
   while (frames.size() < 12) {
     PlanRequest next = frames.back();
-    const int changes = 1 + static_cast<int>(3.0 * unit(rng)) % 3;
+    const int changes = 1 + static_cast<int>(max_changes * unit(rng)) % max_changes;
     for (int k = 0; k < changes; ++k) {
       if (unit(rng) < 0.5) {
         std::vector<size_t> near;
@@ -194,15 +221,21 @@ std::vector<PlanRequest> makeFrames(size_t n) {
   return frames;
 }
 
-const std::vector<PlanRequest>& frames(size_t n) {
-  static std::map<size_t, std::vector<PlanRequest>> cache;
-  auto it = cache.find(n);
-  if (it == cache.end()) it = cache.emplace(n, makeFrames(n)).first;
+enum class Worlds { kDensity, kThesis, kRooms };
+
+const std::vector<PlanRequest>& frames(Worlds worlds, size_t n) {
+  static std::map<std::pair<Worlds, size_t>, std::vector<PlanRequest>> cache;
+  auto it = cache.find({worlds, n});
+  if (it == cache.end()) {
+    const PlanRequest base =
+        worlds == Worlds::kDensity ? densityWorld(n) : worlds == Worlds::kThesis ? thesisDensityWorld(n) : roomsWorldOf(n);
+    it = cache.emplace(std::pair{worlds, n}, makeFrames(base, worlds == Worlds::kDensity ? 3 : 1)).first;
+  }
   return it->second;
 }
 
-void replan(benchmark::State& state, const PlannerStrategy& planner) {
-  const auto& fs = frames(static_cast<size_t>(state.range(0)));
+void replan(benchmark::State& state, const PlannerStrategy& planner, Worlds worlds = Worlds::kDensity) {
+  const auto& fs = frames(worlds, static_cast<size_t>(state.range(0)));
   planner.plan(fs.front());  // the frame before the first one timed
   size_t k = 0;
   PlanResult res;
@@ -219,6 +252,17 @@ void replan(benchmark::State& state, const PlannerStrategy& planner) {
 
 void BM_Replan__ours(benchmark::State& s) { replan(s, *make<TangentVisibilityPlanner>()); }
 void BM_Replan__fresh(benchmark::State& s) { replan(s, *freshTangent()); }
+
+void BM_TangentThesis__ours(benchmark::State& s) {
+  runPlanner(s, *freshTangent(), thesisDensityWorld(static_cast<size_t>(s.range(0))));
+}
+void BM_TangentRooms__ours(benchmark::State& s) {
+  runPlanner(s, *freshTangent(), roomsWorldOf(static_cast<size_t>(s.range(0))));
+}
+void BM_ReplanThesis__ours(benchmark::State& s) { replan(s, *make<TangentVisibilityPlanner>(), Worlds::kThesis); }
+void BM_ReplanThesis__fresh(benchmark::State& s) { replan(s, *freshTangent(), Worlds::kThesis); }
+void BM_ReplanRooms__ours(benchmark::State& s) { replan(s, *make<TangentVisibilityPlanner>(), Worlds::kRooms); }
+void BM_ReplanRooms__fresh(benchmark::State& s) { replan(s, *freshTangent(), Worlds::kRooms); }
 
 }  // namespace
 
@@ -237,5 +281,11 @@ BENCHMARK(BM_TangentFresh__ours)->Arg(100)->Arg(300)->Arg(1000)->Arg(3000)->Arg(
 BENCHMARK(BM_TangentFresh__full)->Arg(100)->Arg(300)->Arg(1000)->Arg(3000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Replan__ours)->Arg(1000)->Arg(3000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Replan__fresh)->Arg(1000)->Arg(3000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TangentThesis__ours)->Arg(1000)->Arg(4000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TangentRooms__ours)->Arg(1000)->Arg(4000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReplanThesis__ours)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReplanThesis__fresh)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReplanRooms__ours)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReplanRooms__fresh)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
