@@ -351,7 +351,7 @@ void TangentGraph::addTangents(const VertexCircle& from, int side, int id, std::
     d.p2 = p2;
     d.length = length;
     d.angle1 = std::atan2(n1.y(), n1.x());
-    d.angle2 = std::atan2(n2.y(), n2.x());
+    d.n2 = n2;
     out.push_back(d);
   }
 }

@@ -33,7 +33,7 @@ Departure* TangentSearch::goalDeparture(int list, const VertexCircle& from, int 
       d.to = TangentGraph::kGoal;
       d.length = (d.p2 - d.p1).norm();
       d.angle1 = std::atan2(n1.y(), n1.x());
-      d.angle2 = std::atan2(n2.y(), n2.x());
+      d.n2 = n2;
     }
     it = goal_deps_.emplace(list, d).first;
   }
@@ -51,19 +51,20 @@ PlanStatus TangentSearch::run(PlanResult& out) {
     open_.pop();
     Departure& d = departure(e.list, e.dep);
     if (d.closed == serial_) continue;
-    const State& parent = states_[e.parent];
-    const VertexCircle& pc = node(parent.node);
-    if (e.sweep > 0.0 && pc.rho > 0.0 && !arcFree(d, e.dep != kGoalDep && e.list != kStartList, parent, pc, e.sweep))
-      continue;
+    // The segment's test first: it is done once per departure, the arc's once per arrival.
     if (!d.checked) {
       ++segment_checks_;
       d.checked = true;
       d.free = field_.segmentFree(d.p1, d.p2, req_.radius);
     }
     if (!d.free) continue;
+    const State& parent = states_[e.parent];
+    const VertexCircle& pc = node(parent.node);
+    if (e.sweep > 0.0 && pc.rho > 0.0 && !arcFree(d, e.dep != kGoalDep && e.list != kStartList, parent, pc, e.sweep))
+      continue;
     if (req_.collect_debug) out.explored.push_back({d.p1, d.p2});
     d.closed = serial_;
-    states_.push_back({d.to, d.to_side, d.p2, d.angle2, e.g, e.parent, e.list, e.dep, e.sweep});
+    states_.push_back({d.to, d.to_side, d.p2, d.angle2(), e.g, e.parent, e.list, e.dep, e.sweep});
     if (d.to == TangentGraph::kGoal) {
       reconstruct(static_cast<int>(states_.size()) - 1, out.path);
       return finish(out, PlanStatus::kOk);

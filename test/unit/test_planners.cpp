@@ -15,6 +15,7 @@
 #include "depth_polygon_nav/planning/planner_settings.hpp"
 #include "depth_polygon_nav/ros/planner_conversions.hpp"
 #include "depth_polygon_nav/sim/random_world.hpp"
+#include "depth_polygon_nav/sim/rooms_world.hpp"
 #include "depth_polygon_nav/ros/strategy_loader.hpp"
 #include "depth_polygon_nav/planning/planner_strategy.hpp"
 
@@ -189,6 +190,30 @@ TEST_P(PlannerConformance, StartEqualsGoal) {
   auto res = run(req);
   ASSERT_EQ(res.status, PlanStatus::kOk);
   EXPECT_NEAR(res.length, 0.0, 1e-9);
+}
+
+TEST_P(PlannerConformance, RoomsAndFurniturePathsPassTheChecker) {
+  // Two furnished rooms joined by a door: walls, thin legs, seats and shelves, start and goal in either room.
+  int found = 0;
+  for (unsigned seed = 0; seed < 3; ++seed) {
+    std::mt19937 rng(seed);
+    RoomsWorldOptions o;
+    o.rooms_x = 2;
+    o.rooms_y = 1;
+    const PlanRequest req = roomsWorld(o, rng);
+    const auto res = run(req);
+    const std::string what = "rooms " + std::to_string(seed);
+    if (GetParam().proves_no_path) {
+      ASSERT_EQ(res.status, PlanStatus::kOk) << what << ": " << res.message;
+    }
+    if (res.status != PlanStatus::kOk) continue;
+    ++found;
+    const auto rep = expectValid(req, res, what);
+    EXPECT_GE(rep.clearance, req.radius - 1e-7) << what;
+  }
+  if (GetParam().proves_no_path) {
+    EXPECT_EQ(found, 3);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Plugins, PlannerConformance,

@@ -13,6 +13,7 @@
 #include "depth_polygon_nav/planning/path_checker.hpp"
 #include "depth_polygon_nav/planning/tangent_visibility_planner.hpp"
 #include "depth_polygon_nav/sim/random_world.hpp"
+#include "depth_polygon_nav/sim/rooms_world.hpp"
 
 using namespace depth_polygon_nav;
 
@@ -124,6 +125,69 @@ TEST(TangentIncremental, ReplansEqualFreshPlansOverRandomSequencesOfChanges) {
   EXPECT_LT(built_incremental, 0.5 * built_fresh);
   std::cout << compared << " frames, " << ok << " ok; lists built: replans " << built_incremental << ", fresh "
             << built_fresh << "\n";
+}
+
+/// One small change near the last path: a polygon within 1.5 m of it moves by up to 0.4 m, or a small one
+/// appears beside it. False when the change would put start or goal in collision (then nothing changed).
+bool changeNearPath(PlanRequest& req, const Path& path, std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Path line;
+  line.addSegment(req.start, req.goal);
+  const Points2 along = (path.empty() ? line : path).sample(0.3);
+  const Point2 at = along[static_cast<size_t>(unit(rng) * along.size()) % along.size()];
+  PlanRequest next = req;
+  if (unit(rng) < 0.6) {
+    std::vector<size_t> near;
+    for (size_t i = 0; i < next.polygons.size(); ++i)
+      if ((next.polygons[i].vertices.front() - at).norm() < 1.5) near.push_back(i);
+    if (near.empty()) return false;
+    const double step = 0.4 * unit(rng), a = 2.0 * M_PI * unit(rng);
+    for (Point2& v : next.polygons[near[static_cast<size_t>(unit(rng) * near.size()) % near.size()]].vertices)
+      v += step * Point2(std::cos(a), std::sin(a));
+  } else {
+    const double size = 0.05 + 0.3 * unit(rng), a = 2.0 * M_PI * unit(rng);
+    const Point2 c = at + (0.3 + unit(rng)) * Point2(std::cos(a), std::sin(a));
+    Polygon p{static_cast<int>(next.polygons.size()) + 7000, {}};
+    for (int j = 0; j < 4; ++j) p.vertices.push_back(c + size * Point2(std::cos(a + M_PI_2 * j), std::sin(a + M_PI_2 * j)));
+    next.polygons.push_back(p);
+  }
+  const ObstacleField field(next.polygons, next.radius);
+  if (!field.pointFree(next.start, next.radius) || !field.pointFree(next.goal, next.radius)) return false;
+  req = next;
+  return true;
+}
+
+TEST(TangentIncremental, RoomsReplansAfterSmallChangesNearThePathEqualFreshPlans) {
+  const auto reference = fresh();
+  int compared = 0;
+  double built_incremental = 0.0, built_fresh = 0.0;
+  for (unsigned seed = 0; seed < 6; ++seed) {
+    std::mt19937 rng(seed);
+    RoomsWorldOptions o;
+    o.rooms_x = 3;
+    o.rooms_y = 2 + static_cast<int>(seed % 2);
+    o.safety_radius = seed % 3 == 2 ? 0.5 : 0.0;
+    PlanRequest req = roomsWorld(o, rng);
+    req.time_budget = 30.0;
+    const auto incremental = tangent();
+    PlanResult got = incremental->plan(req);
+    for (int frame = 0; frame < 25; ++frame) {
+      if (!changeNearPath(req, got.path, rng)) continue;
+      const std::string what = "seed " + std::to_string(seed) + " frame " + std::to_string(frame);
+      got = incremental->plan(req);
+      const PlanResult want = reference->plan(req);
+      expectSameResult(got, want, what);
+      expectChecked(req, got, what);
+      ASSERT_EQ(got.stats.at("incremental"), 1.0) << what;
+      built_incremental += got.stats.at("lists_built");
+      built_fresh += want.stats.at("lists_built");
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 100);
+  EXPECT_LT(built_incremental, 0.6 * built_fresh);  // small worlds: a change near the path touches much of them
+  std::cout << compared << " small changes; lists built: replans " << built_incremental << ", fresh " << built_fresh
+            << "\n";
 }
 
 TEST(TangentIncremental, RadiusChangesAndOutgrownMapsStartAfresh) {

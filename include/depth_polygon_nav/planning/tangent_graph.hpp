@@ -46,12 +46,15 @@ struct Departure {
   int to_side = 1;
   Point2 p1 = Point2::Zero(), p2 = Point2::Zero();
   double length = 0.0;
-  double angle1 = 0.0, angle2 = 0.0;   ///< outward directions at the two tangent points
+  double angle1 = 0.0;                 ///< outward direction at the first tangent point
+  Point2 n2 = Point2::Zero();          ///< outward unit direction at the second, whose angle few pops need
   bool checked = false, free = false;  ///< the segment test, done once while the list lives
   uint32_t closed = 0;                 ///< serial of the search that closed this tangent
   /// Tests of the arc on the departure's circle that leads to it: (angle the arc starts at, free). The arc
   /// stays within the cells the list's walk starts from, so these live as long as the list.
   std::vector<std::pair<double, bool>> arcs;
+
+  double angle2() const { return std::atan2(n2.y(), n2.x()); }
 };
 
 class TangentGraph {
