@@ -8,9 +8,11 @@
 #include <iostream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 
 #include "depth_polygon_nav/planning/path_checker.hpp"
 #include "depth_polygon_nav/sim/random_world.hpp"
+#include "depth_polygon_nav/sim/rooms_world.hpp"
 #include "depth_polygon_nav/io/json_io.hpp"
 #include "depth_polygon_nav/io/path_json.hpp"
 #include "depth_polygon_nav/ros/strategy_loader.hpp"
@@ -30,6 +32,8 @@ const char* kUsage =
     "  --scenarios DIR     *.json scenario files ({\"polygons\", \"start\", \"goal\", \"radius\"[, "
     "\"safety_radius\"]})\n"
     "  --scenarios random:N  N random worlds (--polygons P, default 25; --radius R, default 0.2; --seed S)\n"
+    "  --scenarios rooms:N   N furnished rooms worlds, from the first room to the last (--rooms K: K x K rooms,\n"
+    "                      default 3; --radius, --seed as above)\n"
     "  --planners LIST     comma-separated from: ours, grid_astar, ompl_rrtstar, ompl_prmstar, ompl_bitstar,\n"
     "                      ompl_informedrrtstar, ompl_rrtconnect (default "
     "ours,grid_astar,ompl_rrtstar,ompl_rrtconnect)\n"
@@ -71,15 +75,37 @@ std::vector<std::string> splitList(const std::string& s) {
   return out;
 }
 
+/// N of "KIND:N" (N > 0).
+long scenarioCount(const std::string& src, const std::string& kind) {
+  const std::string count = src.substr(kind.size() + 1);
+  char* end = nullptr;
+  const long n = std::strtol(count.c_str(), &end, 10);
+  if (count.empty() || *end != '\0' || n <= 0)
+    throw UsageError("--scenarios: '" + kind + ":N' needs N > 0, got '" + src + "'");
+  return n;
+}
+
+std::vector<io::Scenario> roomsScenarios(const Args& args, long n) {
+  std::mt19937 rng(static_cast<unsigned>(args.integer("seed", 1)));
+  RoomsWorldOptions o;
+  o.rooms_x = o.rooms_y = args.integer("rooms", 3);
+  if (o.rooms_x < 1) throw UsageError("--rooms must be >= 1");
+  o.radius = args.num("radius", 0.2);
+  std::vector<io::Scenario> out;
+  try {
+    for (long k = 0; k < n; ++k) out.push_back({"rooms_" + std::to_string(k), roomsWorld(o, rng)});
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--scenarios rooms: ") + e.what());
+  }
+  return out;
+}
+
 std::vector<io::Scenario> loadScenarios(const Args& args) {
   const std::string src = args.str("scenarios");
   std::vector<io::Scenario> out;
+  if (src.rfind("rooms:", 0) == 0) return roomsScenarios(args, scenarioCount(src, "rooms"));
   if (src.rfind("random:", 0) == 0) {
-    const std::string count = src.substr(7);
-    char* end = nullptr;
-    const long n = std::strtol(count.c_str(), &end, 10);
-    if (count.empty() || *end != '\0' || n <= 0)
-      throw UsageError("--scenarios: 'random:N' needs N > 0, got '" + src + "'");
+    const long n = scenarioCount(src, "random");
     std::mt19937 rng(static_cast<unsigned>(args.integer("seed", 1)));
     RandomWorldOptions o;
     o.polygons = args.integer("polygons", 25);
@@ -89,7 +115,8 @@ std::vector<io::Scenario> loadScenarios(const Args& args) {
     for (long k = 0; k < n; ++k) out.push_back({"random_" + std::to_string(k), randomWorld(o, rng)});
     return out;
   }
-  if (!fs::is_directory(src)) throw UsageError("--scenarios: '" + src + "' is neither a directory nor random:N");
+  if (!fs::is_directory(src))
+    throw UsageError("--scenarios: '" + src + "' is neither a directory nor random:N nor rooms:N");
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(src))
     if (e.path().extension() == ".json") files.push_back(e.path());
@@ -119,7 +146,7 @@ fs::path findPlotScript(const Args& args) {
 
 int runBenchmarkPlanners(const Args& args) {
   args.allowOnly({"scenarios", "out", "planners", "time-budget", "repeat", "resolution", "no-plot", "seed", "polygons",
-                  "radius", "plot-script"});
+                  "radius", "rooms", "plot-script"});
   const std::string out = args.str("out");
   const double budget = args.num("time-budget", 1.0);
   if (!(budget > 0.0)) throw UsageError("--time-budget must be > 0");

@@ -165,6 +165,17 @@ TEST(DpnBenchmarkPlanners, WritesJsonAndCsv) {
   EXPECT_EQ(run("benchmark-planners --scenarios random:0 --out " + prefix), 2);
 }
 
+TEST(DpnBenchmarkPlanners, FurnishedRoomsAreScenariosToo) {
+  const std::string prefix = (fs::temp_directory_path() / "dpn_bench_test" / "rooms").string();
+  ASSERT_EQ(run("benchmark-planners --scenarios rooms:2 --rooms 2 --planners ours --repeat 1 --no-plot --out " + prefix),
+            0);
+  const auto j = io::readJson(prefix + ".json");
+  ASSERT_EQ(j["results"].size(), 2u);
+  for (const auto& row : j["results"]) EXPECT_TRUE(row["success"].get<bool>()) << row.dump();
+  EXPECT_EQ(run("benchmark-planners --scenarios rooms:0 --out " + prefix), 2);
+  EXPECT_EQ(run("benchmark-planners --scenarios rooms:1 --rooms 0 --out " + prefix), 2);
+}
+
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   g_bin_dir = fs::absolute(fs::path(argv[0])).parent_path().string();
