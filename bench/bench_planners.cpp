@@ -227,8 +227,9 @@ const std::vector<PlanRequest>& frames(Worlds worlds, size_t n) {
   static std::map<std::pair<Worlds, size_t>, std::vector<PlanRequest>> cache;
   auto it = cache.find({worlds, n});
   if (it == cache.end()) {
-    const PlanRequest base =
-        worlds == Worlds::kDensity ? densityWorld(n) : worlds == Worlds::kThesis ? thesisDensityWorld(n) : roomsWorldOf(n);
+    const PlanRequest base = worlds == Worlds::kDensity  ? densityWorld(n)
+                             : worlds == Worlds::kThesis ? thesisDensityWorld(n)
+                                                         : roomsWorldOf(n);
     it = cache.emplace(std::pair{worlds, n}, makeFrames(base, worlds == Worlds::kDensity ? 3 : 1)).first;
   }
   return it->second;

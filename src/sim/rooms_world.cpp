@@ -32,9 +32,7 @@ struct Rect {
 
 bool overlaps(const Box2& a, const Box2& b) { return boxGap(a, b) <= 0.0; }
 
-bool inside(const Box2& inner, const Box2& outer) {
-  return outer.contains(inner.min) && outer.contains(inner.max);
-}
+bool inside(const Box2& inner, const Box2& outer) { return outer.contains(inner.min) && outer.contains(inner.max); }
 
 class RoomsBuilder {
  public:
@@ -185,7 +183,8 @@ class RoomsBuilder {
         if (unit() > 0.7) continue;
         const double seat = between(0.2, 0.23);
         const double off = (side.x() != 0.0 ? top.half.x() : top.half.y()) + 0.05 + seat;
-        chairs.push_back(Rect{(side.x() * u + side.y() * v) * off, Point2::Constant(seat), top.angle + between(-0.3, 0.3)});
+        chairs.push_back(
+            Rect{(side.x() * u + side.y() * v) * off, Point2::Constant(seat), top.angle + between(-0.3, 0.3)});
       }
       Box2 group = top.box();
       for (const Rect& c : chairs) group.extend(c.box());
@@ -193,7 +192,8 @@ class RoomsBuilder {
       if (room.x() < 0.0 || room.y() < 0.0) continue;
       const Point2 shift = q.min - group.min + Point2(between(0.0, room.x()), between(0.0, room.y()));
       group = Box2{group.min + shift, group.max + shift};
-      if (!inside(group, q) || std::any_of(taken_.begin(), taken_.end(), [&](const Box2& b) { return overlaps(group, b); }))
+      if (!inside(group, q) ||
+          std::any_of(taken_.begin(), taken_.end(), [&](const Box2& b) { return overlaps(group, b); }))
         continue;
       taken_.push_back(group);
       top.center += shift;

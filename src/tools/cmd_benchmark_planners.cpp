@@ -144,76 +144,58 @@ fs::path findPlotScript(const Args& args) {
   return {};
 }
 
-int runBenchmarkPlanners(const Args& args) {
-  args.allowOnly({"scenarios", "out", "planners", "time-budget", "repeat", "resolution", "no-plot", "seed", "polygons",
-                  "radius", "rooms", "plot-script"});
-  const std::string out = args.str("out");
-  const double budget = args.num("time-budget", 1.0);
-  if (!(budget > 0.0)) throw UsageError("--time-budget must be > 0");
-  const int repeat = args.integer("repeat", 5);
-  if (repeat < 1) throw UsageError("--repeat must be >= 1");
-  const auto scenarios = loadScenarios(args);
-  std::vector<PlannerSpec> specs;
-  for (const auto& l : splitList(args.str("planners", "ours,grid_astar,ompl_rrtstar,ompl_rrtconnect")))
-    specs.push_back(specFor(l, args.str("resolution", "0.05")));
-  if (specs.empty()) throw UsageError("--planners: empty list");
-
-  StrategyLoader<PlannerStrategy> loader("depth_polygon_nav::PlannerStrategy");
-  std::vector<std::shared_ptr<PlannerStrategy>> planners;
-  for (const auto& s : specs) planners.push_back(loader.create(s.type, s.label, s.params));
-
-  nlohmann::json rows = nlohmann::json::array();
-  std::ostringstream csv;
-  csv << "scenario,planner,status,success,length,time_ms,clearance,vertices,pieces\n";
-  for (const auto& sc : scenarios) {
-    PlanRequest req = sc.request;
-    req.time_budget = budget;
-    size_t vertices = 0;
-    for (const auto& p : req.polygons) vertices += p.vertices.size();
-    const PathChecker checker(req.polygons);
-    for (size_t k = 0; k < specs.size(); ++k) {
-      std::vector<double> times;
-      PlanResult res;
-      for (int rep = 0; rep < (specs[k].deterministic ? repeat : 1); ++rep) {
-        res = planners[k]->plan(req);
-        times.push_back(res.stats["time_ms"]);
-      }
-      std::sort(times.begin(), times.end());
-      const double t = times[times.size() / 2];
-      bool success = res.status == PlanStatus::kOk;
-      std::string status = toString(res.status);
-      if (success) {
-        const auto rep = checker.check(res.path, req.start, req.goal, req.radius);
-        if (!rep.valid) {
-          success = false;
-          status = "invalid_path";
-          std::cerr << sc.name << " / " << specs[k].label << ": path rejected by the checker: " << rep.problem << "\n";
-        }
-      }
-      nlohmann::json row{{"scenario", sc.name},
-                         {"planner", specs[k].label},
-                         {"status", status},
-                         {"success", success},
-                         {"time_ms", t},
-                         {"vertices", vertices},
-                         {"pieces", res.path.pieces.size()}};
-      row["length"] = success ? nlohmann::json(res.length) : nlohmann::json(nullptr);
-      row["clearance"] = success ? nlohmann::json(res.clearance) : nlohmann::json(nullptr);
-      rows.push_back(row);
-      csv << sc.name << "," << specs[k].label << "," << status << "," << (success ? 1 : 0) << ",";
-      if (success) csv << std::setprecision(9) << res.length;
-      csv << "," << std::setprecision(6) << t << ",";
-      if (success) csv << std::setprecision(9) << res.clearance;
-      csv << "," << vertices << "," << res.path.pieces.size() << "\n";
-      std::cout << std::left << std::setw(24) << sc.name << std::setw(22) << specs[k].label << std::setw(20) << status
-                << std::right << std::fixed << std::setprecision(3) << std::setw(10) << (success ? res.length : 0.0)
-                << " m " << std::setw(10) << t << " ms\n"
-                << std::defaultfloat;
+/// Every planner on one scenario: a JSON row and a CSV line per planner, and a line on stdout.
+void benchmarkScenario(const io::Scenario& sc, double budget, int repeat, const std::vector<PlannerSpec>& specs,
+                       const std::vector<std::shared_ptr<PlannerStrategy>>& planners, nlohmann::json& rows,
+                       std::ostringstream& csv) {
+  PlanRequest req = sc.request;
+  req.time_budget = budget;
+  size_t vertices = 0;
+  for (const auto& p : req.polygons) vertices += p.vertices.size();
+  const PathChecker checker(req.polygons);
+  for (size_t k = 0; k < specs.size(); ++k) {
+    std::vector<double> times;
+    PlanResult res;
+    for (int rep = 0; rep < (specs[k].deterministic ? repeat : 1); ++rep) {
+      res = planners[k]->plan(req);
+      times.push_back(res.stats["time_ms"]);
     }
+    std::sort(times.begin(), times.end());
+    const double t = times[times.size() / 2];
+    bool success = res.status == PlanStatus::kOk;
+    std::string status = toString(res.status);
+    if (success) {
+      const auto rep = checker.check(res.path, req.start, req.goal, req.radius);
+      if (!rep.valid) {
+        success = false;
+        status = "invalid_path";
+        std::cerr << sc.name << " / " << specs[k].label << ": path rejected by the checker: " << rep.problem << "\n";
+      }
+    }
+    nlohmann::json row{{"scenario", sc.name},
+                       {"planner", specs[k].label},
+                       {"status", status},
+                       {"success", success},
+                       {"time_ms", t},
+                       {"vertices", vertices},
+                       {"pieces", res.path.pieces.size()}};
+    row["length"] = success ? nlohmann::json(res.length) : nlohmann::json(nullptr);
+    row["clearance"] = success ? nlohmann::json(res.clearance) : nlohmann::json(nullptr);
+    rows.push_back(row);
+    csv << sc.name << "," << specs[k].label << "," << status << "," << (success ? 1 : 0) << ",";
+    if (success) csv << std::setprecision(9) << res.length;
+    csv << "," << std::setprecision(6) << t << ",";
+    if (success) csv << std::setprecision(9) << res.clearance;
+    csv << "," << vertices << "," << res.path.pieces.size() << "\n";
+    std::cout << std::left << std::setw(24) << sc.name << std::setw(22) << specs[k].label << std::setw(20) << status
+              << std::right << std::fixed << std::setprecision(3) << std::setw(10) << (success ? res.length : 0.0)
+              << " m " << std::setw(10) << t << " ms\n"
+              << std::defaultfloat;
   }
-  const fs::path parent = fs::path(out).parent_path();
-  if (!parent.empty()) fs::create_directories(parent);
-  // Per planner: success rate, median time, and length relative to "ours" where both found a path.
+}
+
+/// Per planner: success rate, median time, and length relative to "ours" where both found a path.
+nlohmann::json summarize(const std::vector<PlannerSpec>& specs, const nlohmann::json& rows) {
   nlohmann::json summary = nlohmann::json::array();
   std::cout << "\n"
             << std::left << std::setw(22) << "planner"
@@ -246,6 +228,34 @@ int runBenchmarkPlanners(const Args& args) {
               << median << std::setw(12) << (ratios.empty() ? 0.0 : mean_ratio) << "\n"
               << std::defaultfloat;
   }
+  return summary;
+}
+
+int runBenchmarkPlanners(const Args& args) {
+  args.allowOnly({"scenarios", "out", "planners", "time-budget", "repeat", "resolution", "no-plot", "seed", "polygons",
+                  "radius", "rooms", "plot-script"});
+  const std::string out = args.str("out");
+  const double budget = args.num("time-budget", 1.0);
+  if (!(budget > 0.0)) throw UsageError("--time-budget must be > 0");
+  const int repeat = args.integer("repeat", 5);
+  if (repeat < 1) throw UsageError("--repeat must be >= 1");
+  const auto scenarios = loadScenarios(args);
+  std::vector<PlannerSpec> specs;
+  for (const auto& l : splitList(args.str("planners", "ours,grid_astar,ompl_rrtstar,ompl_rrtconnect")))
+    specs.push_back(specFor(l, args.str("resolution", "0.05")));
+  if (specs.empty()) throw UsageError("--planners: empty list");
+
+  StrategyLoader<PlannerStrategy> loader("depth_polygon_nav::PlannerStrategy");
+  std::vector<std::shared_ptr<PlannerStrategy>> planners;
+  for (const auto& s : specs) planners.push_back(loader.create(s.type, s.label, s.params));
+
+  nlohmann::json rows = nlohmann::json::array();
+  std::ostringstream csv;
+  csv << "scenario,planner,status,success,length,time_ms,clearance,vertices,pieces\n";
+  for (const auto& sc : scenarios) benchmarkScenario(sc, budget, repeat, specs, planners, rows, csv);
+  const fs::path parent = fs::path(out).parent_path();
+  if (!parent.empty()) fs::create_directories(parent);
+  const nlohmann::json summary = summarize(specs, rows);
   nlohmann::json report{{"time_budget_s", budget}, {"repeat", repeat}, {"results", rows}, {"summary", summary}};
   io::writeJson(out + ".json", report);
   io::writeTextAtomically(out + ".csv", csv.str());

@@ -167,8 +167,8 @@ TEST(DpnBenchmarkPlanners, WritesJsonAndCsv) {
 
 TEST(DpnBenchmarkPlanners, FurnishedRoomsAreScenariosToo) {
   const std::string prefix = (fs::temp_directory_path() / "dpn_bench_test" / "rooms").string();
-  ASSERT_EQ(run("benchmark-planners --scenarios rooms:2 --rooms 2 --planners ours --repeat 1 --no-plot --out " + prefix),
-            0);
+  ASSERT_EQ(
+      run("benchmark-planners --scenarios rooms:2 --rooms 2 --planners ours --repeat 1 --no-plot --out " + prefix), 0);
   const auto j = io::readJson(prefix + ".json");
   ASSERT_EQ(j["results"].size(), 2u);
   for (const auto& row : j["results"]) EXPECT_TRUE(row["success"].get<bool>()) << row.dump();

@@ -148,7 +148,8 @@ bool changeNearPath(PlanRequest& req, const Path& path, std::mt19937& rng) {
     const double size = 0.05 + 0.3 * unit(rng), a = 2.0 * M_PI * unit(rng);
     const Point2 c = at + (0.3 + unit(rng)) * Point2(std::cos(a), std::sin(a));
     Polygon p{static_cast<int>(next.polygons.size()) + 7000, {}};
-    for (int j = 0; j < 4; ++j) p.vertices.push_back(c + size * Point2(std::cos(a + M_PI_2 * j), std::sin(a + M_PI_2 * j)));
+    for (int j = 0; j < 4; ++j)
+      p.vertices.push_back(c + size * Point2(std::cos(a + M_PI_2 * j), std::sin(a + M_PI_2 * j)));
     next.polygons.push_back(p);
   }
   const ObstacleField field(next.polygons, next.radius);

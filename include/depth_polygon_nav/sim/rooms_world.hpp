@@ -12,7 +12,7 @@ namespace depth_polygon_nav {
 
 struct RoomsWorldOptions {
   int rooms_x = 3, rooms_y = 3;
-  double room_size = 5.0;       ///< m, the wall grid's spacing
+  double room_size = 5.0;        ///< m, the wall grid's spacing
   double wall_thickness = 0.12;  ///< m
   double door_width = 1.0;       ///< m
   double extra_doors = 0.3;      ///< chance of a door in a wall the spanning tree needs none in
