@@ -1,6 +1,8 @@
 #include "depth_polygon_nav/planning/tangent_search.hpp"
 
 #include <cmath>
+#include <functional>
+#include <utility>
 
 namespace depth_polygon_nav {
 
@@ -14,6 +16,11 @@ TangentSearch::TangentSearch(const ObstacleField& field, TangentGraph& graph, co
   start_.c = request.start;
   goal_.c = request.goal;
   lists_before_ = graph.listsBuilt();
+  // A search pushes about as many entries as the field has edges: with that room the heap rarely moves.
+  std::vector<Entry> room;
+  room.reserve(field.liveEdges() + 64);
+  open_ = std::priority_queue<Entry>(std::less<Entry>(), std::move(room));
+  states_.reserve(field.liveEdges() / 8 + 64);
 }
 
 Departure& TangentSearch::departure(int list, int dep) {
