@@ -8,9 +8,11 @@
 #include <iostream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 
 #include "depth_polygon_nav/planning/path_checker.hpp"
 #include "depth_polygon_nav/sim/random_world.hpp"
+#include "depth_polygon_nav/sim/rooms_world.hpp"
 #include "depth_polygon_nav/io/json_io.hpp"
 #include "depth_polygon_nav/io/path_json.hpp"
 #include "depth_polygon_nav/ros/strategy_loader.hpp"
@@ -30,6 +32,8 @@ const char* kUsage =
     "  --scenarios DIR     *.json scenario files ({\"polygons\", \"start\", \"goal\", \"radius\"[, "
     "\"safety_radius\"]})\n"
     "  --scenarios random:N  N random worlds (--polygons P, default 25; --radius R, default 0.2; --seed S)\n"
+    "  --scenarios rooms:N   N furnished rooms worlds, from the first room to the last (--rooms K: K x K rooms,\n"
+    "                      default 3; --radius, --seed as above)\n"
     "  --planners LIST     comma-separated from: ours, grid_astar, ompl_rrtstar, ompl_prmstar, ompl_bitstar,\n"
     "                      ompl_informedrrtstar, ompl_rrtconnect (default "
     "ours,grid_astar,ompl_rrtstar,ompl_rrtconnect)\n"
@@ -71,15 +75,37 @@ std::vector<std::string> splitList(const std::string& s) {
   return out;
 }
 
+/// N of "KIND:N" (N > 0).
+long scenarioCount(const std::string& src, const std::string& kind) {
+  const std::string count = src.substr(kind.size() + 1);
+  char* end = nullptr;
+  const long n = std::strtol(count.c_str(), &end, 10);
+  if (count.empty() || *end != '\0' || n <= 0)
+    throw UsageError("--scenarios: '" + kind + ":N' needs N > 0, got '" + src + "'");
+  return n;
+}
+
+std::vector<io::Scenario> roomsScenarios(const Args& args, long n) {
+  std::mt19937 rng(static_cast<unsigned>(args.integer("seed", 1)));
+  RoomsWorldOptions o;
+  o.rooms_x = o.rooms_y = args.integer("rooms", 3);
+  if (o.rooms_x < 1) throw UsageError("--rooms must be >= 1");
+  o.radius = args.num("radius", 0.2);
+  std::vector<io::Scenario> out;
+  try {
+    for (long k = 0; k < n; ++k) out.push_back({"rooms_" + std::to_string(k), roomsWorld(o, rng)});
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--scenarios rooms: ") + e.what());
+  }
+  return out;
+}
+
 std::vector<io::Scenario> loadScenarios(const Args& args) {
   const std::string src = args.str("scenarios");
   std::vector<io::Scenario> out;
+  if (src.rfind("rooms:", 0) == 0) return roomsScenarios(args, scenarioCount(src, "rooms"));
   if (src.rfind("random:", 0) == 0) {
-    const std::string count = src.substr(7);
-    char* end = nullptr;
-    const long n = std::strtol(count.c_str(), &end, 10);
-    if (count.empty() || *end != '\0' || n <= 0)
-      throw UsageError("--scenarios: 'random:N' needs N > 0, got '" + src + "'");
+    const long n = scenarioCount(src, "random");
     std::mt19937 rng(static_cast<unsigned>(args.integer("seed", 1)));
     RandomWorldOptions o;
     o.polygons = args.integer("polygons", 25);
@@ -89,7 +115,8 @@ std::vector<io::Scenario> loadScenarios(const Args& args) {
     for (long k = 0; k < n; ++k) out.push_back({"random_" + std::to_string(k), randomWorld(o, rng)});
     return out;
   }
-  if (!fs::is_directory(src)) throw UsageError("--scenarios: '" + src + "' is neither a directory nor random:N");
+  if (!fs::is_directory(src))
+    throw UsageError("--scenarios: '" + src + "' is neither a directory nor random:N nor rooms:N");
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(src))
     if (e.path().extension() == ".json") files.push_back(e.path());
@@ -117,76 +144,58 @@ fs::path findPlotScript(const Args& args) {
   return {};
 }
 
-int runBenchmarkPlanners(const Args& args) {
-  args.allowOnly({"scenarios", "out", "planners", "time-budget", "repeat", "resolution", "no-plot", "seed", "polygons",
-                  "radius", "plot-script"});
-  const std::string out = args.str("out");
-  const double budget = args.num("time-budget", 1.0);
-  if (!(budget > 0.0)) throw UsageError("--time-budget must be > 0");
-  const int repeat = args.integer("repeat", 5);
-  if (repeat < 1) throw UsageError("--repeat must be >= 1");
-  const auto scenarios = loadScenarios(args);
-  std::vector<PlannerSpec> specs;
-  for (const auto& l : splitList(args.str("planners", "ours,grid_astar,ompl_rrtstar,ompl_rrtconnect")))
-    specs.push_back(specFor(l, args.str("resolution", "0.05")));
-  if (specs.empty()) throw UsageError("--planners: empty list");
-
-  StrategyLoader<PlannerStrategy> loader("depth_polygon_nav::PlannerStrategy");
-  std::vector<std::shared_ptr<PlannerStrategy>> planners;
-  for (const auto& s : specs) planners.push_back(loader.create(s.type, s.label, s.params));
-
-  nlohmann::json rows = nlohmann::json::array();
-  std::ostringstream csv;
-  csv << "scenario,planner,status,success,length,time_ms,clearance,vertices,pieces\n";
-  for (const auto& sc : scenarios) {
-    PlanRequest req = sc.request;
-    req.time_budget = budget;
-    size_t vertices = 0;
-    for (const auto& p : req.polygons) vertices += p.vertices.size();
-    const PathChecker checker(req.polygons);
-    for (size_t k = 0; k < specs.size(); ++k) {
-      std::vector<double> times;
-      PlanResult res;
-      for (int rep = 0; rep < (specs[k].deterministic ? repeat : 1); ++rep) {
-        res = planners[k]->plan(req);
-        times.push_back(res.stats["time_ms"]);
-      }
-      std::sort(times.begin(), times.end());
-      const double t = times[times.size() / 2];
-      bool success = res.status == PlanStatus::kOk;
-      std::string status = toString(res.status);
-      if (success) {
-        const auto rep = checker.check(res.path, req.start, req.goal, req.radius);
-        if (!rep.valid) {
-          success = false;
-          status = "invalid_path";
-          std::cerr << sc.name << " / " << specs[k].label << ": path rejected by the checker: " << rep.problem << "\n";
-        }
-      }
-      nlohmann::json row{{"scenario", sc.name},
-                         {"planner", specs[k].label},
-                         {"status", status},
-                         {"success", success},
-                         {"time_ms", t},
-                         {"vertices", vertices},
-                         {"pieces", res.path.pieces.size()}};
-      row["length"] = success ? nlohmann::json(res.length) : nlohmann::json(nullptr);
-      row["clearance"] = success ? nlohmann::json(res.clearance) : nlohmann::json(nullptr);
-      rows.push_back(row);
-      csv << sc.name << "," << specs[k].label << "," << status << "," << (success ? 1 : 0) << ",";
-      if (success) csv << std::setprecision(9) << res.length;
-      csv << "," << std::setprecision(6) << t << ",";
-      if (success) csv << std::setprecision(9) << res.clearance;
-      csv << "," << vertices << "," << res.path.pieces.size() << "\n";
-      std::cout << std::left << std::setw(24) << sc.name << std::setw(22) << specs[k].label << std::setw(20) << status
-                << std::right << std::fixed << std::setprecision(3) << std::setw(10) << (success ? res.length : 0.0)
-                << " m " << std::setw(10) << t << " ms\n"
-                << std::defaultfloat;
+/// Every planner on one scenario: a JSON row and a CSV line per planner, and a line on stdout.
+void benchmarkScenario(const io::Scenario& sc, double budget, int repeat, const std::vector<PlannerSpec>& specs,
+                       const std::vector<std::shared_ptr<PlannerStrategy>>& planners, nlohmann::json& rows,
+                       std::ostringstream& csv) {
+  PlanRequest req = sc.request;
+  req.time_budget = budget;
+  size_t vertices = 0;
+  for (const auto& p : req.polygons) vertices += p.vertices.size();
+  const PathChecker checker(req.polygons);
+  for (size_t k = 0; k < specs.size(); ++k) {
+    std::vector<double> times;
+    PlanResult res;
+    for (int rep = 0; rep < (specs[k].deterministic ? repeat : 1); ++rep) {
+      res = planners[k]->plan(req);
+      times.push_back(res.stats["time_ms"]);
     }
+    std::sort(times.begin(), times.end());
+    const double t = times[times.size() / 2];
+    bool success = res.status == PlanStatus::kOk;
+    std::string status = toString(res.status);
+    if (success) {
+      const auto rep = checker.check(res.path, req.start, req.goal, req.radius);
+      if (!rep.valid) {
+        success = false;
+        status = "invalid_path";
+        std::cerr << sc.name << " / " << specs[k].label << ": path rejected by the checker: " << rep.problem << "\n";
+      }
+    }
+    nlohmann::json row{{"scenario", sc.name},
+                       {"planner", specs[k].label},
+                       {"status", status},
+                       {"success", success},
+                       {"time_ms", t},
+                       {"vertices", vertices},
+                       {"pieces", res.path.pieces.size()}};
+    row["length"] = success ? nlohmann::json(res.length) : nlohmann::json(nullptr);
+    row["clearance"] = success ? nlohmann::json(res.clearance) : nlohmann::json(nullptr);
+    rows.push_back(row);
+    csv << sc.name << "," << specs[k].label << "," << status << "," << (success ? 1 : 0) << ",";
+    if (success) csv << std::setprecision(9) << res.length;
+    csv << "," << std::setprecision(6) << t << ",";
+    if (success) csv << std::setprecision(9) << res.clearance;
+    csv << "," << vertices << "," << res.path.pieces.size() << "\n";
+    std::cout << std::left << std::setw(24) << sc.name << std::setw(22) << specs[k].label << std::setw(20) << status
+              << std::right << std::fixed << std::setprecision(3) << std::setw(10) << (success ? res.length : 0.0)
+              << " m " << std::setw(10) << t << " ms\n"
+              << std::defaultfloat;
   }
-  const fs::path parent = fs::path(out).parent_path();
-  if (!parent.empty()) fs::create_directories(parent);
-  // Per planner: success rate, median time, and length relative to "ours" where both found a path.
+}
+
+/// Per planner: success rate, median time, and length relative to "ours" where both found a path.
+nlohmann::json summarize(const std::vector<PlannerSpec>& specs, const nlohmann::json& rows) {
   nlohmann::json summary = nlohmann::json::array();
   std::cout << "\n"
             << std::left << std::setw(22) << "planner"
@@ -219,6 +228,34 @@ int runBenchmarkPlanners(const Args& args) {
               << median << std::setw(12) << (ratios.empty() ? 0.0 : mean_ratio) << "\n"
               << std::defaultfloat;
   }
+  return summary;
+}
+
+int runBenchmarkPlanners(const Args& args) {
+  args.allowOnly({"scenarios", "out", "planners", "time-budget", "repeat", "resolution", "no-plot", "seed", "polygons",
+                  "radius", "rooms", "plot-script"});
+  const std::string out = args.str("out");
+  const double budget = args.num("time-budget", 1.0);
+  if (!(budget > 0.0)) throw UsageError("--time-budget must be > 0");
+  const int repeat = args.integer("repeat", 5);
+  if (repeat < 1) throw UsageError("--repeat must be >= 1");
+  const auto scenarios = loadScenarios(args);
+  std::vector<PlannerSpec> specs;
+  for (const auto& l : splitList(args.str("planners", "ours,grid_astar,ompl_rrtstar,ompl_rrtconnect")))
+    specs.push_back(specFor(l, args.str("resolution", "0.05")));
+  if (specs.empty()) throw UsageError("--planners: empty list");
+
+  StrategyLoader<PlannerStrategy> loader("depth_polygon_nav::PlannerStrategy");
+  std::vector<std::shared_ptr<PlannerStrategy>> planners;
+  for (const auto& s : specs) planners.push_back(loader.create(s.type, s.label, s.params));
+
+  nlohmann::json rows = nlohmann::json::array();
+  std::ostringstream csv;
+  csv << "scenario,planner,status,success,length,time_ms,clearance,vertices,pieces\n";
+  for (const auto& sc : scenarios) benchmarkScenario(sc, budget, repeat, specs, planners, rows, csv);
+  const fs::path parent = fs::path(out).parent_path();
+  if (!parent.empty()) fs::create_directories(parent);
+  const nlohmann::json summary = summarize(specs, rows);
   nlohmann::json report{{"time_budget_s", budget}, {"repeat", repeat}, {"results", rows}, {"summary", summary}};
   io::writeJson(out + ".json", report);
   io::writeTextAtomically(out + ".csv", csv.str());
