@@ -12,6 +12,7 @@
   <arg name="seed" default="1"/>
   <arg name="odom_scale_error" default="0.0" doc="odometry drift: extra metres per metre driven"/>
   <arg name="odom_yaw_drift" default="0.0" doc="odometry drift: rad per metre driven (map -> odom corrects it)"/>
+  <arg name="ground_truth_rate" default="1.0" doc="Hz of ~ground_truth (at most the pose rate, 20 Hz)"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="depth_polygon_nav" type="scene_simulator" name="scene_simulator" output="screen" required="true">
     <param name="scene" value="$(arg scene)"/>
@@ -25,5 +26,6 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="odom_scale_error" value="$(arg odom_scale_error)"/>
     <param name="odom_yaw_drift" value="$(arg odom_yaw_drift)"/>
+    <param name="ground_truth_rate" value="$(arg ground_truth_rate)"/>
   </node>
 </launch>
