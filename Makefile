@@ -4,6 +4,8 @@
 #   make build   build the package
 #   make lint    catkin_lint, clang-format check, flake8, lizard (part of make test)
 #   make bench   build and run the benchmarks (writes bench_out/)
+#   make bench-peer  drive the same scenes and goals with this package and with move_base (PEER_WS: a catkin
+#                workspace with ros-planning/navigation built; writes bench_out/peer.md and peer.json)
 #   make fuzz    build the libFuzzer targets with clang and run each for FUZZ_SECONDS (test/fuzz/README.md)
 #   make test-sanitize  every gtest and rostest built with ASan + UBSan in its own workspace
 #   make soak    a generated bag looped through the pipeline for SOAK_MINUTES (default 30): rate, frames,
@@ -23,7 +25,7 @@ SOURCE := source $(WS)/devel/setup.bash
 # rostest runs its own master on a fixed port: one run at a time per machine.
 ROSTEST_LOCK := /tmp/depth_polygon_nav-rostest.lock
 
-.PHONY: all setup workspace build lint test install-check bench demo clean drive-soak fuzz test-sanitize soak
+.PHONY: all setup workspace build lint test install-check bench bench-peer demo clean drive-soak fuzz test-sanitize soak
 
 all: build
 
@@ -71,6 +73,17 @@ bench: build
 	cd $(WS)/build && make -j$(JOBS) dpn_benchmarks
 	@mkdir -p bench_out
 	@$(SOURCE) && scripts/run_benchmarks.sh $(WS)/devel/lib/depth_polygon_nav bench_out
+
+# Both systems in the same simulator over config/peer/bench_scenes.yaml (scripts/bench_peer.py). move_base is not
+# in Debian: PEER_WS names the catkin workspace (devel or install space) it was built in; nothing here builds it.
+PEER_MISSING := move_base not found: build ros-planning/navigation noetic-devel 9ad6441 into a catkin workspace and set PEER_WS=...
+PEER_SETUP = $(firstword $(foreach s,devel install,$(if $(and $(PEER_WS),$(wildcard $(PEER_WS)/$(s)/lib/move_base/move_base)),$(PEER_WS)/$(s)/setup.bash)))
+bench-peer:
+	@[[ -n "$(PEER_SETUP)" ]] || { echo "$(PEER_MISSING)" >&2; exit 1; }
+	@$(MAKE) --no-print-directory build
+	@mkdir -p bench_out
+	@$(SOURCE) && source "$(PEER_SETUP)" --extend && \
+	  scripts/bench_peer.py --scenes config/peer/bench_scenes.yaml --out bench_out $(BENCH_PEER_ARGS)
 
 # The dynamic scene over 20 phases of the person's walk through the move_base action; prints the success rate
 # and fails below 95%.

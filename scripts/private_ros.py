@@ -2,6 +2,8 @@
 
     with PrivateLaunch("depth_polygon_nav", "sim_drive.launch", ["scene:=..."], "my_node", wrap=["taskset", ...]):
         ...  # rospy is initialised as my_node on that master; the launch ends (SIGINT) on leaving
+
+The launch's output goes to the file `log` when one is given (else nowhere).
 """
 import os
 import socket
@@ -17,18 +19,20 @@ def free_port():
 
 
 class PrivateLaunch:
-    def __init__(self, package_or_file, launch_file=None, args=(), node_name="script", wrap=()):
+    def __init__(self, package_or_file, launch_file=None, args=(), node_name="script", wrap=(), log=None):
         self.target = [package_or_file] + ([launch_file] if launch_file else []) + list(args)
         self.node_name = node_name
         self.wrap = list(wrap)
+        self.log = log
         self.process = None
 
     def __enter__(self):
         port = free_port()
         os.environ["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
         # roslaunch starts the private master itself.
+        out = open(self.log, "w") if self.log else subprocess.DEVNULL
         self.process = subprocess.Popen(self.wrap + ["roslaunch", "-p", str(port)] + self.target,
-                                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                                        stdout=out, stderr=subprocess.STDOUT)
         import rosgraph
         deadline = time.time() + 30
         while True:
