@@ -9,6 +9,9 @@
 //   Project640x480Holes     that frame with 20% of the pixels knocked out at random and 5% speckle (random
 //                           depths), so no data-dependent branch could be predicted
 //   Project640x480Holes32F  the same in 32FC1 metres with NaN holes
+//   Project640x480Real      a real Kinect frame (test/data/real/tum_fr1_xyz, real_frames.hpp) with the shipped
+//                           settings (0.5-3.5 m, band 0.05-1.5 m): a desk seen from above, 75% of the pixels in band
+//   Project640x480RealWide  the same frame kept over a wide range (0.5-10 m)
 // ReadFrame640x480__sum_uint16 only reads the 614 KB frame (from cache, as the projections do): the floor.
 // per_pixel is CPU time per pixel.
 #include <benchmark/benchmark.h>
@@ -30,6 +33,7 @@
 #include "depth_polygon_nav/io/camera_io.hpp"
 #include "depth_polygon_nav/perception/depth_projection.hpp"
 #include "depth_polygon_nav/perception/robot_geometry.hpp"
+#include "real_frames.hpp"
 
 using namespace depth_polygon_nav;
 
@@ -40,6 +44,7 @@ struct Frame {
   Eigen::Isometry3d world_T_optical;
   sensor_msgs::ImagePtr image = boost::make_shared<sensor_msgs::Image>();
   sensor_msgs::CameraInfo info;
+  DepthProjectionParams params;  ///< range and band of ours; the chain's pass-through keeps the same band
 };
 
 void setImage(Frame& f, const std::string& encoding, size_t bytes_per_pixel) {
@@ -150,6 +155,26 @@ const Frame& holesFrame32F() {
   return f;
 }
 
+/// Real frame 0 of tum_fr1_xyz in 16UC1 millimetres, with the shipped settings or over a wide range.
+Frame realFrame(bool wide) {
+  const bench::RealFrame& real = bench::realFrame(0);
+  Frame f;
+  f.camera = real.camera;
+  f.world_T_optical = real.world_T_optical;
+  f.params = bench::realBand(wide);
+  setImage(f, "16UC1", 2);
+  std::memcpy(millimetres(f), real.millimetres.data(), f.image->data.size());
+  return f;
+}
+const Frame& realFrameShipped() {
+  static const Frame f = realFrame(false);
+  return f;
+}
+const Frame& realFrameWide() {
+  static const Frame f = realFrame(true);
+  return f;
+}
+
 DepthView view(const sensor_msgs::Image& img) {
   DepthView v;
   v.encoding = img.encoding == "32FC1" ? DepthView::Encoding::kMetres32F : DepthView::Encoding::kMillimetres16U;
@@ -168,7 +193,7 @@ void setCounters(benchmark::State& state, const Frame& f, size_t points) {
 }
 
 void ours(benchmark::State& state, const Frame& f, bool sse2_only = false) {
-  DepthProjector projector(f.camera);
+  DepthProjector projector(f.camera, f.params);
   if (sse2_only) projector.useSse2Only();
   ProjectionResult r;  // reused across frames, as the DepthToPoints nodelet does
   size_t points = 0;
@@ -183,7 +208,7 @@ void ours(benchmark::State& state, const Frame& f, bool sse2_only = false) {
 void depthImageProcPcl(benchmark::State& state, const Frame& f) {
   image_geometry::PinholeCameraModel model;
   model.fromCameraInfo(f.info);
-  const DepthProjectionParams params;
+  const DepthProjectionParams& params = f.params;
   const Eigen::Affine3f world_T_optical(f.world_T_optical.matrix().cast<float>());
   const bool metres = f.image->encoding == "32FC1";
   size_t points = 0;
@@ -252,6 +277,8 @@ int main(int argc, char** argv) {
   registerCase("Project640x480Kinect", kinectFrame);
   registerCase("Project640x480Holes", holesFrame);
   registerCase("Project640x480Holes32F", holesFrame32F);
+  registerCase("Project640x480Real", realFrameShipped);
+  registerCase("Project640x480RealWide", realFrameWide);
   benchmark::RegisterBenchmark("ReadFrame640x480__sum_uint16", [](benchmark::State& s) {
     sumUint16(s, kinectFrame());
   })->Unit(benchmark::kMillisecond);

@@ -10,6 +10,13 @@
 //   SmoothKinect24k__ours              the smoothing stage alone (default settings) on those concave hulls
 //   PolygonizeKinectUnchanged__ours    the nodelet's run (tiled at 1.5 m, through PolygonizerMemo) on the same world
 //                                      as its last message; next to it __fresh, the same pipeline polygonizing it
+// Input "real": real Kinect frames of test/data/real/tum_fr1_xyz (a desk seen from above; real_frames.hpp), with the
+// shipped settings throughout (0.5-3.5 m, band 0.05-1.5 m, FRA world model at 1 cm, tiles of 1.5 m):
+//   PolygonizeReal24k__ours            the world after the first frames of the sweep (every 4th), once it holds 24k
+//   HullReal24k__ours, __pcl_concave_hull, __cgal_alpha_shape   the hull stage alone on its clusters, as above
+//   PolygonizeRealFrame__ours          every in-band point of one frame, not deduplicated, with the band raised onto
+//                                      the desk top (h_min 0.81 m): 74k points
+//   PolygonizeRealUnchanged__ours      the 24k world as the last message, through PolygonizerMemo; next to it __fresh
 // Input "long wall": one straight wall N / 300 m long as the world model holds it after driving along it (range
 // noise of the Kinect at 2-3.5 m, one point per 1 cm cell): a single outline of thousands of vertices.
 //   PolygonizeLongWall__ours/N         the pipeline; its slope shows how the hull and smoothing grow with outline
@@ -34,9 +41,11 @@
 #include "depth_polygon_nav/sim/synthetic_scene.hpp"
 #include "depth_polygon_nav/world/world_model.hpp"
 #include "kinect_world.hpp"
+#include "real_frames.hpp"
 
 using namespace depth_polygon_nav;
 using bench::kinectPoints;
+using bench::realBand;
 
 namespace {
 
@@ -47,6 +56,20 @@ const Points2& syntheticPoints() {
     SyntheticSceneParams p;
     p.points_per_room = 24000;
     return makeSyntheticScene(p).points;
+  }();
+  return points;
+}
+
+const Points2& real24k() {
+  static const Points2 points = bench::realWorldPoints(realBand(false), 24000);
+  return points;
+}
+
+const Points2& realFrameRaised() {
+  static const Points2 points = [] {
+    DepthProjectionParams p = realBand(false);
+    p.h_min = 0.81;  // the desk top (0.76 m) as the floor: what stands on it
+    return bench::realFramePoints(p);
   }();
   return points;
 }
@@ -118,25 +141,28 @@ void PolygonizeLongWall__ours(benchmark::State& s) {
   runPipeline(s, longWall(static_cast<size_t>(s.range(0))), concavePipeline(0.0));
 }
 
-// The clusters of the 24k Kinect input with at least 3 points, as the pipeline hulls them.
+// The clusters of an input with at least 3 points, as the pipeline hulls them.
+std::vector<Points2> clustersOf(const Points2& pts) {
+  const ClusteringResult r = make<DbscanClustering>()->cluster(pts);
+  std::vector<Points2> members(static_cast<size_t>(r.clusters));
+  for (size_t k = 0; k < pts.size(); ++k)
+    if (r.labels[k] >= 0) members[static_cast<size_t>(r.labels[k])].push_back(pts[k]);
+  std::vector<Points2> out;
+  for (auto& m : members)
+    if (m.size() >= 3) out.push_back(std::move(m));
+  return out;
+}
 const std::vector<Points2>& kinectClusters() {
-  static const std::vector<Points2> clusters = [] {
-    const Points2& pts = kinectPoints(1);
-    const ClusteringResult r = make<DbscanClustering>()->cluster(pts);
-    std::vector<Points2> members(static_cast<size_t>(r.clusters));
-    for (size_t k = 0; k < pts.size(); ++k)
-      if (r.labels[k] >= 0) members[static_cast<size_t>(r.labels[k])].push_back(pts[k]);
-    std::vector<Points2> out;
-    for (auto& m : members)
-      if (m.size() >= 3) out.push_back(std::move(m));
-    return out;
-  }();
+  static const std::vector<Points2> clusters = clustersOf(kinectPoints(1));
+  return clusters;
+}
+const std::vector<Points2>& realClusters() {
+  static const std::vector<Points2> clusters = clustersOf(real24k());
   return clusters;
 }
 
 template <class F>
-void runHulls(benchmark::State& state, F&& hull) {
-  const auto& clusters = kinectClusters();
+void runHulls(benchmark::State& state, const std::vector<Points2>& clusters, F&& hull) {
   size_t vertices = 0, points = 0;
   for (const auto& c : clusters) points += c.size();
   for (auto _ : state) {
@@ -149,11 +175,17 @@ void runHulls(benchmark::State& state, F&& hull) {
 }
 
 void HullKinect24k__ours(benchmark::State& s) {
-  runHulls(s, [](const Points2& c) { return concaveHull(c, kMaxEdge).size(); });
+  runHulls(s, kinectClusters(), [](const Points2& c) { return concaveHull(c, kMaxEdge).size(); });
+}
+void HullReal24k__ours(benchmark::State& s) {
+  runHulls(s, realClusters(), [](const Points2& c) { return concaveHull(c, kMaxEdge).size(); });
 }
 
 void HullKinect24k__cgal_alpha_shape(benchmark::State& s) {
-  runHulls(s, [](const Points2& c) { return alphaShapeHull(c, kMaxEdge / 2).size(); });
+  runHulls(s, kinectClusters(), [](const Points2& c) { return alphaShapeHull(c, kMaxEdge / 2).size(); });
+}
+void HullReal24k__cgal_alpha_shape(benchmark::State& s) {
+  runHulls(s, realClusters(), [](const Points2& c) { return alphaShapeHull(c, kMaxEdge / 2).size(); });
 }
 
 void SmoothKinect24k__ours(benchmark::State& s) {
@@ -163,19 +195,20 @@ void SmoothKinect24k__ours(benchmark::State& s) {
     return out;
   }();
   size_t k = 0;
-  runHulls(s, [&](const Points2&) { return smoothPolygon(hulls[k++ % hulls.size()], SmoothingParams{}).size(); });
+  runHulls(s, kinectClusters(),
+           [&](const Points2&) { return smoothPolygon(hulls[k++ % hulls.size()], SmoothingParams{}).size(); });
 }
 
 // As a PCL user would hull a cluster already in PCL form: the cloud conversion is outside the timing.
-void HullKinect24k__pcl_concave_hull(benchmark::State& s) {
+void pclConcaveHulls(benchmark::State& s, const std::vector<Points2>& clusters) {
   std::vector<pcl::PointCloud<pcl::PointXYZ>::Ptr> clouds;
-  for (const auto& c : kinectClusters()) {
+  for (const auto& c : clusters) {
     auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     for (const auto& p : c) cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.f));
     clouds.push_back(cloud);
   }
   size_t k = 0;
-  runHulls(s, [&](const Points2&) {
+  runHulls(s, clusters, [&](const Points2&) {
     pcl::ConcaveHull<pcl::PointXYZ> hull;
     hull.setInputCloud(clouds[k++ % clouds.size()]);
     hull.setAlpha(kMaxEdge / 2);
@@ -185,11 +218,12 @@ void HullKinect24k__pcl_concave_hull(benchmark::State& s) {
     return out.size();
   });
 }
+void HullKinect24k__pcl_concave_hull(benchmark::State& s) { pclConcaveHulls(s, kinectClusters()); }
+void HullReal24k__pcl_concave_hull(benchmark::State& s) { pclConcaveHulls(s, realClusters()); }
 
 // An unchanged world costs the comparison of its points with the last message's; fresh is what every message cost.
-void PolygonizeKinectUnchanged__ours(benchmark::State& s) {
+void polygonizeUnchanged(benchmark::State& s, const Points2& pts) {
   const auto polygonizer = std::make_shared<const Polygonizer>(concavePipeline(1.5));
-  const Points2& pts = kinectPoints(1);
   PolygonizerMemo memo;
   memo.run(polygonizer, pts);
   size_t polygons = 0;
@@ -201,9 +235,8 @@ void PolygonizeKinectUnchanged__ours(benchmark::State& s) {
   s.counters["points"] = static_cast<double>(pts.size());
   s.counters["polygons"] = static_cast<double>(polygons);
 }
-void PolygonizeKinectUnchanged__fresh(benchmark::State& s) {
+void polygonizeFresh(benchmark::State& s, const Points2& pts) {
   const Polygonizer polygonizer = concavePipeline(1.5);
-  const Points2& pts = kinectPoints(1);
   size_t polygons = 0;
   for (auto _ : s) {
     const Points2 message = pts;
@@ -212,6 +245,13 @@ void PolygonizeKinectUnchanged__fresh(benchmark::State& s) {
   s.counters["points"] = static_cast<double>(pts.size());
   s.counters["polygons"] = static_cast<double>(polygons);
 }
+void PolygonizeKinectUnchanged__ours(benchmark::State& s) { polygonizeUnchanged(s, kinectPoints(1)); }
+void PolygonizeKinectUnchanged__fresh(benchmark::State& s) { polygonizeFresh(s, kinectPoints(1)); }
+void PolygonizeRealUnchanged__ours(benchmark::State& s) { polygonizeUnchanged(s, real24k()); }
+void PolygonizeRealUnchanged__fresh(benchmark::State& s) { polygonizeFresh(s, real24k()); }
+
+void PolygonizeReal24k__ours(benchmark::State& s) { runPipeline(s, real24k(), concavePipeline(1.5)); }
+void PolygonizeRealFrame__ours(benchmark::State& s) { runPipeline(s, realFrameRaised(), concavePipeline(1.5)); }
 
 template <class Hull>
 void polygonizeSynthetic(benchmark::State& state) {
@@ -233,6 +273,13 @@ BENCHMARK(HullKinect24k__cgal_alpha_shape)->Unit(benchmark::kMillisecond);
 BENCHMARK(SmoothKinect24k__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(PolygonizeKinectUnchanged__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(PolygonizeKinectUnchanged__fresh)->Unit(benchmark::kMillisecond);
+BENCHMARK(PolygonizeReal24k__ours)->Unit(benchmark::kMillisecond);
+BENCHMARK(HullReal24k__ours)->Unit(benchmark::kMillisecond);
+BENCHMARK(HullReal24k__pcl_concave_hull)->Unit(benchmark::kMillisecond);
+BENCHMARK(HullReal24k__cgal_alpha_shape)->Unit(benchmark::kMillisecond);
+BENCHMARK(PolygonizeRealFrame__ours)->Unit(benchmark::kMillisecond);
+BENCHMARK(PolygonizeRealUnchanged__ours)->Unit(benchmark::kMillisecond);
+BENCHMARK(PolygonizeRealUnchanged__fresh)->Unit(benchmark::kMillisecond);
 BENCHMARK(Polygonize24kConvex__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(Polygonize24kConcave__ours)->Unit(benchmark::kMillisecond);
 BENCHMARK(Polygonize24kAlpha__ours)->Unit(benchmark::kMillisecond);
