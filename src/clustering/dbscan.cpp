@@ -7,6 +7,9 @@
 #include <numeric>
 #include <string>
 #include <vector>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "depth_polygon_nav/clustering/connected_components.hpp"
 #include "depth_polygon_nav/common/errors.hpp"
@@ -80,6 +83,8 @@ class CellGrid {
       for (uint64_t k : key_of) ++start[k + 1];
       for (uint64_t c = 0; c < cells; ++c) start[c + 1] += start[c];
       dense_id_.assign(cells, -1);
+      keys_.reserve(finite.size());
+      begin_.reserve(finite.size() + 1);
       for (uint64_t c = 0; c < cells; ++c) {
         if (start[c + 1] == start[c]) continue;
         dense_id_[c] = static_cast<int32_t>(begin_.size());
@@ -88,6 +93,7 @@ class CellGrid {
       }
       std::vector<uint32_t> fill(start.begin(), start.end() - 1);
       for (size_t k = 0; k < finite.size(); ++k) order_[fill[key_of[k]]++] = finite[k];
+      slot_of_key_ = std::move(start);
     } else {
       std::vector<uint32_t> idx(finite.size());
       std::iota(idx.begin(), idx.end(), 0u);
@@ -101,12 +107,7 @@ class CellGrid {
       }
     }
     begin_.push_back(static_cast<uint32_t>(order_.size()));
-    cell_x_.resize(keys_.size());
-    cell_y_.resize(keys_.size());
-    for (size_t c = 0; c < keys_.size(); ++c) {
-      cell_x_[c] = static_cast<int64_t>(keys_[c] % static_cast<uint64_t>(width_));
-      cell_y_[c] = static_cast<int64_t>(keys_[c] / static_cast<uint64_t>(width_));
-    }
+    locateCells();
     xs_.resize(order_.size());
     ys_.resize(order_.size());
     for (size_t k = 0; k < order_.size(); ++k) {
@@ -121,6 +122,8 @@ class CellGrid {
   uint32_t original(uint32_t slot) const { return order_[slot]; }
   double x(uint32_t slot) const { return xs_[slot]; }
   double y(uint32_t slot) const { return ys_[slot]; }
+  const double* xs() const { return xs_.data(); }
+  const double* ys() const { return ys_.data(); }
 
   /// Swaps two slots (used to move core points to the front of their cell).
   void swapSlots(uint32_t a, uint32_t b) {
@@ -149,6 +152,17 @@ class CellGrid {
     return lookup(static_cast<uint64_t>(y * width_ + x));
   }
 
+  /// The slots of the cells of row y from column x0 to x1 (clamped to the grid): the cells of a row follow each
+  /// other in key order, so their points are one range of slots.
+  std::pair<uint32_t, uint32_t> rowSlots(int64_t y, int64_t x0, int64_t x1) const {
+    const auto row = static_cast<uint64_t>(y * width_);
+    return {firstSlotFrom(row + static_cast<uint64_t>(std::max<int64_t>(x0, 0))),
+            firstSlotFrom(row + static_cast<uint64_t>(std::min(x1, width_ - 1) + 1))};
+  }
+  int64_t column(size_t c) const { return cell_x_[c]; }
+  int64_t row(size_t c) const { return cell_y_[c]; }
+  int64_t height() const { return height_; }
+
   /// A lower bound of the squared distance from (px, py) to any point of cell n (0 when unsure).
   double gap2(size_t n, double px, double py) const {
     const double x0 = min_x_ + static_cast<double>(cell_x_[n]) * side_;
@@ -165,10 +179,34 @@ class CellGrid {
     return (it != keys_.end() && *it == key) ? it - keys_.begin() : -1;
   }
 
+  /// Each cell's column and row from its key. The keys ascend: a dense grid's rows are counted, not divided out.
+  void locateCells() {
+    cell_x_.resize(keys_.size());
+    cell_y_.resize(keys_.size());
+    const auto columns = static_cast<uint64_t>(width_);
+    uint64_t row = 0, next_row = columns;
+    for (size_t c = 0; c < keys_.size(); ++c) {
+      if (dense_) {
+        while (keys_[c] >= next_row) ++row, next_row += columns;
+      } else {
+        row = keys_[c] / columns;
+      }
+      cell_y_[c] = static_cast<int64_t>(row);
+      cell_x_[c] = static_cast<int64_t>(keys_[c] - row * columns);
+    }
+  }
+
+  /// The first slot of the first cell whose key is key or more (the slot count when there is none).
+  uint32_t firstSlotFrom(uint64_t key) const {
+    if (dense_) return slot_of_key_[key];
+    return begin_[static_cast<size_t>(std::lower_bound(keys_.begin(), keys_.end(), key) - keys_.begin())];
+  }
+
   int64_t width_ = 1, height_ = 1;
   double min_x_ = 0.0, min_y_ = 0.0, side_ = 1.0, slack_ = 0.0;
   bool dense_ = true;
   std::vector<int32_t> dense_id_;         // cell key -> cell id (dense mode)
+  std::vector<uint32_t> slot_of_key_;     // cell key -> first slot of the cells from it on (dense mode)
   std::vector<uint64_t> keys_;            // cell id -> key, ascending
   std::vector<int64_t> cell_x_, cell_y_;  // cell id -> column, row
   std::vector<uint32_t> begin_;           // cell id -> first slot; one extra entry at the end
@@ -176,12 +214,8 @@ class CellGrid {
   std::vector<double> xs_, ys_;           // slot -> coordinates (cell-contiguous for cache locality)
 };
 
-// The 5 x 5 block around a cell without the cell, nearest first: a point's count of neighbours usually passes
-// N_min within the first ring, and two cells are usually joined through a nearer pair first.
-constexpr int kNearFirst[24][2] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1},  {1, 1}, {-1, 1}, {1, -1}, {-1, -1},
-                                   {2, 0}, {-2, 0}, {0, 2},  {0, -2},  {2, 1}, {2, -1}, {-2, 1}, {-2, -1},
-                                   {1, 2}, {-1, 2}, {1, -2}, {-1, -2}, {2, 2}, {-2, 2}, {2, -2}, {-2, -2}};
-// The 12 of them that come after the cell in row-major order, nearest first: each pair of cells once.
+// The 12 cells of the 5 x 5 block around a cell that come after it in row-major order, nearest first: each pair
+// of cells once.
 constexpr int kForward[12][2] = {{1, 0}, {0, 1}, {-1, 1}, {1, 1}, {2, 0},  {-2, 1},
                                  {2, 1}, {0, 2}, {-1, 2}, {1, 2}, {-2, 2}, {2, 2}};
 
@@ -191,21 +225,69 @@ struct CoreSlots {
   bool any(const CellGrid& grid, size_t c) const { return end[c] != grid.begin(c); }
 };
 
-// Does the point at (px, py) have more than `need` points closer than eps (itself and the `own` others of its
-// cell included)? Nearest cells first, skipping those whose box is out of reach, until it has enough.
-bool isCore(const CellGrid& grid, const int64_t (&near)[24], uint32_t own, double px, double py, double eps2,
-            uint32_t need) {
-  uint32_t count = own;
-  for (int k = 0; k < 24 && count <= need; ++k) {
-    if (near[k] < 0) continue;
-    const auto n = static_cast<size_t>(near[k]);
-    if (grid.gap2(n, px, py) >= eps2) continue;
-    for (uint32_t t = grid.begin(n), te = grid.end(n); t < te && count <= need; ++t) {
-      const double dx = grid.x(t) - px, dy = grid.y(t) - py;
-      if (dx * dx + dy * dy < eps2) ++count;
+// The points around a cell c as ranges of slots: its 5 x 5 block without c, one range per row (the row of c in
+// two, left and right of c), its own row first, then the nearer rows.
+struct BlockSlots {
+  std::pair<uint32_t, uint32_t> ranges[6];
+  int count = 0;
+  uint32_t points = 0;  ///< in all the ranges
+
+  BlockSlots(const CellGrid& grid, size_t c) {
+    const int64_t ix = grid.column(c), iy = grid.row(c);
+    for (int64_t dy : {0, -1, 1, -2, 2}) {
+      const int64_t y = iy + dy;
+      if (y < 0 || y >= grid.height()) continue;
+      const auto [from, to] = grid.rowSlots(y, ix - 2, ix + 2);
+      if (dy == 0) {
+        add(from, grid.begin(c));
+        add(grid.end(c), to);
+      } else {
+        add(from, to);
+      }
     }
   }
-  return count > need;
+  void add(uint32_t from, uint32_t to) {
+    if (from == to) return;
+    ranges[count++] = {from, to};
+    points += to - from;
+  }
+};
+
+// How many of the n points at (xs, ys) are closer to (px, py) than sqrt(eps2). Two at a time with SSE2 (every
+// x86-64 has it): the same operations in the same order as the scalar loop, so the same answer.
+uint32_t countCloser(const double* xs, const double* ys, uint32_t n, double px, double py, double eps2) {
+  uint32_t t = 0;
+  uint64_t count = 0;
+#if defined(__SSE2__)
+  const __m128d qx = _mm_set1_pd(px), qy = _mm_set1_pd(py), r2 = _mm_set1_pd(eps2);
+  __m128i lanes = _mm_setzero_si128();
+  for (; t + 2 <= n; t += 2) {
+    const __m128d dx = _mm_sub_pd(_mm_loadu_pd(xs + t), qx), dy = _mm_sub_pd(_mm_loadu_pd(ys + t), qy);
+    const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
+    lanes = _mm_sub_epi64(lanes, _mm_castpd_si128(_mm_cmplt_pd(d2, r2)));  // a true lane is all ones: -1
+  }
+  alignas(16) uint64_t both[2];
+  _mm_store_si128(reinterpret_cast<__m128i*>(both), lanes);
+  count = both[0] + both[1];
+#endif
+  for (; t < n; ++t) {
+    const double dx = xs[t] - px, dy = ys[t] - py;
+    count += dx * dx + dy * dy < eps2 ? 1 : 0;
+  }
+  return static_cast<uint32_t>(count);
+}
+
+// Does the point at (px, py) have more than `need` points closer than eps (itself and the `own` others of its
+// cell included)? Counts the block's points row by row until it has enough; a cell out of reach has none closer.
+bool isCore(const CellGrid& grid, const BlockSlots& block, uint32_t own, double px, double py, double eps2,
+            uint32_t need) {
+  uint32_t count = own;
+  for (int r = 0; r < block.count; ++r) {
+    const auto [from, to] = block.ranges[r];
+    count += countCloser(grid.xs() + from, grid.ys() + from, to - from, px, py, eps2);
+    if (count > need) return true;
+  }
+  return false;
 }
 
 // 1. Core points. A cell holding more than N_min points is all core (its points are mutual neighbours); one
@@ -218,15 +300,10 @@ CoreSlots findCorePoints(CellGrid& grid, double eps2, uint32_t need) {
       core.end[c] = e;
       continue;
     }
-    int64_t near[24];
-    uint32_t block = own;
-    for (int k = 0; k < 24; ++k) {
-      near[k] = grid.neighbour(c, kNearFirst[k][0], kNearFirst[k][1]);
-      if (near[k] >= 0) block += grid.end(static_cast<size_t>(near[k])) - grid.begin(static_cast<size_t>(near[k]));
-    }
+    const BlockSlots block(grid, c);
     uint32_t next_core = b;
-    for (uint32_t s = b; s < e && block > need; ++s)
-      if (isCore(grid, near, own, grid.x(s), grid.y(s), eps2, need)) grid.swapSlots(s, next_core++);
+    for (uint32_t s = b; s < e && own + block.points > need; ++s)
+      if (isCore(grid, block, own, grid.x(s), grid.y(s), eps2, need)) grid.swapSlots(s, next_core++);
     core.end[c] = next_core;
   }
   return core;

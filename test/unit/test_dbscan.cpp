@@ -10,6 +10,7 @@
 #include "depth_polygon_nav/perception/camera_model.hpp"
 #include "depth_polygon_nav/clustering/dbscan.hpp"
 #include "depth_polygon_nav/sim/synthetic_scene.hpp"
+#include "../../bench/real_frames.hpp"
 
 using namespace depth_polygon_nav;
 
@@ -180,6 +181,26 @@ TEST(Dbscan, KinectLikeWallsMatchDefinition) {
   expectMatchesDefinition(pts, eps, 10);
   expectMatchesDefinition(pts, 0.01 * std::sqrt(2.0), 3);  // lattice diagonals on the boundary of eps
   expectMatchesDefinition(pts, 0.02, 10);
+}
+
+TEST(Dbscan, RealKinectWorldMatchesDefinition) {
+  // A real frame (test/data/real/tum_fr1_xyz) as the world model holds it: a desk top filled at 1 cm, its edges
+  // and the things on it. A 1.2 m square of it; then the same with far points, so the sorted-cell index is used.
+  const Points2 world = bench::realWorldPoints(bench::realBand(false), 1);
+  Eigen::AlignedBox2d box;
+  for (const auto& p : world) box.extend(p);
+  const Point2 corner = box.center() - Point2(0.6, 0.6);
+  Points2 pts;
+  for (const auto& p : world)
+    if (((p - corner).array() >= 0.0).all() && ((p - corner).array() < 1.2).all()) pts.push_back(p);
+  ASSERT_GT(pts.size(), 3000u);
+  const double eps = estimateDbscanEps(pts, 10);
+  expectMatchesDefinition(pts, eps, 10);
+  expectMatchesDefinition(pts, 0.015, 4);
+  Points2 sparse(pts.begin(), pts.begin() + 3000);
+  sparse.emplace_back(500.0, -400.0);
+  sparse.emplace_back(-700.0, 900.0);
+  expectMatchesDefinition(sparse, eps, 10);
 }
 
 TEST(Dbscan, EpsEstimateIsEquation316) {
