@@ -269,7 +269,8 @@ DPN_ALWAYS_INLINE void scanRow(const ScanJob& j, int v, Point2*& next, size_t& v
         dir_z = r20 * rx[k] + (r21 * rys[k] + r22);
         ok = rx[k] == rx[k];  // NaN: the distortion could not be inverted at this pixel
       }
-      const bool is_valid = ok & (d > 0.0f) & (d >= min_r) & (d <= max_r);
+      // min_r is positive (frameJob), so this also drops 0, which is no return.
+      const bool is_valid = ok & (d >= min_r) & (d <= max_r);
       const float x = d * dir_x + tx, y = d * dir_y + ty, z = d * dir_z + tz;  // eq. 3.13
       const bool in_band = is_valid & (z > h_min) & (z < h_max);
       // Horizontal range from the camera's ground point, from the rounded world point as the footprint
@@ -381,6 +382,13 @@ ColumnWorkspace& columnWorkspace(int width) {
   return ws;
 }
 
+/// The smallest float above 0 as this thread's comparisons see it: a subnormal one, unless subnormals compare as 0
+/// (denormals-are-zero, which code built with fast-math may switch on), then the smallest normal one.
+float smallestPositiveFloat() {
+  volatile float tiny = std::numeric_limits<float>::denorm_min();
+  return tiny > 0.0f ? tiny : std::numeric_limits<float>::min();
+}
+
 /// The pixel loop's view of a frame: the image, the rays, the pose and the limits in float, and where it
 /// writes (room for every pixel's point, the frame's column workspace).
 ScanJob frameJob(const DepthView& depth, const Eigen::Isometry3d& world_T_optical, const DepthProjectionParams& params,
@@ -398,7 +406,9 @@ ScanJob frameJob(const DepthView& depth, const Eigen::Isometry3d& world_T_optica
   const Eigen::Matrix3f R = world_T_optical.linear().cast<float>();
   for (int i = 0; i < 9; ++i) job.r[i] = R(i / 3, i % 3);
   for (int i = 0; i < 3; ++i) job.t[i] = static_cast<float>(world_T_optical.translation()[i]);
-  job.min_r = static_cast<float>(params.min_range);
+  // At least the smallest positive float, so one comparison also drops 0 (no return): d >= it is d > 0 and
+  // d >= min_range for every float d.
+  job.min_r = std::max(static_cast<float>(params.min_range), smallestPositiveFloat());
   // Clamped so that an infinite 32FC1 depth stays invalid whatever max_range says.
   job.max_r = static_cast<float>(std::min(params.max_range, double(std::numeric_limits<float>::max())));
   job.h_min = static_cast<float>(params.h_min);

@@ -185,6 +185,28 @@ TEST(DepthProjection, HeightBandIsExclusiveAndInvalidDepthsAreDropped) {
   EXPECT_EQ(down.counts.in_band, 0u);
 }
 
+TEST(DepthProjection, WithoutAMinimumRangeOnlyZeroIsNoReturn) {
+  // min_range 0: the loop's one lower comparison must still drop 0 and -0, and keep the smallest positive depth.
+  const CameraModel cam = CameraModel::kinect(64, 48);
+  DepthProjectionParams p;
+  p.min_range = 0.0;
+  p.h_min = -10.0;
+  p.h_max = 10.0;
+  const DepthProjector projector(cam, p);
+  cv::Mat depth(cam.height, cam.width, CV_32FC1, cv::Scalar(0.0f));
+  depth.at<float>(0, 0) = -0.0f;
+  depth.at<float>(0, 1) = std::numeric_limits<float>::denorm_min();
+  depth.at<float>(0, 2) = std::numeric_limits<float>::min();
+  depth.at<float>(0, 3) = -1.0f;
+  const auto r = projector.project(io::depthView(depth), opticalPose(0, 0, 1.0));
+  EXPECT_EQ(r.counts.valid, 2u);
+  EXPECT_EQ(r.counts.in_band, 2u);
+  // The same through a minimum range below float's smallest positive value.
+  p.min_range = 1e-300;
+  const auto tiny = DepthProjector(cam, p).project(io::depthView(depth), opticalPose(0, 0, 1.0));
+  EXPECT_EQ(tiny.counts.valid, 2u);
+}
+
 TEST(DepthProjection, AllInvalidImageGivesNothingAndNoFootprint) {
   const CameraModel cam = CameraModel::kinect(64, 48);
   const DepthProjector projector(cam);
