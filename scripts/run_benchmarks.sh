@@ -14,6 +14,17 @@ for b in "$bindir"/bench_*; do
 done
 /usr/bin/python3 "$(dirname "$0")/benchmark_report.py" "$out"/*.json | tee "$out/summary.txt"
 /usr/bin/python3 "$(dirname "$0")/scaling_slope.py" "$out"/*.json | tee -a "$out/summary.txt"
+# Where the live loop's time goes: bench_live_loop's stages on the real frames under callgrind (instruction counts
+# repeat on a loaded machine), each stage's share and the top functions; skipped with BENCH_PROFILE=0.
+if [[ "${BENCH_PROFILE:-1}" != 0 && -x "$bindir/bench_live_loop" ]] && command -v valgrind > /dev/null; then
+  echo "== live loop profile (callgrind, bench_out/profile_live_loop.txt)"
+  valgrind --tool=callgrind --callgrind-out-file="$out/callgrind.live_loop" \
+    --toggle-collect='depth_polygon_nav::DepthProjector::project(*' --toggle-collect='depth_polygon_nav::WorldModel::update(*' \
+    --toggle-collect='depth_polygon_nav::PolygonizerMemo::run(*' \
+    "$bindir/bench_live_loop" --benchmark_filter='^LiveLoopReal__ours$' --benchmark_min_time=0.001 > /dev/null 2>&1
+  /usr/bin/python3 "$(dirname "$0")/profile_report.py" "$out/callgrind.live_loop" > "$out/profile_live_loop.txt"
+  head -40 "$out/profile_live_loop.txt" | tee -a "$out/summary.txt"
+fi
 # The running pipeline's latency per stage (median, p95), on one core; skipped with BENCH_LATENCY=0.
 if [[ "${BENCH_LATENCY:-1}" != 0 ]]; then
   echo "== pipeline latency"
