@@ -1,5 +1,6 @@
 #include "depth_polygon_nav/avoidance/obstacle_sources.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -18,7 +19,8 @@ double positiveSeconds(const ParameterSource& source, const std::string& key, do
 }
 }  // namespace
 
-ObstacleSources::ObstacleSources(std::vector<std::string> names, const TrackerParams& tracker) {
+ObstacleSources::ObstacleSources(std::vector<std::string> names, const TrackerParams& tracker)
+    : max_object_size_(tracker.max_object_size) {
   sources_.reserve(names.size());
   for (std::string& n : names) sources_.push_back(Source{std::move(n), ObstacleTracker(tracker), {}, {}});
 }
@@ -40,6 +42,7 @@ void ObstacleSources::setTimeouts(const std::vector<double>& timeouts) {
 }
 
 void ObstacleSources::setTrackerParams(const TrackerParams& tracker) {
+  max_object_size_ = tracker.max_object_size;
   for (Source& s : sources_) s.tracker.setParams(tracker);
 }
 
@@ -66,10 +69,26 @@ bool ObstacleSources::store(size_t source, Points2 points, double stamp, double 
 
 ObstacleSources::Merged ObstacleSources::merge(double now) const {
   Merged out;
+  Points2 movers;  // where the live sources see someone walk
   for (const Source& s : sources_) {
-    if (!s.stored || (!s.memory && now - s.stamp > s.timeout)) continue;
+    if (!s.stored || s.memory || now - s.stamp > s.timeout) continue;
     out.points.insert(out.points.end(), s.points.begin(), s.points.end());
     out.velocities.insert(out.velocities.end(), s.velocities.begin(), s.velocities.end());
+    for (size_t i = 0; i < s.points.size(); ++i)
+      if (!s.velocities[i].isZero()) movers.push_back(s.points[i]);
+  }
+  // A stored point within a person's size of someone walking is of them (the map took a moment of theirs for
+  // standing still): a wall there would turn them in the prediction, a blocker would stop the robot for them.
+  const double reach = 0.5 * max_object_size_;
+  for (const Source& s : sources_) {
+    if (!s.stored || !s.memory) continue;
+    for (const Point2& p : s.points) {
+      const bool of_walker = std::any_of(movers.begin(), movers.end(),
+                                         [&](const Point2& m) { return (m - p).squaredNorm() <= reach * reach; });
+      if (of_walker) continue;
+      out.points.push_back(p);
+      out.velocities.push_back(Point2::Zero());
+    }
   }
   return out;
 }

@@ -2,6 +2,7 @@
 // order are refused, each source tracks its own walkers, and a time jump starts afresh.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <string>
 
@@ -98,3 +99,42 @@ TEST(ObstacleSources, ATimeJumpBackKeepsThePointsAndStartsTheOrderAfresh) {
 }
 
 }  // namespace
+
+TEST(ObstacleSources, AMemorySourceIsStaticUntrackedAndDoesNotTimeOut) {
+  ObstacleSources sources({"obstacle_points", "world_points"});
+  sources.setMemory(1);
+  EXPECT_TRUE(sources.memory(1));
+  EXPECT_FALSE(sources.memory(0));
+  const auto timeouts = sources.timeoutsFrom(MapParameterSource(Values{{"world_points_timeout", "0"}}));
+  EXPECT_EQ(timeouts[0], 1.0);
+  EXPECT_TRUE(std::isinf(timeouts[1]));  // no key read: a bad one is no error
+  sources.setTimeouts(timeouts);
+  // A table top seen moving into the map (frame after frame shifted): still static, no tracker runs on it.
+  for (int k = 0; k <= 10; ++k) sources.store(1, walker(0.1 * k, 1.0), 0.1 * k, 0.1 * k);
+  const ObstacleSources::Merged m = sources.merge(100.0);  // long after its last update
+  ASSERT_EQ(m.points.size(), walker(1.0, 1.0).size());
+  for (const Point2& v : m.velocities) EXPECT_EQ(v, Point2::Zero());
+}
+
+TEST(ObstacleSources, StoredPointsNearSomeoneWalkingAreTheirsNotObstacles) {
+  ObstacleSources sources({"scan", "world_points"});
+  sources.setMemory(1);
+  for (int k = 0; k <= 10; ++k) sources.store(0, walker(0.1 * k, 1.0), 0.1 * k, 0.1 * k);
+  const Points2 seen = sources.merge(1.0).points;
+  ASSERT_FALSE(seen.empty());
+  // The map holds a moment of the walker (0.2 m behind them) and a wall 3 m away.
+  sources.store(1, {seen.front() - Point2(0.2, 0.0), seen.front() + Point2(0.0, 3.0)}, 1.0, 1.0);
+  const ObstacleSources::Merged m = sources.merge(1.0);
+  size_t stored = 0;
+  for (size_t i = 0; i < m.points.size(); ++i)
+    if (m.velocities[i].isZero()) {
+      ++stored;
+      EXPECT_NEAR(m.points[i].y(), seen.front().y() + 3.0, 1e-12);
+    }
+  EXPECT_EQ(stored, 1u);
+  // Once nobody walks there, the stored point counts again.
+  ObstacleSources quiet({"scan", "world_points"});
+  quiet.setMemory(1);
+  quiet.store(1, {seen.front() - Point2(0.2, 0.0)}, 1.0, 1.0);
+  EXPECT_EQ(quiet.merge(1.0).points.size(), 1u);
+}

@@ -43,7 +43,8 @@ class ObstacleSources {
     Points2 points;
     Points2 velocities;  ///< one per point; zero for static ones
   };
-  /// The points of every source whose frame is at most its timeout older than `now`.
+  /// The points of every source whose frame is at most its timeout older than `now`, and of the memory sources
+  /// those farther than half the tracker's max_object_size from every point the live sources see moving.
   Merged merge(double now) const;
 
   /// Time jumped back (a looped bag): the stored points are still where they were and count from `now`;
@@ -68,6 +69,7 @@ class ObstacleSources {
     bool memory = false;
   };
   std::vector<Source> sources_;
+  double max_object_size_;  ///< m, the trackers' (a person's size)
 };
 
 }  // namespace depth_polygon_nav
