@@ -148,9 +148,17 @@ void AvoidanceSupervisor::setObstacles(const Points2& points, const Points2& vel
   }
   // A walking person gives thousands of depth points: one per 5 cm cell is enough to predict where they go.
   for (const size_t i : moving_thinning_.keep(walking)) moving_.push_back({walking[i], walking_velocity[i]});
+  // Static points within walker_outline of someone walking are of them (another sensor, or a moment before
+  // their speed was known), not a wall they turn at.
+  const double outline = params_.prediction.walker_outline;
+  Points2 walls;
+  for (const Point2& q : obstacles_)
+    if (std::none_of(moving_.begin(), moving_.end(),
+                     [&](const MovingPoint& m) { return (m.position - q).squaredNorm() <= outline * outline; }))
+      walls.push_back(q);
   for (MovingPoint& m : moving_)
-    m.turn_after = turnDistance(m.position, m.velocity, obstacles_, m.velocity.norm() * params_.prediction_time,
-                                params_.prediction);
+    m.turn_after =
+        turnDistance(m.position, m.velocity, walls, m.velocity.norm() * params_.prediction_time, params_.prediction);
 }
 
 PlanOutcome AvoidanceSupervisor::walkerOutcome(double drive_time) const {
@@ -175,7 +183,11 @@ bool AvoidanceSupervisor::walkerAllowsStep(double dt, const PlanOutcome& drive) 
 
 bool AvoidanceSupervisor::escapes(const PlanOutcome& drive, double within, double gain) const {
   const PlanOutcome stay = walkerOutcome(0.0);
-  return stay.conflict < within && drive.slack > stay.slack + gain;
+  if (!(stay.conflict < within)) return false;
+  // Driving on that meets nobody within prediction_time while standing does is the way out, however close a
+  // walker is predicted beyond it: there clearance_growth, not what is seen, makes the slack.
+  return drive.slack > stay.slack + gain ||
+         (params_.prediction_time > 0.0 && drive.conflict >= params_.prediction_time);
 }
 
 bool AvoidanceSupervisor::pathBlocked() const { return pathBlockedBy(obstacles_); }

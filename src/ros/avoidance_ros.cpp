@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "depth_polygon_nav/avoidance/path_blockers.hpp"
 #include "depth_polygon_nav/grid/planar_scan.hpp"
@@ -508,11 +509,21 @@ VelocityCommand AvoidanceRos::superviseLocked(const PlanarPose& pose, const ros:
     publishState(out.state);
     const PlanOutcome brake = supervisor_->walkerOutcome(0.0),
                       drive = supervisor_->walkerOutcome(supervisor_->driveOnTime());
+    Point2 at = Point2::Zero(), velocity = Point2::Zero();
+    double turn = std::numeric_limits<double>::infinity();
+    for (const MovingPoint& m : supervisor_->walkers()) {
+      at += m.position;
+      velocity += m.velocity;
+      turn = std::min(turn, m.turn_after);
+    }
+    const double n = std::max<size_t>(1, supervisor_->walkers().size());
     ROS_DEBUG(
         "%s: at (%.2f, %.2f): static obstacle on the path: %s; walker conflict in %.2f s braking (slack "
-        "%.2f m), %.2f s driving on (slack %.2f m)",
+        "%.2f m), %.2f s driving on (slack %.2f m); %zu walker cells about (%.2f, %.2f) at (%.2f, %.2f) m/s, "
+        "turning after %.2f m",
         name_.c_str(), pose.position.x(), pose.position.y(), blockersLocked().c_str(), brake.conflict, brake.slack,
-        drive.conflict, drive.slack);
+        drive.conflict, drive.slack, supervisor_->walkers().size(), at.x() / n, at.y() / n, velocity.x() / n,
+        velocity.y() / n, turn);
   }
   return out.command;
 }

@@ -130,6 +130,8 @@ class AvoidanceSupervisor {
   bool pathBlockedBy(const Points2& points) const { return blockerOnPath(points).has_value(); }
   /// The obstacle points the last setObstacles() judged static (walkers' points left out).
   const Points2& staticObstacles() const { return obstacles_; }
+  /// The points of people walking, one per cell, with their velocity and where they turn (setObstacles).
+  const MovingPoints& walkers() const { return moving_; }
   /// The first of `points` within checkRadius() of the next check_distance of path, if any.
   std::optional<Point2> blockerOnPath(const Points2& points) const;
   /// What the robot meets among the moving obstacles if it drives on for `drive_time` s, brakes and stands for
