@@ -115,6 +115,28 @@ TEST(PathFollower, FollowsAnArcAndTurnsOnTheSpotFirst) {
   EXPECT_NEAR(f.progress(), f.track().length(), params.lookahead);
 }
 
+TEST(PathFollower, DoesNotCutRoundACornerOnAnArcOfTheRobotRadius) {
+  // The path goes round an obstacle's corner at (2, 0.25) on an arc of 0.25 m: pure pursuit with its full
+  // 0.4 m lookahead cuts the arc's chord, into the corner's disc; the nearer target of corner_cut does not.
+  Path p;
+  p.addSegment({0, 0}, {2, 0});
+  p.addArc(Arc{{2, 0.25}, 0.25, {2, 0}, {2.25, 0.25}, true});
+  p.addSegment({2.25, 0.25}, {2.25, 2});
+  const auto intrusion = [](const Point2& q) { return std::max(0.0, 0.25 - (q - Point2(2, 0.25)).norm()); };
+  FollowerParams params = testFollower();
+  params.lookahead = 0.4;
+  params.corner_cut = 1.0;  // the target always lookahead ahead: the old follower
+  PathFollower loose(params);
+  loose.setPath(p);
+  EXPECT_GT(follow(loose, PlanarPose{{0, 0}, 0.0}, 0.0, intrusion).max_cross, 0.05);
+  params.corner_cut = 0.02;
+  PathFollower tight(params);
+  tight.setPath(p);
+  const FollowRun r = follow(tight, PlanarPose{{0, 0}, 0.0}, 0.0, intrusion);
+  ASSERT_TRUE(tight.goalReached());
+  EXPECT_LT(r.max_cross, 0.03);
+}
+
 TEST(PathFollower, ArcOnlyPathConvergesFromOutside) {
   PathFollower f(testFollower());
   Path p;
