@@ -227,12 +227,17 @@ if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch USE_TEST_DEPENDENCIES IGNORE_UNSET_ARGS)
 
+  set(DPN_ROSTEST_DEPENDENCIES depth_polygon_nav_nodelets depth_polygon_nav_plugins depth_polygon_nav_image_transport
+    dpn ${DPN_ROSTEST_NODE_TARGETS} ${DPN_NODE_TARGETS})
   file(GLOB DPN_ROSTESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/rostest/*.test)
+  list(REMOVE_ITEM DPN_ROSTESTS ${PROJECT_SOURCE_DIR}/test/rostest/scene_drive.test)
   foreach(t ${DPN_ROSTESTS})
     file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${t})
-    add_rostest(${rel} DEPENDENCIES depth_polygon_nav_nodelets depth_polygon_nav_plugins
-      depth_polygon_nav_image_transport dpn
-      ${DPN_ROSTEST_NODE_TARGETS} ${DPN_NODE_TARGETS})
+    add_rostest(${rel} DEPENDENCIES ${DPN_ROSTEST_DEPENDENCIES})
+  endforeach()
+  # Scenes driven with the launch files' defaults (scene_drive.test; make drive-soak drives every scene longer).
+  foreach(scene thesis_room corridor)
+    add_rostest(test/rostest/scene_drive.test ARGS scene:=${scene} DEPENDENCIES ${DPN_ROSTEST_DEPENDENCIES})
   endforeach()
 endif()
 

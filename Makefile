@@ -85,13 +85,22 @@ bench-peer:
 	@$(SOURCE) && source "$(PEER_SETUP)" --extend && \
 	  scripts/bench_peer.py --scenes config/peer/bench_scenes.yaml --out bench_out $(BENCH_PEER_ARGS)
 
-# The dynamic scene over 20 phases of the person's walk through the move_base action; prints the success rate
-# and fails below 95%.
+# Every scene of config/scenes/ driven DRIVE_LEGS legs with the launch files' defaults (scene_drive.test), then
+# the dynamic scene over 20 phases of the person's walk without the grid fusion (avoidance_dynamic.test); prints
+# each leg and fails when a scene reaches fewer than 95 % of its goals or anything is touched.
+DRIVE_LEGS ?= 10
+DRIVE_SCENES ?= thesis_room laser_blind corridor dynamic empty_hall
 drive-soak: build
-	@$(SOURCE) && set -o pipefail && flock $(ROSTEST_LOCK) rostest --text depth_polygon_nav avoidance_dynamic.test \
+	@$(SOURCE) && set -o pipefail && failed=0 && for scene in $(DRIVE_SCENES); do \
+	  flock $(ROSTEST_LOCK) rostest --text depth_polygon_nav scene_drive.test scene:=$$scene legs:=$(DRIVE_LEGS) \
+	    min_success:=0.95 2>&1 | tee $(WS)/drive_soak_$$scene.log | grep --line-buffered -oE "(avoidance phases:|phase [0-9]+:).*"; \
+	  grep -q "RESULT: SUCCESS" $(WS)/drive_soak_$$scene.log || { echo "drive-soak: $$scene FAILED"; failed=1; }; \
+	done; \
+	flock $(ROSTEST_LOCK) rostest --text depth_polygon_nav avoidance_dynamic.test \
 	  phases:=20 min_success:=0.95 time_limit:=1200 2>&1 | tee $(WS)/drive_soak.log \
-	  | grep --line-buffered -E "avoidance phases:|phase [0-9]+:"; \
-	  grep -q "RESULT: SUCCESS" $(WS)/drive_soak.log
+	  | grep --line-buffered -oE "(avoidance phases:|phase [0-9]+:).*"; \
+	grep -q "RESULT: SUCCESS" $(WS)/drive_soak.log || { echo "drive-soak: dynamic without fusion FAILED"; failed=1; }; \
+	exit $$failed
 
 # test/rostest/soak.test for SOAK_MINUTES: prints its "soak:" lines (rate, frames in / out / dropped, latency
 # p95, manager RSS after the warm-up and at the end) and fails on 5 % memory growth.
