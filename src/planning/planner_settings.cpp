@@ -1,10 +1,6 @@
 #include "depth_polygon_nav/planning/planner_settings.hpp"
 
-#include "depth_polygon_nav/planning/distance.hpp"
-
-#include <algorithm>
 #include <cmath>
-#include <limits>
 #include <string>
 
 namespace depth_polygon_nav {
@@ -40,13 +36,7 @@ PlannerSettings PlannerSettings::from(const ParameterSource& source) {
 }
 
 void PlannerSettings::applyTo(PlanRequest& request) const {
-  double start_clearance = std::numeric_limits<double>::infinity();
-  for (const Polygon& poly : request.polygons)
-    start_clearance = std::min(start_clearance, pointInPolygon(request.start, poly.vertices)
-                                                    ? 0.0
-                                                    : pointPolygonBoundaryDistance(request.start, poly.vertices));
-  // Just inside the start's clearance, so the start is free of the disc planned.
-  request.radius = std::clamp(start_clearance - 1e-6, robot_radius, robot_radius + padding);
+  request.radius = robot_radius + padding;
   request.safety_radius = safety_radius;
   request.time_budget = time_budget;
   request.max_path_length = max_path_length;

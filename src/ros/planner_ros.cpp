@@ -9,6 +9,7 @@
 #include "depth_polygon_nav/ros/planner_conversions.hpp"
 #include "depth_polygon_nav/ros/ros_parameter_source.hpp"
 #include "depth_polygon_nav/planning/blocker_polygons.hpp"
+#include "depth_polygon_nav/planning/start_escape.hpp"
 #include "depth_polygon_nav/ros/strategy_namespace.hpp"
 
 namespace depth_polygon_nav {
@@ -364,7 +365,7 @@ PlanResult PlannerRos::planOnce(const Inputs& in, const std::optional<geometry_m
   in.settings.applyTo(req);
   req.collect_debug = debug;
   std::lock_guard<std::mutex> lock(plan_mutex_);
-  PlanResult r = p->plan(req);
+  PlanResult r = planWithEscape(*p, req, in.settings.robot_radius);
   if (!show_graph_) r.explored.clear();
   return r;
 }

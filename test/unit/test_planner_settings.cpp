@@ -58,24 +58,13 @@ TEST(PlannerSettings, ApplyToFillsTheRequest) {
   EXPECT_DOUBLE_EQ(req.time_budget, 0.25);
 }
 
-TEST(PlannerSettings, PaddingIsPlannedAndShrinksToTheStartsClearanceNotBelowTheRobot) {
+TEST(PlannerSettings, PaddingIsPlannedBeyondTheRobotRadius) {
   PlannerSettings s;
   s.robot_radius = 0.25;
   s.padding = 0.03;
   PlanRequest req;
-  Polygon square;
-  square.vertices = {Point2(1, -1), Point2(2, -1), Point2(2, 1), Point2(1, 1)};
-  req.polygons = {square};
-  req.start = Point2(0, 0);  // 1 m from the square
   s.applyTo(req);
   EXPECT_DOUBLE_EQ(req.radius, 0.28);
-  req.start = Point2(0.73, 0);  // stopped 0.27 m from it: plans away with 0.27
-  s.applyTo(req);
-  EXPECT_NEAR(req.radius, 0.27, 1e-5);
-  EXPECT_LT(req.radius, 0.27);
-  req.start = Point2(0.8, 0);  // nearer than the robot: robot_radius (the planner says start_in_collision)
-  s.applyTo(req);
-  EXPECT_DOUBLE_EQ(req.radius, 0.25);
   EXPECT_NE(refusal("padding", "-0.1").find("padding"), std::string::npos);
 }
 

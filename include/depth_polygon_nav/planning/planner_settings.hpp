@@ -20,8 +20,8 @@ struct PlannerSettings {
   void validate() const;
   /// Keys as the fields; missing keys keep the defaults above. Validated.
   static PlannerSettings from(const ParameterSource& source);
-  /// Copies radius (robot_radius + padding, the padding shrunk to the start's clearance: a robot that stopped
-  /// nearer than that to a table still plans away from it; never below robot_radius), safety radius, time budget and
+  /// Copies radius (robot_radius + padding; a start nearer than that to an obstacle is escaped from:
+  /// planning/start_escape.hpp), safety radius, time budget and
   /// max path length into a request.
   void applyTo(PlanRequest& request) const;
 };
