@@ -12,7 +12,7 @@ systems:                # name: [package, launch file, args...] started beside t
     main_node: dpn_manager
   move_base:
     label: move_base
-    launch: [depth_polygon_nav, peer_move_base.launch]
+    launch: [depth_polygon_nav, move_base.launch]  # config/peer/move_base.launch (roslaunch finds it in the package)
     main_node: move_base
 # scene: config/scenes/<scene>.yaml; goal: [x, y, yaw] in map; phases: s of simulated time waited after
 # settle_time before the goal is sent, one run each (the dynamic scene's walker crosses x = 2.5 m every 4.45 s,

@@ -1,5 +1,5 @@
 # costmap_2d settings shared by move_base's global and local costmaps (loaded into both namespaces by
-# launch/peer_move_base.launch): the thesis robot as a 0.25 m disc, a VoxelLayer marked and cleared by the depth
+# config/peer/move_base.launch): the thesis robot as a 0.25 m disc, a VoxelLayer marked and cleared by the depth
 # camera (a 4x decimated image through depth_image_proc's point_cloud_xyz) and by the laser, then inflation.
 robot_radius: 0.25            # m, the P3-DX base as a disc (the simulator's and our planner's radius)
 footprint_padding: 0.0
