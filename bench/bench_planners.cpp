@@ -32,12 +32,6 @@ using namespace depth_polygon_nav;
 
 namespace {
 
-size_t vertexCount(const PlanRequest& r) {
-  size_t n = 0;
-  for (const auto& p : r.polygons) n += p.vertices.size();
-  return n;
-}
-
 /// A world of about `vertices` vertices with a free start and goal in opposite corners.
 PlanRequest world(size_t vertices, double extent, unsigned seed) {
   std::mt19937 rng(seed);
@@ -117,7 +111,7 @@ void report(benchmark::State& state, const PlanRequest& req, const PlanResult& r
   if (res.status != PlanStatus::kOk) state.SkipWithError(("status " + toString(res.status)).c_str());
   state.counters["length"] = res.length;
   state.counters["clearance"] = res.clearance;
-  state.counters["vertices"] = static_cast<double>(vertexCount(req));
+  state.counters["vertices"] = static_cast<double>(vertexCount(req.polygons));
   for (const char* k : {"circles", "states_closed", "entries_pushed", "segment_checks", "lists_built"})
     if (res.stats.count(k)) state.counters[k] = res.stats.at(k);
 }

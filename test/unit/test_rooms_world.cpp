@@ -15,12 +15,6 @@ using namespace depth_polygon_nav;
 
 namespace {
 
-size_t vertexCount(const PlanRequest& r) {
-  size_t n = 0;
-  for (const auto& p : r.polygons) n += p.vertices.size();
-  return n;
-}
-
 PlanRequest rooms(const RoomsWorldOptions& o, unsigned seed) {
   std::mt19937 rng(seed);
   return roomsWorld(o, rng);
@@ -72,7 +66,7 @@ TEST(RoomsWorld, StartAndGoalFreeInDifferentRoomsAndJoined) {
 TEST(RoomsWorld, SizedByVertexCount) {
   for (size_t n : {1000u, 4000u, 10000u}) {
     const RoomsWorldOptions o = roomsWorldOptionsFor(n);
-    const size_t got = vertexCount(rooms(o, static_cast<unsigned>(n)));
+    const size_t got = vertexCount(rooms(o, static_cast<unsigned>(n)).polygons);
     EXPECT_GT(got, 0.7 * n) << n;
     EXPECT_LT(got, 1.3 * n) << n;
   }

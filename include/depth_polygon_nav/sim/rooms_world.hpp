@@ -30,4 +30,11 @@ PlanRequest roomsWorld(const RoomsWorldOptions& options, std::mt19937& rng);
 /// Options whose world holds about `vertices` polygon vertices (the room grid grows, the rooms stay alike).
 RoomsWorldOptions roomsWorldOptionsFor(size_t vertices);
 
+/// The number of vertices of all polygons: the size the world generators are asked for.
+inline size_t vertexCount(const Polygons& polygons) {
+  size_t n = 0;
+  for (const Polygon& p : polygons) n += p.vertices.size();
+  return n;
+}
+
 }  // namespace depth_polygon_nav
