@@ -3,7 +3,7 @@
 # padding, safety_radius, time_budget, path_spacing. A bad value at load stops the nodelet with an ERROR on /diagnostics.
 planner: depth_polygon_nav/TangentVisibilityPlanner
 robot_radius: 0.25       # m, the robot's disc (Pioneer P3-DX)
-padding: 0.05            # m planned beyond robot_radius: what following the path and the polygons' outline err by
+padding: 0.03            # m planned beyond robot_radius: what following the path and the polygons' outline err by
 safety_radius: 0.5       # m, safeguard r' of the tangent planner (thesis 4.4.4); <= robot_radius turns it off
 time_budget: 1.0         # s
 path_spacing: 0.05       # m between poses of the published nav_msgs/Path
